@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.16)
+project(CGAL_Quad_cover VERSION 0.1.0 LANGUAGES CXX)
+
+# Header-only package: QuadCover parameterization with singularities of positive integral index.
+option(QUAD_COVER_BUILD_TESTS "Build the Boost.Test suite" ON)
+option(QUAD_COVER_BUILD_EXAMPLES "Build the examples and the quad_cover command-line tool" ON)
+option(QUAD_COVER_BUILD_BENCHMARK "Build the benchmark programs" ON)
+option(QUAD_COVER_BUILD_DOC "Add the 'doc' target (Doxygen manual, warnings are errors)" OFF)
+option(QUAD_COVER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+
+add_library(Quad_cover INTERFACE)
+add_library(CGAL::Quad_cover ALIAS Quad_cover)
+target_include_directories(Quad_cover INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(Quad_cover INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_compile_features(Quad_cover INTERFACE cxx_std_17)
+
+if(QUAD_COVER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Installation: headers and a package config, for find_package(CGAL_Quad_cover).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Quad_cover EXPORT CGAL_Quad_coverTargets)
+install(EXPORT CGAL_Quad_coverTargets NAMESPACE CGAL:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Quad_cover)
+configure_package_config_file(cmake/CGAL_Quad_coverConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Quad_coverConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Quad_cover)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CGAL_Quad_coverConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Quad_coverConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/CGAL_Quad_coverConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_Quad_cover)
+
+if(QUAD_COVER_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(QUAD_COVER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(QUAD_COVER_BUILD_BENCHMARK)
+  add_subdirectory(benchmark)
+endif()
+if(QUAD_COVER_BUILD_DOC)
+  add_subdirectory(doc)
+endif()

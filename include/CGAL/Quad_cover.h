@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_H
+#define CGAL_QUAD_COVER_H
+
+/// \file Quad_cover.h
+/// Umbrella header: includes every public header of the package.
+
+#include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/parameters.h>
+#include <CGAL/Quad_cover/frame_field.h>
+#include <CGAL/Quad_cover/gradient_frame_field.h>
+#include <CGAL/Quad_cover/period_jumps.h>
+#include <CGAL/Quad_cover/singularities.h>
+#include <CGAL/Quad_cover/cut_graph.h>
+#include <CGAL/Quad_cover/reference_surfaces.h>
+
+#endif // CGAL_QUAD_COVER_H

@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_CUT_GRAPH_H
+#define CGAL_QUAD_COVER_CUT_GRAPH_H
+
+/// \file cut_graph.h
+/// Combing the frame field along a dual spanning tree and the cut graph that opens every
+/// connected component into a disk (DESIGN §2).
+
+#include <CGAL/Quad_cover/singularities.h>
+
+#include <CGAL/boost/graph/Dual.h>
+#include <boost/graph/filtered_graph.hpp>
+#include <boost/graph/kruskal_min_spanning_tree.hpp>
+
+#include <iterator>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// What `compute_cut_graph()` found.
+struct Cut_graph_report
+{
+  std::size_t cut_edges = 0;      ///< edges in the pruned cut graph
+  std::size_t components = 0;     ///< connected components of the mesh
+  std::size_t boundary_loops = 0; ///< boundary loops of the mesh
+  std::size_t dual_tree_edges = 0; ///< edges of the dual spanning forest (#faces − #components)
+  /// Euler characteristic of the cut mesh, per component (1 for a disk), components numbered
+  /// in the order of their first face
+  std::vector<long> cut_mesh_euler_characteristic;
+};
+
+namespace internal {
+
+template <class TM>
+struct Interior_edge
+{
+  const TM* tm = nullptr;
+  template <class E> bool operator()(const E& e) const { return !is_border(e, *tm); }
+};
+
+} // namespace internal
+
+/// \ingroup PkgQuadCoverRef
+/// Combs the frame field and computes the cut graph.
+///
+/// 1. A spanning tree of the dual graph (Kruskal, Boost.Graph on `CGAL::Dual`, border edges
+///    left out) that prefers to cross edges of large weight, so that short edges end up in the
+///    cut. One tree per connected component.
+/// 2. Combing: each face's frame is re-indexed by a rotation `s_f` (its combed frame is
+///    `(K_{f,s_f}, K_{f,s_f+1})`) so that every dual-tree edge has matching 0. The period jumps
+///    are rewritten in place: `p'_ij = p_ij + s_i − s_j` (exact; indices do not change).
+/// 3. Cut graph: the interior edges the tree does not cross, with dangling edges pruned as
+///    long as their free end is neither singular nor on the boundary. It joins every
+///    singularity, every boundary loop and the `2g` handle loops; cutting along it leaves one
+///    topological disk per component. Non-zero matchings occur only on cut edges.
+///
+/// \tparam PeriodJumpMap a `ReadWritePropertyMap` from halfedges to `int`
+/// \tparam SingularityRange a range of `Singularity<vertex_descriptor>` (as returned by
+///         `compute_singularities()`)
+/// \tparam SeamMap a `WritablePropertyMap` from edges to `bool`, true on cut edges (false on
+///         border edges); it is the edge map `CGAL::Seam_mesh` takes
+/// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `edge_index_map`,
+///        `halfedge_index_map`, `vertex_index_map`, `parameters::edge_weight_map()`,
+///        `parameters::face_rotation_map()`
+/// \throws Invalid_input if the mesh is invalid
+template <class TriangleMesh, class PeriodJumpMap, class SingularityRange, class SeamMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_jumps,
+                                   const SingularityRange& singularities, SeamMap seams,
+                                   const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using edge_descriptor = typename boost::graph_traits<TriangleMesh>::edge_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
+  internal::check_triangle_mesh(tm, vpm, gt, np);
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
+  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
+  const std::size_t nv = num_vertices(tm), nf = num_faces(tm), ne = num_edges(tm);
+
+  // 1. Dual spanning forest, maximizing the crossed weight.
+  auto length = boost::make_function_property_map<edge_descriptor>([&](edge_descriptor e) {
+    const halfedge_descriptor h = halfedge(e, tm);
+    return (internal::to_vec3(get(vpm, target(h, tm))) - internal::to_vec3(get(vpm, source(h, tm)))).norm();
+  });
+  const auto weight = choose_parameter(get_parameter(np, internal_np::edge_weight_map), length);
+  auto negated = boost::make_function_property_map<edge_descriptor>(
+    [&weight](edge_descriptor e) { return -double(get(weight, e)); });
+  CGAL::Dual<TriangleMesh> dual(tm);
+  boost::filtered_graph<CGAL::Dual<TriangleMesh>, internal::Interior_edge<TriangleMesh>> interior_dual(
+    dual, internal::Interior_edge<TriangleMesh>{&tm});
+  std::vector<edge_descriptor> tree;
+  boost::kruskal_minimum_spanning_tree(interior_dual, std::back_inserter(tree),
+                                       boost::weight_map(negated).vertex_index_map(fim));
+  std::vector<char> in_tree(ne, 0);
+  for(edge_descriptor e : tree) in_tree[get(eim, e)] = 1;
+
+  // 2. Combing: breadth-first over the tree, s_j = s_i + p_ij (mod 4); components on the way.
+  Cut_graph_report report;
+  report.dual_tree_edges = tree.size();
+  std::vector<int> s(nf, -1), component(nf, -1);
+  std::vector<face_descriptor> queue;
+  for(face_descriptor root : faces(tm))
+  {
+    if(s[get(fim, root)] >= 0) continue;
+    const int c = int(report.components++);
+    s[get(fim, root)] = 0;
+    component[get(fim, root)] = c;
+    queue.assign(1, root);
+    for(std::size_t q = 0; q < queue.size(); ++q)
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(queue[q], tm), tm))
+      {
+        if(!in_tree[get(eim, edge(h, tm))]) continue;
+        const face_descriptor g = face(opposite(h, tm), tm);
+        if(s[get(fim, g)] >= 0) continue;
+        s[get(fim, g)] = matching(s[get(fim, queue[q])] + get(period_jumps, h));
+        component[get(fim, g)] = c;
+        queue.push_back(g);
+      }
+  }
+  std::vector<int> combed(num_halfedges(tm), 0);
+  for(halfedge_descriptor h : halfedges(tm))
+    if(!is_border_edge(h, tm))
+      combed[get(him, h)] = get(period_jumps, h) + s[get(fim, face(h, tm))] - s[get(fim, face(opposite(h, tm), tm))];
+
+  // 3. Cut graph: interior edges off the tree, pruned from their dangling ends.
+  std::vector<char> keep(nv, 0), cut(ne, 0);
+  std::vector<int> degree(nv, 0);
+  for(const auto& sing : singularities) keep[get(vim, sing.vertex)] = 1;
+  for(auto v : vertices(tm)) if(is_border(v, tm)) keep[get(vim, v)] = 1;
+  for(edge_descriptor e : edges(tm))
+    if(!is_border(e, tm) && !in_tree[get(eim, e)])
+    {
+      cut[get(eim, e)] = 1;
+      ++degree[get(vim, source(halfedge(e, tm), tm))];
+      ++degree[get(vim, target(halfedge(e, tm), tm))];
+    }
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> leaves;
+  for(auto v : vertices(tm))
+    if(degree[get(vim, v)] == 1 && !keep[get(vim, v)]) leaves.push_back(v);
+  while(!leaves.empty())
+  {
+    const auto v = leaves.back();
+    leaves.pop_back();
+    if(degree[get(vim, v)] != 1) continue;
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
+    {
+      if(!cut[get(eim, edge(h, tm))]) continue;
+      cut[get(eim, edge(h, tm))] = 0;
+      --degree[get(vim, v)];
+      const auto w = source(h, tm);
+      if(--degree[get(vim, w)] == 1 && !keep[get(vim, w)]) leaves.push_back(w);
+      break;
+    }
+  }
+
+  // Report: boundary loops, cut edges, Euler characteristic of the cut mesh per component.
+  std::vector<char> seen(num_halfedges(tm), 0);
+  for(halfedge_descriptor h : halfedges(tm))
+    if(is_border(h, tm) && !seen[get(him, h)])
+    {
+      ++report.boundary_loops;
+      for(halfedge_descriptor g : CGAL::halfedges_around_face(h, tm)) seen[get(him, g)] = 1;
+    }
+  report.cut_mesh_euler_characteristic.assign(report.components, 0);
+  auto& chi = report.cut_mesh_euler_characteristic;
+  for(face_descriptor f : faces(tm)) ++chi[component[get(fim, f)]];
+  for(edge_descriptor e : edges(tm))
+  {
+    const halfedge_descriptor h = halfedge(e, tm);
+    const int c = component[get(fim, face(is_border(h, tm) ? opposite(h, tm) : h, tm))];
+    chi[c] -= cut[get(eim, e)] ? 2 : 1;
+    report.cut_edges += cut[get(eim, e)];
+  }
+  for(auto v : vertices(tm))
+  {
+    const halfedge_descriptor h = halfedge(v, tm);
+    const int c = component[get(fim, face(is_border(h, tm) ? opposite(h, tm) : h, tm))];
+    const int d = degree[get(vim, v)];
+    chi[c] += is_border(v, tm) ? d + 1 : (std::max)(d, 1); // wedges of v in the cut mesh
+  }
+
+  for(halfedge_descriptor h : halfedges(tm)) put(period_jumps, h, combed[get(him, h)]);
+  for(edge_descriptor e : edges(tm)) put(seams, e, bool(cut[get(eim, e)]));
+  constexpr bool wants_rotation = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::face_rotation_map_t>::value;
+  if constexpr(wants_rotation)
+  {
+    auto rot = get_parameter(np, internal_np::face_rotation_map);
+    for(face_descriptor f : faces(tm)) put(rot, f, s[get(fim, f)]);
+  }
+  return report;
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_CUT_GRAPH_H

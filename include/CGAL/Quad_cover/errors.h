@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_ERRORS_H
+#define CGAL_QUAD_COVER_ERRORS_H
+
+#include <stdexcept>
+#include <string>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// Thrown when the input (mesh, frame field, matchings, file, option) cannot be used.
+/// The message names the offending element (face, vertex, edge, line) by its index.
+/// The caller's mesh and property maps are left unchanged when it is thrown.
+class Invalid_input : public std::runtime_error
+{
+public:
+  /// constructs the error with its message.
+  explicit Invalid_input(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// \ingroup PkgQuadCoverRef
+/// Thrown when a floating-point computation does not give a usable result
+/// (a non-finite value, an index that is not close to an integer, a failed factorization).
+/// The caller's property maps are left unchanged when it is thrown.
+class Numerical_failure : public std::runtime_error
+{
+public:
+  /// constructs the error with its message.
+  explicit Numerical_failure(const std::string& what) : std::runtime_error(what) {}
+};
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_ERRORS_H

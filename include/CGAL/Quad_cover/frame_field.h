@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_FRAME_FIELD_H
+#define CGAL_QUAD_COVER_FRAME_FIELD_H
+
+/// \file frame_field.h
+/// The frame type and the frame field built from vectors given by the caller.
+
+#include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/parameters.h>
+#include <CGAL/Quad_cover/internal/geometry.h>
+#include <CGAL/Quad_cover/internal/mesh_checks.h>
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/property_map.h>
+#include <boost/property_map/function_property_map.hpp>
+#include <CGAL/Origin.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// The frame of one face (DESIGN §1): two tangent vectors `K0`, `K1`. The ordered list
+/// `(K0, K1, −K0, −K1)` is written `K_{f,m}`, `m` mod 4. Lengths act as sizing.
+template <class Vector_3>
+struct Frame
+{
+  Vector_3 k0; ///< the first frame vector `K0`
+  Vector_3 k1; ///< the second frame vector `K1` (for a cross field `K1 = n × K0`)
+
+  /// returns `K_{f,m}` for `m` taken mod 4.
+  Vector_3 operator[](int m) const
+  {
+    switch(((m % 4) + 4) % 4) {
+      case 0: return k0;
+      case 1: return k1;
+      case 2: return -k0;
+      default: return -k1;
+    }
+  }
+};
+
+/// \ingroup PkgQuadCoverRef
+/// What a frame-field builder made: the field's symmetry order, to be passed on as
+/// `parameters::symmetry_order()`, and how many faces had no direction of their own and were
+/// filled from their neighbours.
+struct Frame_field_report
+{
+  int symmetry_order = 4;       ///< `N` ∈ {1, 2, 4}
+  std::size_t filled_faces = 0; ///< faces whose direction came from their neighbours
+};
+
+namespace internal {
+
+template <class Vector_3>
+Vector_3 to_vector(const Vec3& v)
+{ return Vector_3(v.x(), v.y(), v.z()); }
+
+inline bool is_finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+inline void check_symmetry_order(int n)
+{
+  if(n != 1 && n != 2 && n != 4)
+  {
+    std::ostringstream s;
+    s << "symmetry order " << n << " is not one of 1, 2, 4";
+    throw Invalid_input(s.str());
+  }
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadCoverRef
+/// Builds a frame field from vectors given per face. Each `K0` is projected to its face's
+/// tangent plane; `K1` is `n × K0` unless `parameters::second_vector_map()` gives it (then it is
+/// projected too). Nothing is written if any vector is unusable.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam VectorMap a `ReadablePropertyMap` from faces to `Kernel::Vector_3`
+/// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+///
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param k0 the first frame vector of each face
+/// \param frames receives the frame of each face
+/// \param np `vertex_point_map`, `geom_traits`, `face_index_map` (CGAL's), and
+///        `parameters::second_vector_map()`, `parameters::symmetry_order()` (default 4)
+/// \returns the report (symmetry order as given, no filled face)
+/// \throws Invalid_input if the mesh is invalid or a vector is zero, NaN, infinite or normal to
+///         its face after projection; the message names the face
+template <class TriangleMesh, class VectorMap, class FaceFrameMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Frame_field_report frames_from_vectors(const TriangleMesh& tm, const VectorMap& k0, FaceFrameMap frames,
+                                       const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using Vector_3 = typename GT::Vector_3;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
+  internal::check_triangle_mesh(tm, vpm, gt, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+
+  Frame_field_report report;
+  report.symmetry_order = choose_parameter(get_parameter(np, internal_np::symmetry_order), 4);
+  internal::check_symmetry_order(report.symmetry_order);
+  constexpr bool has_k1 = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::second_vector_map_t>::value;
+
+  const auto k1 = choose_parameter(get_parameter(np, internal_np::second_vector_map),
+                                   CGAL::Constant_property_map<face_descriptor, Vector_3>(CGAL::NULL_VECTOR));
+
+  auto usable = [](const internal::Vec3& v, const internal::Vec3& projected) {
+    return internal::is_finite(v) && projected.norm() > 1e-12 * v.norm() && projected.norm() > 0;
+  };
+  // Compute everything first: the caller's map is written only when every face is usable.
+  std::vector<std::pair<face_descriptor, Frame<Vector_3>>> out;
+  out.reserve(num_faces(tm));
+  for(face_descriptor f : faces(tm))
+  {
+    const internal::Face_basis B = internal::face_basis(f, tm, vpm);
+    const internal::Vec3 a = internal::to_vec3(get(k0, f));
+    const internal::Vec3 pa = B.project(a);
+    if(!usable(a, pa))
+      throw Invalid_input(internal::name("face", f, fim) +
+                          ": its frame vector K0 is zero, not finite or normal to the face");
+    internal::Vec3 pb = B.rotate(pa);
+    if(has_k1)
+    {
+      const internal::Vec3 b = internal::to_vec3(get(k1, f));
+      pb = B.project(b);
+      if(!usable(b, pb))
+        throw Invalid_input(internal::name("face", f, fim) +
+                            ": its frame vector K1 is zero, not finite or normal to the face");
+      if(pa.cross(pb).norm() <= 1e-12 * pa.norm() * pb.norm())
+        throw Invalid_input(internal::name("face", f, fim) + ": its frame vectors K0 and K1 are parallel");
+    }
+    out.emplace_back(f, Frame<Vector_3>{internal::to_vector<Vector_3>(pa), internal::to_vector<Vector_3>(pb)});
+  }
+  for(const auto& fk : out)
+    put(frames, fk.first, fk.second);
+  return report;
+}
+
+/// \ingroup PkgQuadCoverRef
+/// The same, with the vectors given as a `std::vector` in face-index order (as read from a
+/// file). \throws Invalid_input also if the vector does not have one entry per face.
+template <class TriangleMesh, class Vector_3, class FaceFrameMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Frame_field_report frames_from_vectors(const TriangleMesh& tm, const std::vector<Vector_3>& k0, FaceFrameMap frames,
+                                       const NamedParameters& np = CGAL::parameters::default_values())
+{
+  if(k0.size() != num_faces(tm))
+  {
+    std::ostringstream s;
+    s << "the field has " << k0.size() << " vectors for a mesh of " << num_faces(tm) << " faces";
+    throw Invalid_input(s.str());
+  }
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  auto map = boost::make_function_property_map<face_descriptor>(
+    [&k0, fim](face_descriptor f) { return k0[get(fim, f)]; });
+  return frames_from_vectors(tm, map, frames, np);
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_FRAME_FIELD_H

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_GRADIENT_FRAME_FIELD_H
+#define CGAL_QUAD_COVER_GRADIENT_FRAME_FIELD_H
+
+/// \file gradient_frame_field.h
+/// Frame fields of symmetry order 1 from one global vector field: the gradient of a function
+/// (or of a coordinate) and its 90° rotation, or the rotation field about an axis.
+
+#include <CGAL/Quad_cover/frame_field.h>
+#include <CGAL/Quad_cover/internal/fill_directions.h>
+
+#include <CGAL/bounding_box.h>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// A coordinate axis, for `height_frame_field()` and `rotation_frame_field()`.
+enum class Axis { x = 0, y = 1, z = 2 };
+
+namespace internal {
+
+// Shared tail of the builders: fill faces without direction, set K1 = n × K0, write the map.
+template <class TM, class FIM, class FaceFrameMap, class Vector_3>
+Frame_field_report write_unit_frames(const TM& tm, const FIM& fim, const std::vector<Face_basis>& basis,
+                                     std::vector<Vec3>& dir, FaceFrameMap frames, const Vector_3*)
+{
+  Frame_field_report report;
+  report.symmetry_order = 1;
+  report.filled_faces = fill_missing_directions(tm, fim, basis, dir);
+  for(auto f : faces(tm))
+  {
+    const std::size_t i = get(fim, f);
+    put(frames, f, Frame<Vector_3>{to_vector<Vector_3>(dir[i]), to_vector<Vector_3>(basis[i].rotate(dir[i]))});
+  }
+  return report;
+}
+
+template <class TM, class NP>
+struct Builder_setup
+{
+  using GT = typename GetGeomTraits<TM, NP>::type;
+  using Vector_3 = typename GT::Vector_3;
+  typename GetVertexPointMap<TM, NP>::const_type vpm;
+  typename CGAL::GetInitializedFaceIndexMap<TM, NP>::const_type fim;
+  std::vector<Face_basis> basis;
+
+  Builder_setup(const TM& tm, const NP& np)
+    : vpm(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                             get_const_property_map(CGAL::vertex_point, tm))),
+      fim(CGAL::get_initialized_face_index_map(tm, np))
+  {
+    const GT gt = CGAL::parameters::choose_parameter<GT>(CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits));
+    check_triangle_mesh(tm, vpm, gt, np);
+    basis.resize(num_faces(tm));
+    for(auto f : faces(tm)) basis[get(fim, f)] = face_basis(f, tm, vpm);
+  }
+};
+
+} // namespace internal
+
+/// \ingroup PkgQuadCoverRef
+/// Builds the frame field `K0 = ∇f / |∇f|`, `K1 = n × K0` of a per-vertex scalar function `f`
+/// (symmetry order 1). A face on which `f` is constant (relative variation below 1e-12) has no
+/// direction; it is filled from its neighbours (the report says how many).
+///
+/// \tparam VertexScalarMap a `ReadablePropertyMap` from vertices to `double`
+/// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \param np `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \throws Invalid_input if the mesh is invalid, a value of `f` is not finite, or `f` is
+///         constant on a whole connected component
+template <class TriangleMesh, class VertexScalarMap, class FaceFrameMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Frame_field_report frames_from_gradient(const TriangleMesh& tm, const VertexScalarMap& f, FaceFrameMap frames,
+                                        const NamedParameters& np = CGAL::parameters::default_values())
+{
+  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  for(auto v : vertices(tm))
+    if(!std::isfinite(double(get(f, v))))
+      throw Invalid_input(internal::name("vertex", v, vim) + ": the scalar function is not finite there");
+
+  std::vector<internal::Vec3> dir(num_faces(tm), internal::Vec3::Zero());
+  for(auto fd : faces(tm))
+  {
+    const std::size_t i = get(S.fim, fd);
+    const auto h = halfedge(fd, tm);
+    const std::array<double, 3> val = {double(get(f, source(h, tm))), double(get(f, target(h, tm))),
+                                       double(get(f, target(next(h, tm), tm)))};
+    const internal::Vec3 g = internal::gradient(S.basis[i], val);
+    double longest = 0, scale = 0;
+    for(int k = 0; k < 3; ++k)
+    {
+      longest = (std::max)(longest, (S.basis[i].p[(k + 1) % 3] - S.basis[i].p[k]).norm());
+      scale = (std::max)(scale, std::abs(val[k]));
+    }
+    if(g.norm() * longest > 1e-12 * scale && internal::is_finite(g))
+      dir[i] = g.normalized();
+  }
+  return internal::write_unit_frames(tm, S.fim, S.basis, dir, frames,
+                                     static_cast<const typename decltype(S)::Vector_3*>(nullptr));
+}
+
+/// \ingroup PkgQuadCoverRef
+/// The gradient field of a coordinate (`height:x|y|z` of the command-line tool), symmetry
+/// order 1: its singularities are the critical points of the height function (index +1 at
+/// extrema, −1 at saddles).
+template <class TriangleMesh, class FaceFrameMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Frame_field_report height_frame_field(const TriangleMesh& tm, Axis axis, FaceFrameMap frames,
+                                      const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, tm));
+  const int a = int(axis);
+  auto height = boost::make_function_property_map<vertex_descriptor>(
+    [vpm, a](vertex_descriptor v) { return internal::to_vec3(get(vpm, v))[a]; });
+  return frames_from_gradient(tm, height, frames, np);
+}
+
+/// \ingroup PkgQuadCoverRef
+/// The rotation field about an axis (`around:x|y|z` of the command-line tool), symmetry order 1:
+/// `K0` = tangent projection of `axis × (c_f − o)`, `c_f` the face centroid and `o` the centre
+/// of the mesh's bounding box, normalized; `K1 = n × K0`. Faces whose normal is parallel to
+/// the axis, or that lie on it, have no direction and are filled from their neighbours.
+/// On a surface of revolution about the axis the field follows the parallels.
+template <class TriangleMesh, class FaceFrameMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Frame_field_report rotation_frame_field(const TriangleMesh& tm, Axis axis, FaceFrameMap frames,
+                                        const NamedParameters& np = CGAL::parameters::default_values())
+{
+  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
+  internal::Vec3 lo = S.basis[0].p[0], hi = lo;
+  for(const auto& B : S.basis)
+    for(const auto& p : B.p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  const internal::Vec3 o = 0.5 * (lo + hi);
+  internal::Vec3 a = internal::Vec3::Zero();
+  a[int(axis)] = 1;
+
+  std::vector<internal::Vec3> dir(num_faces(tm), internal::Vec3::Zero());
+  for(std::size_t i = 0; i < dir.size(); ++i)
+  {
+    const auto& B = S.basis[i];
+    const internal::Vec3 r = (B.p[0] + B.p[1] + B.p[2]) / 3 - o;
+    const internal::Vec3 k = B.project(a.cross(r));
+    if(k.norm() > 1e-9 * (hi - lo).norm())
+      dir[i] = k.normalized();
+  }
+  return internal::write_unit_frames(tm, S.fim, S.basis, dir, frames,
+                                     static_cast<const typename decltype(S)::Vector_3*>(nullptr));
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_GRADIENT_FRAME_FIELD_H

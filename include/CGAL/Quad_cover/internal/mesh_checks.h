@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_INTERNAL_MESH_CHECKS_H
+#define CGAL_QUAD_COVER_INTERNAL_MESH_CHECKS_H
+
+// Input validation shared by every entry point. Each failure throws Invalid_input with a
+// message that names the element by its index; nothing is modified.
+
+#include <CGAL/Quad_cover/errors.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+namespace internal {
+
+template <class Descriptor, class IndexMap>
+std::string name(const char* kind, Descriptor d, const IndexMap& imap)
+{
+  std::ostringstream s;
+  s << kind << ' ' << get(imap, d);
+  return s.str();
+}
+
+/// Checks that `tm` is a non-empty, 2-manifold triangle mesh with finite coordinates, no
+/// isolated vertex and no degenerate (zero-area) face. Collinearity is decided by the traits'
+/// `Collinear_3` (exact with `Exact_predicates_inexact_constructions_kernel`).
+template <class TM, class VPM, class GT, class NP>
+void check_triangle_mesh(const TM& tm, const VPM& vpm, const GT& gt, const NP& np)
+{
+  using halfedge_descriptor = typename boost::graph_traits<TM>::halfedge_descriptor;
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+
+  if(faces(tm).empty())
+    throw Invalid_input("the mesh is empty (it has no face)");
+
+  // Index maps must be 0..n-1 (a Surface_mesh with removed elements needs collect_garbage()).
+  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
+  for(auto v : vertices(tm))
+    if(std::size_t(get(vim, v)) >= num_vertices(tm))
+      throw Invalid_input("the vertex indices are not contiguous (collect garbage first)");
+  for(auto f : faces(tm))
+    if(std::size_t(get(fim, f)) >= num_faces(tm))
+      throw Invalid_input("the face indices are not contiguous (collect garbage first)");
+  for(auto h : halfedges(tm))
+    if(std::size_t(get(him, h)) >= num_halfedges(tm))
+      throw Invalid_input("the halfedge indices are not contiguous (collect garbage first)");
+
+  for(auto v : vertices(tm))
+  {
+    const auto p = get(vpm, v);
+    if(!(std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y())) &&
+         std::isfinite(CGAL::to_double(p.z()))))
+      throw Invalid_input(name("vertex", v, vim) + " has a non-finite coordinate");
+    if(halfedge(v, tm) == boost::graph_traits<TM>::null_halfedge())
+      throw Invalid_input(name("vertex", v, vim) + " is isolated (it belongs to no face)");
+  }
+
+  for(auto f : faces(tm))
+  {
+    const halfedge_descriptor h = halfedge(f, tm);
+    if(next(next(next(h, tm), tm), tm) != h)
+      throw Invalid_input(name("face", f, fim) + " is not a triangle");
+    const auto a = source(h, tm), b = target(h, tm), c = target(next(h, tm), tm);
+    if(a == b || b == c || a == c)
+      throw Invalid_input(name("face", f, fim) + " repeats a vertex");
+    if(gt.collinear_3_object()(get(vpm, a), get(vpm, b), get(vpm, c)))
+      throw Invalid_input(name("face", f, fim) + " is degenerate (its corners are collinear, zero area)");
+  }
+
+  // A 2-manifold vertex has one fan: the halfedges around it from halfedge(v) are all the
+  // halfedges that point to it.
+  std::vector<std::size_t> in_degree(num_vertices(tm), 0), fan_size(num_vertices(tm), 0);
+  for(auto h : halfedges(tm))
+    ++in_degree[get(vim, target(h, tm))];
+  for(auto v : vertices(tm))
+  {
+    std::size_t n = 0;
+    for(auto h : CGAL::halfedges_around_target(v, tm)) { (void)h; ++n; }
+    if(n != in_degree[get(vim, v)])
+      throw Invalid_input(name("vertex", v, vim) + " is non-manifold (its faces form more than one fan)");
+  }
+}
+
+} // namespace internal
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_PARAMETERS_H
+#define CGAL_QUAD_COVER_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+namespace CGAL {
+namespace Quad_cover {
+
+namespace internal_np {
+enum symmetry_order_t { symmetry_order };
+enum matching_map_t { matching_map };
+enum second_vector_map_t { second_vector_map };
+enum singularity_index_map_t { singularity_index_map };
+enum face_rotation_map_t { face_rotation_map };
+enum edge_weight_map_t { edge_weight_map };
+} // namespace internal_np
+
+/// \ingroup PkgQuadCoverRef
+/// Named parameters of the package. They are combined with each other and with CGAL's own
+/// named parameters (`CGAL::parameters::vertex_point_map()`, `geom_traits()`, ...) by
+/// `CGAL::Quad_cover::parameters::combine()`, for example
+/// `combine(symmetry_order(1), CGAL::parameters::vertex_point_map(vpm))`.
+namespace parameters {
+
+/// \cond SKIP_IN_MANUAL
+template <class T, class Tag>
+using Option = CGAL::Named_function_parameters<T, Tag>;
+/// \endcond
+
+/// The symmetry order `N` of the frame field: 1, 2 or 4 (default 4). With `N = 1` no matching
+/// permutes the frame; with `N = 4` rotations of a quarter turn are resolved.
+inline Option<int, internal_np::symmetry_order_t> symmetry_order(int n)
+{ return Option<int, internal_np::symmetry_order_t>(n); }
+
+/// A halfedge property map (value `int` in 0..3) of matchings chosen by the caller, used in
+/// place of the ones derived from the field. See `compute_period_jumps()`.
+template <class PMap>
+Option<PMap, internal_np::matching_map_t> matching_map(const PMap& m)
+{ return Option<PMap, internal_np::matching_map_t>(m); }
+
+/// A face property map giving the second frame vector `K1` of each face (default: `K1 = n × K0`).
+template <class PMap>
+Option<PMap, internal_np::second_vector_map_t> second_vector_map(const PMap& m)
+{ return Option<PMap, internal_np::second_vector_map_t>(m); }
+
+/// A writable vertex property map (value `int`) that receives `4·ind(v)` for every vertex
+/// (0 on boundary vertices).
+template <class PMap>
+Option<PMap, internal_np::singularity_index_map_t> singularity_index_map(const PMap& m)
+{ return Option<PMap, internal_np::singularity_index_map_t>(m); }
+
+/// A writable face property map (value `int` in 0..3) that receives the combing rotation
+/// `s_f` of each face: the combed frame of `f` is `(K_{f,s_f}, K_{f,s_f+1})`.
+template <class PMap>
+Option<PMap, internal_np::face_rotation_map_t> face_rotation_map(const PMap& m)
+{ return Option<PMap, internal_np::face_rotation_map_t>(m); }
+
+/// A readable edge property map (value `double`) of weights for the cut graph: the dual
+/// spanning tree prefers to cross edges of large weight, so edges of small weight end up in
+/// the cut. Default: edge length.
+template <class PMap>
+Option<PMap, internal_np::edge_weight_map_t> edge_weight_map(const PMap& m)
+{ return Option<PMap, internal_np::edge_weight_map_t>(m); }
+
+/// Returns its only argument.
+template <class T, class Tag, class Base>
+const CGAL::Named_function_parameters<T, Tag, Base>&
+combine(const CGAL::Named_function_parameters<T, Tag, Base>& a)
+{ return a; }
+
+/// Stacks single-option packs `b, r...` onto the pack `a`. The last duplicate wins.
+template <class T, class Tag, class Base, class T2, class Tag2, class... R>
+auto combine(const CGAL::Named_function_parameters<T, Tag, Base>& a,
+             const CGAL::Named_function_parameters<T2, Tag2>& b, const R&... r)
+{
+  return combine(CGAL::Named_function_parameters<T2, Tag2, CGAL::Named_function_parameters<T, Tag, Base>>(b.v, a),
+                 r...);
+}
+
+} // namespace parameters
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_PARAMETERS_H

@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_PERIOD_JUMPS_H
+#define CGAL_QUAD_COVER_PERIOD_JUMPS_H
+
+/// \file period_jumps.h
+/// Transport angles, period jumps and matchings of a frame field (DESIGN §1, paper §3).
+
+#include <CGAL/Quad_cover/frame_field.h>
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// The matching `r = p mod 4` (in 0..3) of a period jump `p` given in quarter turns.
+inline int matching(int period_jump) { return ((period_jump % 4) + 4) % 4; }
+
+/// \ingroup PkgQuadCoverRef
+/// Computes the period jump `p_ij` of every interior edge, in quarter turns, and writes it on
+/// both halfedges: on `h` it is the jump from `face(h)` = i to `face(opposite(h))` = j,
+/// `p_ij = (4/N) · round((θ_i + κ_ij − θ_j) / (2π/N))`, with `θ` the angle of `K0` in the face's
+/// basis and `κ_ij` the transport angle. It is rounded once per edge and `p_ji = −p_ij` exactly.
+/// The frame `K_{i,k}` transported to `j` is `K_{j,k+p_ij}` (matching `r_ij = p_ij mod 4`, paper
+/// Definition 1). Border halfedges and their opposites get 0.
+///
+/// With `parameters::matching_map()` the caller fixes the matchings instead: `p_ij` is then the
+/// integer nearest to `(θ_i + κ_ij − θ_j)/(π/2)` among those `≡ r_ij (mod 4)`, and the symmetry
+/// order is not used.
+///
+/// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \tparam PeriodJumpMap a `WritablePropertyMap` from halfedges to `int`
+/// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `halfedge_index_map`,
+///        `parameters::symmetry_order()` (default 4), `parameters::matching_map()`
+/// \throws Invalid_input if the mesh is invalid, a frame vector `K0` is zero or not finite, the
+///         symmetry order is not 1, 2 or 4, or a given matching is not in 0..3 or not
+///         antisymmetric (`r_ji ≠ −r_ij mod 4`); the message names the face or edge
+template <class TriangleMesh, class FaceFrameMap, class PeriodJumpMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, PeriodJumpMap period_jumps,
+                          const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
+  internal::check_triangle_mesh(tm, vpm, gt, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
+  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
+  const int N = choose_parameter(get_parameter(np, internal_np::symmetry_order), 4);
+  internal::check_symmetry_order(N);
+  constexpr bool given = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::matching_map_t>::value;
+  const auto given_r = choose_parameter(get_parameter(np, internal_np::matching_map),
+                                        CGAL::Constant_property_map<halfedge_descriptor, int>(0));
+
+  // θ_f and the face bases, once per face.
+  std::vector<internal::Face_basis> basis(num_faces(tm));
+  std::vector<double> theta(num_faces(tm));
+  for(auto f : faces(tm))
+  {
+    const std::size_t i = get(fim, f);
+    basis[i] = internal::face_basis(f, tm, vpm);
+    const internal::Vec3 k0 = basis[i].project(internal::to_vec3(get(frames, f).k0));
+    if(!internal::is_finite(k0) || k0.norm() == 0)
+      throw Invalid_input(internal::name("face", f, fim) + ": its frame vector K0 is zero, not finite or normal to the face");
+    theta[i] = basis[i].angle_of(k0);
+  }
+
+  auto basis_of = [&](auto f) -> const internal::Face_basis& { return basis[get(fim, f)]; };
+  std::vector<int> p(num_halfedges(tm), 0);
+  const double quarter = CGAL_PI / 2;
+  for(auto e : edges(tm))
+  {
+    const halfedge_descriptor h = halfedge(e, tm);
+    if(is_border_edge(h, tm)) continue;
+    const std::size_t i = get(fim, face(h, tm)), j = get(fim, face(opposite(h, tm), tm));
+    const double kappa = internal::transport_angle(h, tm, vpm, him, basis_of);
+    const double delta = (theta[i] + kappa - theta[j]) / quarter; // in quarter turns
+    if(!std::isfinite(delta))
+      throw Numerical_failure(internal::name("edge", e, eim) + ": the frame rotation across it is not finite");
+    int pij;
+    if(given)
+    {
+      const int r = get(given_r, h), r_opp = get(given_r, opposite(h, tm));
+      if(r < 0 || r > 3 || matching(r + r_opp) != 0)
+      {
+        std::ostringstream s;
+        s << internal::name("edge", e, eim) << ": the given matchings " << r << ", " << r_opp << " are not in 0..3 or not opposite mod 4";
+        throw Invalid_input(s.str());
+      }
+      pij = r + 4 * int(std::lround((delta - r) / 4));
+    }
+    else
+    {
+      const int step = 4 / N; // quarter turns per symmetry step
+      pij = step * int(std::lround(delta / step));
+    }
+    p[get(him, h)] = pij;
+    p[get(him, opposite(h, tm))] = -pij; // never rounded twice: p_ji = −p_ij exactly
+  }
+  for(auto h : halfedges(tm))
+    put(period_jumps, h, p[get(him, h)]);
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_PERIOD_JUMPS_H

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_REFERENCE_SURFACES_H
+#define CGAL_QUAD_COVER_REFERENCE_SURFACES_H
+
+/// \file reference_surfaces.h
+/// The reference cases of the manual (DESIGN §7), generated in code: a sphere with a vertex at
+/// each pole, a torus of revolution about z, and the graph of z = sin x · cos y.
+
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+namespace internal {
+
+template <class PolygonMesh>
+void soup_to_mesh(const std::vector<std::array<double, 3>>& pts, const std::vector<std::array<std::size_t, 3>>& tris,
+                  PolygonMesh& pm)
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;
+  std::vector<Point> points;
+  points.reserve(pts.size());
+  for(const auto& p : pts) points.emplace_back(p[0], p[1], p[2]);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, tris, pm);
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadCoverRef
+/// Appends to `pm` the unit sphere made by subdividing an icosahedron `subdivisions` times
+/// (each triangle into four, new vertices projected to the sphere): `20·4^subdivisions` faces,
+/// with the vertices (0, 0, ±1) at the poles, both of valence 5.
+/// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point map
+template <class PolygonMesh>
+void make_icosphere(PolygonMesh& pm, int subdivisions)
+{
+  using P = std::array<double, 3>;
+  using T = std::array<std::size_t, 3>;
+  std::vector<P> v;
+  // Icosahedron with a vertex at each pole: two rings of five at latitude ±atan(1/2).
+  v.push_back({0, 0, 1});
+  const double z = 1 / std::sqrt(5.0), rho = 2 / std::sqrt(5.0);
+  for(int k = 0; k < 5; ++k) v.push_back({rho * std::cos(2 * CGAL_PI * k / 5), rho * std::sin(2 * CGAL_PI * k / 5), z});
+  for(int k = 0; k < 5; ++k)
+    v.push_back({rho * std::cos(2 * CGAL_PI * (k + 0.5) / 5), rho * std::sin(2 * CGAL_PI * (k + 0.5) / 5), -z});
+  v.push_back({0, 0, -1});
+  std::vector<T> t;
+  for(std::size_t k = 0; k < 5; ++k)
+  {
+    const std::size_t a = 1 + k, b = 1 + (k + 1) % 5, c = 6 + k, d = 6 + (k + 1) % 5;
+    t.push_back({0, a, b});
+    t.push_back({a, c, b});
+    t.push_back({b, c, d});
+    t.push_back({c, 11, d});
+  }
+  for(int s = 0; s < subdivisions; ++s)
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> mid;
+    auto midpoint = [&](std::size_t a, std::size_t b) {
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if(it != mid.end()) return it->second;
+      P m = {v[a][0] + v[b][0], v[a][1] + v[b][1], v[a][2] + v[b][2]};
+      const double n = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+      v.push_back({m[0] / n, m[1] / n, m[2] / n});
+      return mid[key] = v.size() - 1;
+    };
+    std::vector<T> finer;
+    finer.reserve(4 * t.size());
+    for(const T& f : t)
+    {
+      const std::size_t ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
+      finer.push_back({f[0], ab, ca});
+      finer.push_back({ab, f[1], bc});
+      finer.push_back({ca, bc, f[2]});
+      finer.push_back({ab, bc, ca});
+    }
+    t.swap(finer);
+  }
+  internal::soup_to_mesh(v, t, pm);
+}
+
+/// \ingroup PkgQuadCoverRef
+/// Appends to `pm` the torus of revolution about the z axis with radii `R > r > 0`, as a grid of
+/// `nu` × `nv` quads (around z, around the tube), each split into two triangles.
+template <class PolygonMesh>
+void make_torus(PolygonMesh& pm, double R, double r, std::size_t nu, std::size_t nv)
+{
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<std::size_t, 3>> t;
+  for(std::size_t i = 0; i < nu; ++i)
+    for(std::size_t j = 0; j < nv; ++j)
+    {
+      const double a = 2 * CGAL_PI * i / nu, b = 2 * CGAL_PI * j / nv;
+      v.push_back({(R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b)});
+    }
+  auto id = [&](std::size_t i, std::size_t j) { return (i % nu) * nv + (j % nv); };
+  for(std::size_t i = 0; i < nu; ++i)
+    for(std::size_t j = 0; j < nv; ++j)
+    {
+      t.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      t.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  internal::soup_to_mesh(v, t, pm);
+}
+
+/// \ingroup PkgQuadCoverRef
+/// Appends to `pm` the graph of z = sin x · cos y over [0, 2π] × [−π, π], a grid with
+/// `cells_per_pi` cells per length π in each direction (at least 2, even), each cell split
+/// along alternating diagonals. Its interior extrema (π/2, 0) and (3π/2, 0) and saddles
+/// (π, ±π/2) are vertices; the other critical points lie on the boundary.
+template <class PolygonMesh>
+void make_sin_cos_graph(PolygonMesh& pm, std::size_t cells_per_pi)
+{
+  const std::size_t n = 2 * cells_per_pi; // cells per 2π
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<std::size_t, 3>> t;
+  for(std::size_t i = 0; i <= n; ++i)
+    for(std::size_t j = 0; j <= n; ++j)
+    {
+      const double x = 2 * CGAL_PI * i / n, y = -CGAL_PI + 2 * CGAL_PI * j / n;
+      v.push_back({x, y, std::sin(x) * std::cos(y)});
+    }
+  auto id = [&](std::size_t i, std::size_t j) { return i * (n + 1) + j; };
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t j = 0; j < n; ++j)
+    {
+      if((i + j) % 2 == 0)
+      {
+        t.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        t.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+      else
+      {
+        t.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
+        t.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    }
+  internal::soup_to_mesh(v, t, pm);
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_REFERENCE_SURFACES_H

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_SINGULARITIES_H
+#define CGAL_QUAD_COVER_SINGULARITIES_H
+
+/// \file singularities.h
+/// Exact singularity indices, types and classes of the vertices (DESIGN §1, paper §5.1).
+
+#include <CGAL/Quad_cover/period_jumps.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// The class of a vertex by its index (DESIGN §1).
+enum class Singularity_class
+{
+  regular,          ///< index 0
+  fractional,       ///< index not an integer: a branch point (cone) of the covering
+  negative_integer, ///< index −1, −2, …: a saddle, representable by piecewise-linear maps
+  positive_integer  ///< index +1, +2, …: a vortex, resolved by degenerate quads (paper §5.2)
+};
+
+/// \ingroup PkgQuadCoverRef
+/// The class of a vertex of index `quarter_index / 4`.
+inline Singularity_class singularity_class(int quarter_index)
+{
+  if(quarter_index == 0) return Singularity_class::regular;
+  if(quarter_index % 4 != 0) return Singularity_class::fractional;
+  return quarter_index < 0 ? Singularity_class::negative_integer : Singularity_class::positive_integer;
+}
+
+/// \ingroup PkgQuadCoverRef
+/// A singular interior vertex of the frame field.
+template <class VertexDescriptor>
+struct Singularity
+{
+  VertexDescriptor vertex; ///< the vertex
+  int quarter_index = 0;   ///< `4·ind(v)`, an exact integer: the index is `quarter_index / 4`
+  int type = 0;            ///< `(Σ_k r_k) mod 4`: non-zero exactly when the index is fractional
+
+  /// the index as a number (0.25, −1, ...).
+  double index() const { return quarter_index / 4.0; }
+  /// the class of the vertex.
+  Singularity_class kind() const { return singularity_class(quarter_index); }
+};
+
+/// \ingroup PkgQuadCoverRef
+/// Computes the index of every interior vertex `v` from the period jumps, exactly:
+/// `4·ind(v) = 4·W_v + Σ_k p_k`, with `W_v = round((K_v − Σ_k κ_k) / 2π)`, `K_v` the angle defect
+/// and the sums over the edges around `v`, crossed counter-clockwise (DESIGN §1). Boundary
+/// vertices carry no index (natural boundary). On a closed mesh the indices sum to `χ` exactly
+/// (Poincaré–Hopf).
+///
+/// \tparam PeriodJumpMap a `ReadablePropertyMap` from halfedges to `int`, as written by
+///         `compute_period_jumps()` (combing by `compute_cut_graph()` does not change indices)
+/// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`,
+///        `halfedge_index_map`, and `parameters::singularity_index_map()` to receive `4·ind(v)`
+///        of every vertex
+/// \returns the singular vertices (index ≠ 0) in vertex order
+/// \throws Invalid_input if the mesh is invalid or the jumps are not antisymmetric
+/// \throws Numerical_failure if `(K_v − Σ κ) / 2π` is not close to an integer at some vertex
+template <class TriangleMesh, class PeriodJumpMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<Singularity<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>>
+compute_singularities(const TriangleMesh& tm, const PeriodJumpMap& period_jumps,
+                      const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
+  internal::check_triangle_mesh(tm, vpm, gt, np);
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
+  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
+
+  for(auto e : edges(tm))
+  {
+    const auto h = halfedge(e, tm);
+    if(get(period_jumps, h) != -get(period_jumps, opposite(h, tm)))
+      throw Invalid_input(internal::name("edge", e, eim) + ": its period jumps are not opposite (p_ji ≠ −p_ij)");
+  }
+
+  std::vector<internal::Face_basis> basis(num_faces(tm));
+  for(auto f : faces(tm)) basis[get(fim, f)] = internal::face_basis(f, tm, vpm);
+
+  auto basis_of = [&](auto f) -> const internal::Face_basis& { return basis[get(fim, f)]; };
+  std::vector<Singularity<vertex_descriptor>> result;
+  std::vector<std::pair<vertex_descriptor, int>> quarter;
+  quarter.reserve(num_vertices(tm));
+  for(vertex_descriptor v : vertices(tm))
+  {
+    if(is_border(v, tm)) { quarter.emplace_back(v, 0); continue; }
+    double angle_sum = 0, kappa_sum = 0;
+    int p_sum = 0, r_sum = 0;
+    // h points to v; crossing edge(h) from face(h) to face(opposite(h)) turns counter-clockwise
+    // about v.
+    for(auto h : CGAL::halfedges_around_target(v, tm))
+    {
+      angle_sum += internal::corner_angle(h, tm, vpm);
+      kappa_sum += internal::transport_angle(h, tm, vpm, him, basis_of);
+      p_sum += get(period_jumps, h);
+      r_sum += matching(get(period_jumps, h));
+    }
+    const double w = (2 * CGAL_PI - angle_sum - kappa_sum) / (2 * CGAL_PI);
+    const long W = std::lround(w);
+    if(!(std::abs(w - double(W)) < 0.25))
+      throw Numerical_failure(internal::name("vertex", v, vim) +
+                              ": angle defect and transport angles disagree (the connection is not well defined there)");
+    const int q = int(4 * W + p_sum);
+    quarter.emplace_back(v, q);
+    if(q != 0) result.push_back({v, q, matching(r_sum)});
+  }
+  constexpr bool wants_map = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::singularity_index_map_t>::value;
+  if constexpr(wants_map)
+  {
+    auto out = get_parameter(np, internal_np::singularity_index_map);
+    for(const auto& vq : quarter) put(out, vq.first, vq.second);
+  }
+  return result;
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_SINGULARITIES_H

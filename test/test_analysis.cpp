@@ -1,0 +1,257 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Frame-field analysis: exact indices, period jumps, combing and the cut graph (DESIGN §1, §2, §7).
+#define BOOST_TEST_MODULE quad_cover_analysis
+#include "test_util.h"
+
+#include <CGAL/boost/graph/Seam_mesh.h>
+
+#include <map>
+#include <set>
+
+namespace {
+
+// Checks every property the analysis promises on one mesh.
+void check_analysis(Mesh& m, const Analysis& a, const std::string& what)
+{
+  BOOST_TEST_CONTEXT(what)
+  {
+    // p_ji = −p_ij exactly, before and after combing (checked after).
+    for(auto e : edges(m))
+    {
+      const auto h = halfedge(e, m);
+      BOOST_CHECK_EQUAL(a.jumps[h], -a.jumps[opposite(h, m)]);
+    }
+    // type ≠ 0 ⇔ fractional index.
+    for(const auto& s : a.singularities)
+    {
+      BOOST_CHECK_EQUAL(s.type != 0, s.quarter_index % 4 != 0);
+      BOOST_CHECK(!is_border(s.vertex, m));
+    }
+    // Combing leaves non-zero matchings only on cut edges.
+    for(auto e : edges(m))
+      if(!a.seams[e] && !is_border(e, m)) BOOST_CHECK_EQUAL(QC::matching(a.jumps[halfedge(e, m)]), 0);
+    // Indices are unchanged by combing.
+    auto again = QC::compute_singularities(m, a.jumps);
+    BOOST_CHECK_EQUAL(again.size(), a.singularities.size());
+    for(std::size_t i = 0; i < (std::min)(again.size(), a.singularities.size()); ++i)
+      BOOST_CHECK_EQUAL(again[i].quarter_index, a.singularities[i].quarter_index);
+
+    // Every singular vertex and every boundary vertex with a cut... lies on the cut.
+    std::vector<int> cut_degree(num_vertices(m), 0);
+    for(auto e : edges(m))
+      if(a.seams[e])
+      {
+        BOOST_CHECK(!is_border(e, m));
+        ++cut_degree[source(halfedge(e, m), m)];
+        ++cut_degree[target(halfedge(e, m), m)];
+      }
+    for(const auto& s : a.singularities) BOOST_CHECK_GT(cut_degree[s.vertex], 0);
+
+    // The cut mesh is one disk per component: check it on CGAL::Seam_mesh, independently of
+    // the report. Connectivity through non-seam edges, Euler characteristic 1 each.
+    BOOST_CHECK_EQUAL(a.cut.cut_mesh_euler_characteristic.size(), a.cut.components);
+    for(long chi : a.cut.cut_mesh_euler_characteristic) BOOST_CHECK_EQUAL(chi, 1);
+    using Vseam = Mesh::Property_map<vertex_descriptor, bool>;
+    auto vseam = m.add_property_map<vertex_descriptor, bool>("v:seam_check", false).first;
+    auto eseam = m.add_property_map<edge_descriptor, bool>("e:seam_check", false).first;
+    using Seam_mesh = CGAL::Seam_mesh<Mesh, decltype(eseam), Vseam>;
+    Seam_mesh sm(m, eseam, vseam);
+    std::size_t added = 0;
+    for(auto e : edges(m))
+      if(a.seams[e]) added += sm.add_seam(source(halfedge(e, m), m), target(halfedge(e, m), m)) ? 1 : 0;
+    BOOST_CHECK_EQUAL(added, a.cut.cut_edges);
+    std::vector<int> comp(num_faces(m), -1);
+    std::vector<long> chi;
+    for(auto f0 : faces(sm))
+    {
+      if(comp[f0] >= 0) continue;
+      const int c = int(chi.size());
+      chi.push_back(0);
+      std::vector<face_descriptor> q{f0};
+      comp[f0] = c;
+      for(std::size_t i = 0; i < q.size(); ++i)
+        for(auto h : CGAL::halfedges_around_face(halfedge(q[i], sm), sm))
+        {
+          auto o = opposite(h, sm);
+          if(is_border(o, sm)) continue;
+          auto g = face(o, sm);
+          if(comp[g] < 0) { comp[g] = c; q.push_back(g); }
+        }
+    }
+    BOOST_CHECK_EQUAL(chi.size(), a.cut.components);
+    for(auto f : faces(sm)) ++chi[comp[f]];
+    for(auto e : edges(sm))
+    {
+      auto h = halfedge(e, sm);
+      chi[comp[face(is_border(h, sm) ? opposite(h, sm) : h, sm)]] -= 1;
+    }
+    for(auto v : vertices(sm))
+    {
+      auto h = halfedge(v, sm);
+      chi[comp[face(is_border(h, sm) ? opposite(h, sm) : h, sm)]] += 1;
+    }
+    for(long x : chi) BOOST_CHECK_EQUAL(x, 1);
+    m.remove_property_map(vseam);
+    m.remove_property_map(eseam);
+  }
+}
+
+int count_class(const Analysis& a, int quarter)
+{
+  int n = 0;
+  for(const auto& s : a.singularities) n += s.quarter_index == quarter;
+  return n;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(sphere_height_field_has_two_poles_of_index_one)
+{
+  for(int level : {1, 2, 3})
+  {
+    Mesh m;
+    QC::make_icosphere(m, level);
+    auto frames = frame_map(m);
+    const auto rep = QC::height_frame_field(m, QC::Axis::z, frames);
+    BOOST_CHECK_EQUAL(rep.symmetry_order, 1);
+    Analysis a = analyze(m, rep.symmetry_order);
+    BOOST_REQUIRE_EQUAL(a.singularities.size(), 2u);
+    for(const auto& s : a.singularities)
+    {
+      BOOST_CHECK_EQUAL(s.quarter_index, 4);
+      BOOST_CHECK(s.kind() == QC::Singularity_class::positive_integer);
+      BOOST_CHECK_CLOSE(std::abs(m.point(s.vertex).z()), 1.0, 1e-9);
+    }
+    BOOST_CHECK_EQUAL(a.index_sum_quarters, 4 * euler_characteristic(m));
+    check_analysis(m, a, "icosphere level " + std::to_string(level));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(height_field_read_with_symmetry_four_is_misread_at_valence_five_poles)
+{
+  // DESIGN §1: a radial field turns by 72° per face at a valence-5 pole; with N = 4 each step is
+  // rounded to a quarter turn the wrong way (−18°) and the +1 is not seen. Σ = χ still holds.
+  Mesh m;
+  QC::make_icosphere(m, 0); // the icosahedron: both poles of valence 5, all faces touch a pole ring
+  auto frames = frame_map(m);
+  QC::height_frame_field(m, QC::Axis::z, frames);
+  Analysis a = analyze(m, 4);
+  BOOST_CHECK_EQUAL(a.index_sum_quarters, 4 * euler_characteristic(m));
+  std::map<vertex_descriptor, int> q;
+  for(const auto& s : a.singularities) q[s.vertex] = s.quarter_index;
+  for(auto v : vertices(m))
+    if(std::abs(m.point(v).z()) > 0.999) BOOST_CHECK_NE(q[v], 4);
+  check_analysis(m, a, "icosahedron, N = 4");
+}
+
+BOOST_AUTO_TEST_CASE(torus_rotation_field_has_no_singularity_and_cut_of_cycle_rank_two)
+{
+  Mesh m;
+  QC::make_torus(m, 2.0, 0.7, 40, 16);
+  auto frames = frame_map(m);
+  const auto rep = QC::rotation_frame_field(m, QC::Axis::z, frames);
+  BOOST_CHECK_EQUAL(rep.filled_faces, 0u);
+  Analysis a = analyze(m, rep.symmetry_order);
+  BOOST_CHECK(a.singularities.empty());
+  // cycle rank of the pruned cut graph = E − V + 1 on its vertices
+  std::set<vertex_descriptor> cut_vertices;
+  for(auto e : edges(m))
+    if(a.seams[e]) { cut_vertices.insert(source(halfedge(e, m), m)); cut_vertices.insert(target(halfedge(e, m), m)); }
+  BOOST_CHECK_EQUAL(long(a.cut.cut_edges) - long(cut_vertices.size()) + 1, 2);
+  check_analysis(m, a, "torus around:z");
+}
+
+BOOST_AUTO_TEST_CASE(sin_cos_graph_has_plus_one_at_extrema_and_minus_one_at_saddles)
+{
+  Mesh m;
+  QC::make_sin_cos_graph(m, 8);
+  auto frames = frame_map(m);
+  const auto rep = QC::height_frame_field(m, QC::Axis::z, frames);
+  Analysis a = analyze(m, rep.symmetry_order);
+  BOOST_CHECK_EQUAL(a.cut.boundary_loops, 1u);
+  BOOST_REQUIRE_EQUAL(a.singularities.size(), 4u);
+  for(const auto& s : a.singularities)
+  {
+    const auto p = m.point(s.vertex);
+    const bool extremum = std::abs(std::abs(p.z()) - 1) < 1e-12;
+    const bool saddle = std::abs(p.x() - CGAL_PI) < 1e-9 && std::abs(std::abs(p.y()) - CGAL_PI / 2) < 1e-9;
+    BOOST_CHECK(extremum || saddle);
+    BOOST_CHECK_EQUAL(s.quarter_index, extremum ? 4 : -4);
+  }
+  BOOST_CHECK_EQUAL(count_class(a, 4), 2);
+  BOOST_CHECK_EQUAL(count_class(a, -4), 2);
+  check_analysis(m, a, "sin cos graph");
+}
+
+BOOST_AUTO_TEST_CASE(genus_three_height_field_sums_to_minus_four)
+{
+  Mesh m = read_mesh("3holes.off");
+  auto frames = frame_map(m);
+  const auto rep = QC::height_frame_field(m, QC::Axis::z, frames);
+  Analysis a = analyze(m, rep.symmetry_order);
+  BOOST_CHECK_EQUAL(a.index_sum_quarters, -16);
+  for(const auto& s : a.singularities) BOOST_CHECK_EQUAL(s.quarter_index % 4, 0); // N = 1: integers only
+  check_analysis(m, a, "3holes height:z");
+}
+
+BOOST_AUTO_TEST_CASE(index_sum_is_euler_characteristic_for_every_builder_on_closed_meshes)
+{
+  for(const char* name : {"torus.off", "3holes.off", "skull_lowres.off", "bamboo_pen.off", "fandisk.off"})
+    for(int builder = 0; builder < 5; ++builder)
+    {
+      Mesh m = read_mesh(name);
+      auto frames = frame_map(m);
+      int symmetry = 1;
+      if(builder < 3)
+        symmetry = QC::height_frame_field(m, QC::Axis(builder), frames).symmetry_order;
+      else if(builder == 3)
+        symmetry = QC::rotation_frame_field(m, QC::Axis::y, frames).symmetry_order;
+      else
+      {
+        // user vectors (a fixed 3D direction, projected), read as a cross field
+        auto dir = CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(0.3, -0.5, 0.81));
+        symmetry = QC::frames_from_vectors(m, dir, frames).symmetry_order;
+      }
+      Analysis a = analyze(m, symmetry);
+      BOOST_CHECK_EQUAL(a.index_sum_quarters, 4 * euler_characteristic(m));
+      check_analysis(m, a, std::string(name) + " builder " + std::to_string(builder));
+    }
+}
+
+BOOST_AUTO_TEST_CASE(meshes_with_boundary_and_several_components)
+{
+  for(const char* name : {"demosthenes_lowres.off", "plane_holes.off"})
+  {
+    Mesh m = read_mesh(name);
+    auto frames = frame_map(m);
+    const auto rep = QC::height_frame_field(m, QC::Axis::y, frames);
+    Analysis a = analyze(m, rep.symmetry_order);
+    check_analysis(m, a, name);
+    // the cut joins every boundary loop: each loop has a vertex on the cut (if more than one loop)
+    if(a.cut.boundary_loops > 1)
+    {
+      std::vector<int> on_cut(num_vertices(m), 0);
+      for(auto e : edges(m))
+        if(a.seams[e]) on_cut[source(halfedge(e, m), m)] = on_cut[target(halfedge(e, m), m)] = 1;
+      std::vector<char> seen(num_halfedges(m), 0);
+      for(auto h : halfedges(m))
+        if(is_border(h, m) && !seen[h])
+        {
+          bool touched = false;
+          for(auto g : CGAL::halfedges_around_face(h, m)) { seen[g] = 1; touched |= bool(on_cut[target(g, m)]); }
+          BOOST_CHECK(touched);
+        }
+    }
+  }
+  // several components: a sphere, a torus and a graph in one mesh
+  Mesh m;
+  QC::make_icosphere(m, 2);
+  QC::make_torus(m, 2.0, 0.5, 30, 12);
+  QC::make_sin_cos_graph(m, 4);
+  auto frames = frame_map(m);
+  QC::height_frame_field(m, QC::Axis::z, frames);
+  Analysis a = analyze(m, 1);
+  BOOST_CHECK_EQUAL(a.cut.components, 3u);
+  BOOST_CHECK_EQUAL(a.cut.boundary_loops, 1u);
+  check_analysis(m, a, "three components");
+}

@@ -84,9 +84,8 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
   internal::check_triangle_mesh(tm, vpm, gt, np);
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
   const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
-  const std::size_t nv = num_vertices(tm), nf = num_faces(tm), ne = num_edges(tm);
+  const std::size_t nv = num_vertices(tm), nf = num_faces(tm), ne = num_halfedges(tm); // edges keyed by edge_key()
 
   // 1. Dual spanning forest, maximizing the crossed weight.
   auto length = boost::make_function_property_map<edge_descriptor>([&](edge_descriptor e) {
@@ -103,7 +102,7 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
   boost::kruskal_minimum_spanning_tree(interior_dual, std::back_inserter(tree),
                                        boost::weight_map(negated).vertex_index_map(fim));
   std::vector<char> in_tree(ne, 0);
-  for(edge_descriptor e : tree) in_tree[get(eim, e)] = 1;
+  for(edge_descriptor e : tree) in_tree[internal::edge_key(halfedge(e, tm), tm, him)] = 1;
 
   // 2. Combing: breadth-first over the tree, s_j = s_i + p_ij (mod 4); components on the way.
   Cut_graph_report report;
@@ -120,7 +119,7 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
     for(std::size_t q = 0; q < queue.size(); ++q)
       for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(queue[q], tm), tm))
       {
-        if(!in_tree[get(eim, edge(h, tm))]) continue;
+        if(!in_tree[internal::edge_key(h, tm, him)]) continue;
         const face_descriptor g = face(opposite(h, tm), tm);
         if(s[get(fim, g)] >= 0) continue;
         s[get(fim, g)] = matching(s[get(fim, queue[q])] + get(period_jumps, h));
@@ -139,9 +138,9 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
   for(const auto& sing : singularities) keep[get(vim, sing.vertex)] = 1;
   for(auto v : vertices(tm)) if(is_border(v, tm)) keep[get(vim, v)] = 1;
   for(edge_descriptor e : edges(tm))
-    if(!is_border(e, tm) && !in_tree[get(eim, e)])
+    if(!is_border(e, tm) && !in_tree[internal::edge_key(halfedge(e, tm), tm, him)])
     {
-      cut[get(eim, e)] = 1;
+      cut[internal::edge_key(halfedge(e, tm), tm, him)] = 1;
       ++degree[get(vim, source(halfedge(e, tm), tm))];
       ++degree[get(vim, target(halfedge(e, tm), tm))];
     }
@@ -155,8 +154,8 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
     if(degree[get(vim, v)] != 1) continue;
     for(halfedge_descriptor h : CGAL::halfedges_around_target(v, tm))
     {
-      if(!cut[get(eim, edge(h, tm))]) continue;
-      cut[get(eim, edge(h, tm))] = 0;
+      if(!cut[internal::edge_key(h, tm, him)]) continue;
+      cut[internal::edge_key(h, tm, him)] = 0;
       --degree[get(vim, v)];
       const auto w = source(h, tm);
       if(--degree[get(vim, w)] == 1 && !keep[get(vim, w)]) leaves.push_back(w);
@@ -179,8 +178,8 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
   {
     const halfedge_descriptor h = halfedge(e, tm);
     const int c = component[get(fim, face(is_border(h, tm) ? opposite(h, tm) : h, tm))];
-    chi[c] -= cut[get(eim, e)] ? 2 : 1;
-    report.cut_edges += cut[get(eim, e)];
+    chi[c] -= cut[internal::edge_key(halfedge(e, tm), tm, him)] ? 2 : 1;
+    report.cut_edges += cut[internal::edge_key(halfedge(e, tm), tm, him)];
   }
   for(auto v : vertices(tm))
   {
@@ -191,7 +190,7 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
   }
 
   for(halfedge_descriptor h : halfedges(tm)) put(period_jumps, h, combed[get(him, h)]);
-  for(edge_descriptor e : edges(tm)) put(seams, e, bool(cut[get(eim, e)]));
+  for(edge_descriptor e : edges(tm)) put(seams, e, bool(cut[internal::edge_key(halfedge(e, tm), tm, him)]));
   constexpr bool wants_rotation = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::face_rotation_map_t>::value;
   if constexpr(wants_rotation)
   {

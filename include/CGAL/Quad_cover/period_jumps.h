@@ -53,7 +53,7 @@ void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, Pe
   internal::check_triangle_mesh(tm, vpm, gt, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
-  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const int N = choose_parameter(get_parameter(np, internal_np::symmetry_order), 4);
   internal::check_symmetry_order(N);
   constexpr bool given = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::matching_map_t>::value;
@@ -84,7 +84,7 @@ void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, Pe
     const double kappa = internal::transport_angle(h, tm, vpm, him, basis_of);
     const double delta = (theta[i] + kappa - theta[j]) / quarter; // in quarter turns
     if(!std::isfinite(delta))
-      throw Numerical_failure(internal::name("edge", e, eim) + ": the frame rotation across it is not finite");
+      throw Numerical_failure(internal::edge_name(h, tm, vim) + ": the frame rotation across it is not finite");
     int pij;
     if(given)
     {
@@ -92,7 +92,7 @@ void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, Pe
       if(r < 0 || r > 3 || matching(r + r_opp) != 0)
       {
         std::ostringstream s;
-        s << internal::name("edge", e, eim) << ": the given matchings " << r << ", " << r_opp << " are not in 0..3 or not opposite mod 4";
+        s << internal::edge_name(h, tm, vim) << ": the given matchings " << r << ", " << r_opp << " are not in 0..3 or not opposite mod 4";
         throw Invalid_input(s.str());
       }
       pij = r + 4 * int(std::lround((delta - r) / 4));

@@ -78,14 +78,13 @@ compute_singularities(const TriangleMesh& tm, const PeriodJumpMap& period_jumps,
   internal::check_triangle_mesh(tm, vpm, gt, np);
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const auto eim = CGAL::get_initialized_edge_index_map(tm, np);
   const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
 
   for(auto e : edges(tm))
   {
     const auto h = halfedge(e, tm);
     if(get(period_jumps, h) != -get(period_jumps, opposite(h, tm)))
-      throw Invalid_input(internal::name("edge", e, eim) + ": its period jumps are not opposite (p_ji ≠ −p_ij)");
+      throw Invalid_input(internal::edge_name(h, tm, vim) + ": its period jumps are not opposite (p_ji ≠ −p_ij)");
   }
 
   std::vector<internal::Face_basis> basis(num_faces(tm));

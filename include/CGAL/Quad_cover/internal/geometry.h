@@ -58,10 +58,10 @@ Face_basis face_basis(typename boost::graph_traits<TM>::face_descriptor f, const
   B.p[1] = to_vec3(get(vpm, target(h, tm)));
   B.p[2] = to_vec3(get(vpm, target(next(h, tm), tm)));
   const Vec3 c = (B.p[1] - B.p[0]).cross(B.p[2] - B.p[0]);
-  const double len = c.norm();
+  const double len = c.stableNorm(); // no underflow on tiny faces
   B.area = 0.5 * len;
   B.n = c / len;
-  B.e = (B.p[1] - B.p[0]).normalized();
+  B.e = (B.p[1] - B.p[0]) / (B.p[1] - B.p[0]).stableNorm();
   B.b = B.n.cross(B.e);
   return B;
 }

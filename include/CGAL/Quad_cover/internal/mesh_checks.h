@@ -28,6 +28,23 @@ std::string name(const char* kind, Descriptor d, const IndexMap& imap)
   return s.str();
 }
 
+/// Names an edge by its two vertex indices ("edge 3-17"): edge index maps are not available on
+/// every mesh (Polyhedron_3 without ids has none).
+template <class TM, class VIM>
+std::string edge_name(typename boost::graph_traits<TM>::halfedge_descriptor h, const TM& tm, const VIM& vim)
+{
+  std::ostringstream s;
+  s << "edge " << get(vim, source(h, tm)) << '-' << get(vim, target(h, tm));
+  return s.str();
+}
+
+/// Dense edge key: the smaller index of its two halfedges (in 0..num_halfedges).
+template <class TM, class HIM>
+std::size_t edge_key(typename boost::graph_traits<TM>::halfedge_descriptor h, const TM& tm, const HIM& him)
+{
+  return (std::min)(std::size_t(get(him, h)), std::size_t(get(him, opposite(h, tm))));
+}
+
 /// Checks that `tm` is a non-empty, 2-manifold triangle mesh with finite coordinates, no
 /// isolated vertex and no degenerate (zero-area) face. Collinearity is decided by the traits'
 /// `Collinear_3` (exact with `Exact_predicates_inexact_constructions_kernel`).
@@ -76,15 +93,16 @@ void check_triangle_mesh(const TM& tm, const VPM& vpm, const GT& gt, const NP& n
   }
 
   // A 2-manifold vertex has one fan: the halfedges around it from halfedge(v) are all the
-  // halfedges that point to it.
+  // halfedges that point to it, and at most one of them is a border halfedge (on Surface_mesh
+  // the circulation of a bow tie passes from one fan to the other through the border).
   std::vector<std::size_t> in_degree(num_vertices(tm), 0), fan_size(num_vertices(tm), 0);
   for(auto h : halfedges(tm))
     ++in_degree[get(vim, target(h, tm))];
   for(auto v : vertices(tm))
   {
-    std::size_t n = 0;
-    for(auto h : CGAL::halfedges_around_target(v, tm)) { (void)h; ++n; }
-    if(n != in_degree[get(vim, v)])
+    std::size_t n = 0, border = 0;
+    for(auto h : CGAL::halfedges_around_target(v, tm)) { ++n; border += is_border(h, tm) ? 1 : 0; }
+    if(n != in_degree[get(vim, v)] || border > 1)
       throw Invalid_input(name("vertex", v, vim) + " is non-manifold (its faces form more than one fan)");
   }
 }

@@ -1,0 +1,325 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Bad input gets a clear error and leaves the caller's mesh and maps untouched; every public
+// function instantiates with Surface_mesh, Polyhedron_3 and minimal models of the concepts.
+#define BOOST_TEST_MODULE quad_cover_input_and_genericity
+#include "test_util.h"
+
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+
+#include <functional>
+#include <limits>
+#include <map>
+
+namespace {
+
+// Runs every entry point on `m` and expects each to throw Invalid_input whose message contains
+// `needle`; checks that neither the points nor the caller's maps changed.
+void expect_rejected(Mesh& m, const std::string& needle, const std::string& what)
+{
+  BOOST_TEST_CONTEXT(what)
+  {
+    std::vector<K::Point_3> before;
+    for(auto v : vertices(m)) before.push_back(m.point(v));
+    Frame sentinel{K::Vector_3(7, 7, 7), K::Vector_3(7, 7, 7)};
+    auto frames = m.add_property_map<face_descriptor, Frame>("f:test_frame", sentinel).first;
+    auto jumps = m.add_property_map<halfedge_descriptor, int>("h:test_jump", 99).first;
+    auto seams = m.add_property_map<edge_descriptor, bool>("e:test_seam", true).first;
+    auto dir = CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(1, 0, 0));
+    std::vector<std::function<void()>> calls = {
+      [&] { QC::frames_from_vectors(m, dir, frames); },
+      [&] { QC::height_frame_field(m, QC::Axis::z, frames); },
+      [&] { QC::rotation_frame_field(m, QC::Axis::z, frames); },
+      [&] { QC::compute_period_jumps(m, frames, jumps); },
+      [&] { QC::compute_singularities(m, jumps); },
+      [&] { QC::compute_cut_graph(m, jumps, std::vector<QC::Singularity<vertex_descriptor>>(), seams); },
+    };
+    for(std::size_t i = 0; i < calls.size(); ++i)
+    {
+      bool thrown = false;
+      try { calls[i](); }
+      catch(const QC::Invalid_input& e)
+      {
+        thrown = true;
+        BOOST_CHECK_MESSAGE(std::string(e.what()).find(needle) != std::string::npos,
+                            "call " << i << ": message '" << e.what() << "' lacks '" << needle << "'");
+      }
+      BOOST_CHECK_MESSAGE(thrown, "call " << i << " did not throw Invalid_input");
+    }
+    auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+    std::size_t i = 0;
+    for(auto v : vertices(m))
+    {
+      const K::Point_3 p = m.point(v), q = before[i++];
+      BOOST_CHECK(same(p.x(), q.x()) && same(p.y(), q.y()) && same(p.z(), q.z()));
+    }
+    for(auto f : faces(m)) BOOST_CHECK(frames[f].k0 == sentinel.k0);
+    for(auto h : halfedges(m)) BOOST_CHECK_EQUAL(jumps[h], 99);
+    for(auto e : edges(m)) BOOST_CHECK(seams[e]);
+    m.remove_property_map(frames);
+    m.remove_property_map(jumps);
+    m.remove_property_map(seams);
+  }
+}
+
+template <class Call>
+std::string error_of(Call call)
+{
+  try { call(); }
+  catch(const QC::Invalid_input& e) { return e.what(); }
+  return "";
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(non_triangle_faces_are_rejected)
+{
+  Mesh m = read_mesh("bamboo_pen_quads.off");
+  expect_rejected(m, "is not a triangle", "quads");
+}
+
+BOOST_AUTO_TEST_CASE(empty_mesh_is_rejected)
+{
+  Mesh m;
+  expect_rejected(m, "empty", "empty mesh");
+}
+
+BOOST_AUTO_TEST_CASE(degenerate_faces_are_rejected)
+{
+  Mesh m = read_mesh("capsule.off"); // 200 zero-area triangles at the poles
+  expect_rejected(m, "degenerate", "capsule");
+  Mesh t;
+  auto a = t.add_vertex({0, 0, 0}), b = t.add_vertex({1, 0, 0}), c = t.add_vertex({2, 0, 0}), d = t.add_vertex({1, 1, 0});
+  t.add_face(a, b, d);
+  t.add_face(b, c, d);
+  t.add_face(a, d, c); // would close a fan; collinear a, b, c is not a face here
+  Mesh u;
+  auto p = u.add_vertex({0, 0, 0}), q = u.add_vertex({1, 1e-300, 0}), r = u.add_vertex({2, 0, 0});
+  u.add_face(p, q, r); // tiny but non-zero area: accepted by the exact test
+  auto frames = frame_map(u);
+  BOOST_CHECK_NO_THROW(QC::frames_from_vectors(u, CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(1, 0, 0)), frames));
+  Mesh w;
+  auto x = w.add_vertex({0, 0, 0}), y = w.add_vertex({1, 0, 0}), z = w.add_vertex({3, 0, 0});
+  w.add_face(x, y, z);
+  expect_rejected(w, "face 0 is degenerate", "collinear triangle");
+}
+
+BOOST_AUTO_TEST_CASE(isolated_vertices_and_non_finite_points_are_rejected)
+{
+  Mesh m;
+  QC::make_icosphere(m, 1);
+  m.add_vertex(K::Point_3(5, 5, 5));
+  expect_rejected(m, "vertex 42 is isolated", "isolated vertex");
+
+  Mesh n;
+  QC::make_icosphere(n, 1);
+  n.point(vertex_descriptor(3)) = K::Point_3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  expect_rejected(n, "vertex 3 has a non-finite coordinate", "NaN point");
+  n.point(vertex_descriptor(3)) = K::Point_3(std::numeric_limits<double>::infinity(), 0, 0);
+  expect_rejected(n, "vertex 3 has a non-finite coordinate", "infinite point");
+}
+
+BOOST_AUTO_TEST_CASE(non_manifold_vertices_are_rejected)
+{
+  // two triangles that share only vertex 0: a vertex with two fans
+  Mesh m;
+  auto o = m.add_vertex({0, 0, 0});
+  auto a = m.add_vertex({1, 0, 0}), b = m.add_vertex({0, 1, 0});
+  auto c = m.add_vertex({-1, 0, 0}), d = m.add_vertex({0, -1, 0});
+  BOOST_REQUIRE(m.add_face(o, a, b) != Mesh::null_face());
+  BOOST_REQUIRE(m.add_face(o, c, d) != Mesh::null_face());
+  expect_rejected(m, "vertex 0 is non-manifold", "bow tie");
+}
+
+BOOST_AUTO_TEST_CASE(bad_field_vectors_are_rejected_with_the_face)
+{
+  Mesh m;
+  QC::make_icosphere(m, 1);
+  auto frames = m.add_property_map<face_descriptor, Frame>("f:frame", Frame{K::Vector_3(7, 7, 7), K::Vector_3(7, 7, 7)}).first;
+  std::vector<K::Vector_3> v(num_faces(m), K::Vector_3(1, 0.5, 0.25));
+  v[17] = K::Vector_3(0, 0, 0);
+  BOOST_CHECK_NE(error_of([&] { QC::frames_from_vectors(m, v, frames); }).find("face 17"), std::string::npos);
+  v[17] = K::Vector_3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  BOOST_CHECK_NE(error_of([&] { QC::frames_from_vectors(m, v, frames); }).find("face 17"), std::string::npos);
+  v[17] = K::Vector_3(1, 0, 0);
+  v.pop_back();
+  BOOST_CHECK_NE(error_of([&] { QC::frames_from_vectors(m, v, frames); }).find("vectors for a mesh of 80 faces"),
+                 std::string::npos);
+  // a vector along the face normal has no tangent part
+  v.push_back(K::Vector_3(1, 0, 0));
+  const auto h = halfedge(face_descriptor(5), m);
+  v[5] = CGAL::cross_product(m.point(target(h, m)) - m.point(source(h, m)), m.point(target(next(h, m), m)) - m.point(source(h, m)));
+  BOOST_CHECK_NE(error_of([&] { QC::frames_from_vectors(m, v, frames); }).find("face 5"), std::string::npos);
+  for(auto f : faces(m)) BOOST_CHECK(frames[f].k0 == K::Vector_3(7, 7, 7)); // untouched
+  // nonsense options
+  v[5] = K::Vector_3(1, 0, 0);
+  BOOST_CHECK_NE(error_of([&] { QC::frames_from_vectors(m, v, frames, QC::parameters::symmetry_order(3)); }).find("symmetry order 3"),
+                 std::string::npos);
+  QC::frames_from_vectors(m, v, frames);
+  auto jumps = m.add_property_map<halfedge_descriptor, int>("h:jump", 0).first;
+  BOOST_CHECK_NE(error_of([&] { QC::compute_period_jumps(m, frames, jumps, QC::parameters::symmetry_order(0)); }).find("symmetry order 0"),
+                 std::string::npos);
+  // user matchings that are not antisymmetric
+  auto r = m.add_property_map<halfedge_descriptor, int>("h:matching", 0).first;
+  r[halfedge_descriptor(10)] = 1;
+  const std::string edge10 = "edge " + std::to_string(std::size_t(source(halfedge_descriptor(10), m))) + "-" +
+                             std::to_string(std::size_t(target(halfedge_descriptor(10), m)));
+  BOOST_CHECK_NE(error_of([&] { QC::compute_period_jumps(m, frames, jumps, QC::parameters::matching_map(r)); }).find(edge10),
+                 std::string::npos);
+  // jumps that are not antisymmetric
+  jumps[halfedge_descriptor(10)] = 4;
+  BOOST_CHECK_NE(error_of([&] { QC::compute_singularities(m, jumps); }).find(edge10), std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(constant_function_is_rejected_but_flat_faces_are_filled)
+{
+  Mesh m;
+  QC::make_icosphere(m, 1);
+  auto frames = frame_map(m);
+  auto constant = CGAL::Constant_property_map<vertex_descriptor, double>(2.0);
+  BOOST_CHECK_NE(error_of([&] { QC::frames_from_gradient(m, constant, frames); }).find("no face of its connected component"),
+                 std::string::npos);
+  // height along z on a sphere with a flat cap (z clamped to 0.95): the flat faces are filled
+  // from their neighbours, Σ index stays χ = 2
+  Mesh t;
+  QC::make_icosphere(t, 3);
+  for(auto v : vertices(t))
+    if(t.point(v).z() > 0.95) t.point(v) = K::Point_3(t.point(v).x(), t.point(v).y(), 0.95);
+  auto tf = frame_map(t);
+  const auto rep = QC::height_frame_field(t, QC::Axis::z, tf);
+  BOOST_CHECK_GT(rep.filled_faces, 0u);
+  Analysis a = analyze(t, 1);
+  BOOST_CHECK_EQUAL(a.index_sum_quarters, 8);
+}
+
+BOOST_AUTO_TEST_CASE(user_matchings_are_respected)
+{
+  // The matchings derived from the field, given back by the caller, give the same jumps; all
+  // zero matchings on a cross field give jumps ≡ 0 mod 4 and still Σ = χ.
+  Mesh m = read_mesh("torus.off");
+  auto frames = frame_map(m);
+  QC::frames_from_vectors(m, CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(0.2, 0.9, 0.4)), frames);
+  auto p = m.add_property_map<halfedge_descriptor, int>("h:p", 0).first;
+  auto q = m.add_property_map<halfedge_descriptor, int>("h:q", 0).first;
+  auto r = m.add_property_map<halfedge_descriptor, int>("h:r", 0).first;
+  QC::compute_period_jumps(m, frames, p);
+  for(auto h : halfedges(m)) r[h] = QC::matching(p[h]);
+  QC::compute_period_jumps(m, frames, q, QC::parameters::matching_map(r));
+  for(auto h : halfedges(m)) BOOST_CHECK_EQUAL(p[h], q[h]);
+  for(auto h : halfedges(m)) r[h] = 0;
+  QC::compute_period_jumps(m, frames, q, QC::parameters::matching_map(r));
+  long sum = 0;
+  for(auto h : halfedges(m)) BOOST_CHECK_EQUAL(QC::matching(q[h]), 0);
+  for(const auto& s : QC::compute_singularities(m, q)) sum += s.quarter_index;
+  BOOST_CHECK_EQUAL(sum, 0);
+}
+
+// ---- Genericity: Polyhedron_3 and minimal models of the package's concepts -------------------
+
+namespace {
+
+using Polyhedron = CGAL::Polyhedron_3<K>;
+using P_face = boost::graph_traits<Polyhedron>::face_descriptor;
+using P_halfedge = boost::graph_traits<Polyhedron>::halfedge_descriptor;
+using P_edge = boost::graph_traits<Polyhedron>::edge_descriptor;
+
+// Minimal FaceFrameMap / PeriodJumpMap / SeamMap models: only get/put and the four typedefs.
+struct Minimal_frame_map
+{
+  using key_type = P_face;
+  using value_type = Frame;
+  using reference = Frame;
+  using category = boost::read_write_property_map_tag;
+  std::shared_ptr<std::map<P_face, Frame>> data = std::make_shared<std::map<P_face, Frame>>();
+  friend Frame get(const Minimal_frame_map& m, P_face f) { return m.data->at(f); }
+  friend void put(const Minimal_frame_map& m, P_face f, const Frame& v) { (*m.data)[f] = v; }
+};
+
+struct Minimal_jump_map
+{
+  using key_type = P_halfedge;
+  using value_type = int;
+  using reference = int;
+  using category = boost::read_write_property_map_tag;
+  std::shared_ptr<std::map<P_halfedge, int>> data = std::make_shared<std::map<P_halfedge, int>>();
+  friend int get(const Minimal_jump_map& m, P_halfedge h) { return m.data->at(h); }
+  friend void put(const Minimal_jump_map& m, P_halfedge h, int v) { (*m.data)[h] = v; }
+};
+
+struct Minimal_seam_map
+{
+  using key_type = P_edge;
+  using value_type = bool;
+  using reference = bool;
+  using category = boost::writable_property_map_tag;
+  std::shared_ptr<std::size_t> count = std::make_shared<std::size_t>(0);
+  friend void put(const Minimal_seam_map& m, P_edge, bool v) { *m.count += v; }
+};
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(polyhedron_and_minimal_models_give_the_surface_mesh_results)
+{
+  for(const char* name : {"3holes.off", "demosthenes_lowres.off"})
+  {
+    Mesh sm = read_mesh(name);
+    auto sframes = frame_map(sm);
+    QC::height_frame_field(sm, QC::Axis::z, sframes);
+    Analysis a = analyze(sm, 1);
+
+    Polyhedron P;
+    BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(data_path(name), P));
+    Minimal_frame_map frames;
+    const auto rep = QC::height_frame_field(P, QC::Axis::z, frames);
+    Minimal_jump_map jumps;
+    QC::compute_period_jumps(P, frames, jumps, QC::parameters::symmetry_order(rep.symmetry_order));
+    auto sing = QC::compute_singularities(P, jumps);
+    Minimal_seam_map seams;
+    const auto cut = QC::compute_cut_graph(P, jumps, sing, seams);
+
+    BOOST_CHECK_EQUAL(sing.size(), a.singularities.size());
+    long sum = 0;
+    for(const auto& s : sing) sum += s.quarter_index;
+    BOOST_CHECK_EQUAL(sum, a.index_sum_quarters);
+    BOOST_CHECK_EQUAL(cut.cut_edges, a.cut.cut_edges);
+    BOOST_CHECK_EQUAL(*seams.count, cut.cut_edges);
+    for(long chi : cut.cut_mesh_euler_characteristic) BOOST_CHECK_EQUAL(chi, 1);
+
+    // the other builders and the user-vector path instantiate too
+    QC::rotation_frame_field(P, QC::Axis::x, frames);
+    QC::frames_from_vectors(P, CGAL::Constant_property_map<P_face, K::Vector_3>(K::Vector_3(1, 2, 3)), frames,
+                            QC::parameters::combine(QC::parameters::symmetry_order(2),
+                                                    CGAL::parameters::geom_traits(K())));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(named_parameters_combine_with_cgal_ones)
+{
+  // a vertex_point_map other than the internal one is honoured: a scaled copy of the points
+  Mesh m;
+  QC::make_icosphere(m, 2);
+  auto scaled = m.add_property_map<vertex_descriptor, K::Point_3>("v:scaled").first;
+  for(auto v : vertices(m)) scaled[v] = K::Point_3(3 * m.point(v).x(), 3 * m.point(v).y(), 0.5 * m.point(v).z());
+  auto frames = frame_map(m);
+  const auto vpm = CGAL::parameters::vertex_point_map(scaled);
+  QC::height_frame_field(m, QC::Axis::z, frames, vpm);
+  auto jumps = m.add_property_map<halfedge_descriptor, int>("h:jump", 0).first;
+  QC::compute_period_jumps(m, frames, jumps, QC::parameters::combine(QC::parameters::symmetry_order(1), vpm));
+  auto idx = m.add_property_map<vertex_descriptor, int>("v:index", 0).first;
+  auto sing = QC::compute_singularities(m, jumps, QC::parameters::combine(QC::parameters::singularity_index_map(idx), vpm));
+  BOOST_CHECK_EQUAL(sing.size(), 2u);
+  int nonzero = 0;
+  for(auto v : vertices(m)) nonzero += idx[v] != 0;
+  BOOST_CHECK_EQUAL(nonzero, 2);
+  // scale invariance of the exact indices (libigl-style 1e8 / 1e-8)
+  for(double s : {1e8, 1e-8})
+  {
+    for(auto v : vertices(m)) scaled[v] = K::Point_3(s * m.point(v).x(), s * m.point(v).y(), s * m.point(v).z());
+    QC::height_frame_field(m, QC::Axis::z, frames, vpm);
+    QC::compute_period_jumps(m, frames, jumps, QC::parameters::combine(QC::parameters::symmetry_order(1), vpm));
+    auto sg = QC::compute_singularities(m, jumps, vpm);
+    BOOST_CHECK_EQUAL(sg.size(), 2u);
+    for(const auto& x : sg) BOOST_CHECK_EQUAL(x.quarter_index, 4);
+  }
+}

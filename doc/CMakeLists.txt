@@ -2,7 +2,7 @@
 # manual Quad_cover.txt, Concepts/ as fake classes). Enabled by -DQUAD_COVER_BUILD_DOC=ON, built by
 #   cmake --build <build> --target doc
 # into <build>/doc/html. Warnings are errors: doxygen reports all of them, then fails
-# (WARN_AS_ERROR = FAIL_ON_WARNINGS, available since doxygen 1.9.4's predecessor; tested with 1.9.4).
+# (WARN_AS_ERROR = FAIL_ON_WARNINGS; tested with doxygen 1.9.4).
 find_package(Doxygen 1.9.4 REQUIRED)
 
 set(QUAD_COVER_DOC_OUTPUT_DIR ${CMAKE_BINARY_DIR}/doc)
@@ -15,11 +15,9 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/Doxyfile.in ${CMAKE_CURRENT_BINARY_DI
 
 add_custom_target(doc
   COMMAND Doxygen::doxygen ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+  COMMAND ${CMAKE_COMMAND} -DHTML_DIR=${QUAD_COVER_DOC_OUTPUT_DIR}/html
+          -DCONCEPT_DIR=${QUAD_COVER_DOC_SOURCE_DIR}/Concepts
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/strip_concept_includes.cmake
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
   COMMENT "Doxygen manual -> ${QUAD_COVER_DOC_OUTPUT_DIR}/html/index.html (warnings are errors)"
   VERBATIM)
-
-# The code of the manual's \snippet blocks, compiled and run on demand (not part of `all`):
-#   cmake --build <build> --target doc_snippets && <build>/bin/doc_snippets
-add_executable(doc_snippets EXCLUDE_FROM_ALL Quad_cover/snippets/analysis_pipeline.cpp)
-target_link_libraries(doc_snippets PRIVATE CGAL::Quad_cover)

@@ -11,6 +11,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <sstream>
 
 namespace {
 
@@ -322,4 +323,50 @@ BOOST_AUTO_TEST_CASE(named_parameters_combine_with_cgal_ones)
     BOOST_CHECK_EQUAL(sg.size(), 2u);
     for(const auto& x : sg) BOOST_CHECK_EQUAL(x.quarter_index, 4);
   }
+}
+
+BOOST_AUTO_TEST_CASE(field_file_round_trip_and_malformed_lines)
+{
+  Mesh m = read_mesh("3holes.off");
+  auto frames = frame_map(m);
+  QC::rotation_frame_field(m, QC::Axis::x, frames);
+  std::stringstream file;
+  QC::write_frame_field(file, m, frames);
+  const auto back = QC::read_frame_field<K::Vector_3>(file);
+  BOOST_REQUIRE_EQUAL(back.k0.size(), num_faces(m));
+  BOOST_REQUIRE_EQUAL(back.k1.size(), num_faces(m));
+  auto again = m.add_property_map<face_descriptor, Frame>("f:again").first;
+  auto k1 = boost::make_function_property_map<face_descriptor>([&](face_descriptor f) { return back.k1[f]; });
+  QC::frames_from_vectors(m, back.k0, again, QC::parameters::second_vector_map(k1));
+  for(auto f : faces(m))
+  {
+    BOOST_CHECK_SMALL((frames[f].k0 - again[f].k0).squared_length(), 1e-24); // re-projected to the plane
+    BOOST_CHECK_SMALL((frames[f].k1 - again[f].k1).squared_length(), 1e-24); // re-projected to the plane
+  }
+  auto message = [](const std::string& text) {
+    std::istringstream in(text);
+    return error_of([&] { QC::read_frame_field<K::Vector_3>(in, "f.txt"); });
+  };
+  BOOST_CHECK_EQUAL(message("1 0 0\n# comment\n\n1 2\n"), "f.txt, line 4: expected 3 or 6 numbers, found 2");
+  BOOST_CHECK_EQUAL(message("1 0 0\n1 0 x\n"), "f.txt, line 2: 'x' is not a finite number");
+  BOOST_CHECK_EQUAL(message("1 0 0\nnan 0 0\n"), "f.txt, line 2: 'nan' is not a finite number");
+  BOOST_CHECK_EQUAL(message("1 0 0\n1 0 0 0 1 0\n"), "f.txt, line 2: lines of 3 and of 6 numbers are mixed");
+  BOOST_CHECK_EQUAL(error_of([] { QC::read_frame_field<K::Vector_3>("/no/such/file"); }),
+                    "cannot open the field file '/no/such/file'");
+}
+
+BOOST_AUTO_TEST_CASE(reading_meshes_names_what_is_wrong)
+{
+  Mesh m;
+  QC::make_icosphere(m, 1);
+  const std::size_t n = num_faces(m);
+  BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(data_path("bamboo_pen_quads.off"), m); }).find("face 0 of"),
+                 std::string::npos);
+  BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(data_path("missing.off"), m); }).find("cannot open"),
+                 std::string::npos);
+  BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(data_path("bad_field.txt"), m); }).find("cannot read"),
+                 std::string::npos);
+  BOOST_CHECK_EQUAL(num_faces(m), n); // unchanged on failure
+  QC::read_triangle_mesh(data_path("torus.off"), m);
+  BOOST_CHECK_EQUAL(num_faces(m), 4608u);
 }

@@ -13,5 +13,7 @@
 #include <CGAL/Quad_cover/singularities.h>
 #include <CGAL/Quad_cover/cut_graph.h>
 #include <CGAL/Quad_cover/reference_surfaces.h>
+#include <CGAL/Quad_cover/IO/frame_field_file.h>
+#include <CGAL/Quad_cover/IO/read_triangle_mesh.h>
 
 #endif // CGAL_QUAD_COVER_H

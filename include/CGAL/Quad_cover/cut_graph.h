@@ -25,7 +25,7 @@ struct Cut_graph_report
   std::size_t cut_edges = 0;      ///< edges in the pruned cut graph
   std::size_t components = 0;     ///< connected components of the mesh
   std::size_t boundary_loops = 0; ///< boundary loops of the mesh
-  std::size_t dual_tree_edges = 0; ///< edges of the dual spanning forest (#faces − #components)
+  std::size_t dual_tree_edges = 0; ///< edges of the dual spanning forest (number of faces minus number of components)
   /// Euler characteristic of the cut mesh, per component (1 for a disk), components numbered
   /// in the order of their first face
   std::vector<long> cut_mesh_euler_characteristic;
@@ -61,6 +61,12 @@ struct Interior_edge
 ///         `compute_singularities()`)
 /// \tparam SeamMap a `WritablePropertyMap` from edges to `bool`, true on cut edges (false on
 ///         border edges); it is the edge map `CGAL::Seam_mesh` takes
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param period_jumps the period jumps written by `compute_period_jumps()`; rewritten in place
+///        with the combed period jumps
+/// \param singularities the singular vertices, as returned by `compute_singularities()`: the
+///        cut graph reaches each of them
+/// \param seams receives, for every edge, whether it is on the cut graph
 /// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `edge_index_map`,
 ///        `halfedge_index_map`, `vertex_index_map`, `parameters::edge_weight_map()`,
 ///        `parameters::face_rotation_map()`

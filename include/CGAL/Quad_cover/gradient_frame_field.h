@@ -66,6 +66,9 @@ struct Builder_setup
 ///
 /// \tparam VertexScalarMap a `ReadablePropertyMap` from vertices to `double`
 /// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param f the value of the scalar function at each vertex
+/// \param frames receives the frame of each face
 /// \param np `vertex_point_map`, `geom_traits`, `face_index_map`
 /// \throws Invalid_input if the mesh is invalid, a value of `f` is not finite, or `f` is
 ///         constant on a whole connected component

@@ -32,6 +32,9 @@ inline int matching(int period_jump) { return ((period_jump % 4) + 4) % 4; }
 ///
 /// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
 /// \tparam PeriodJumpMap a `WritablePropertyMap` from halfedges to `int`
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param frames the frame of each face
+/// \param period_jumps receives the period jump of each halfedge, in quarter turns
 /// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `halfedge_index_map`,
 ///        `parameters::symmetry_order()` (default 4), `parameters::matching_map()`
 /// \throws Invalid_input if the mesh is invalid, a frame vector `K0` is zero or not finite, the

@@ -55,6 +55,8 @@ struct Singularity
 ///
 /// \tparam PeriodJumpMap a `ReadablePropertyMap` from halfedges to `int`, as written by
 ///         `compute_period_jumps()` (combing by `compute_cut_graph()` does not change indices)
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param period_jumps the period jump of each halfedge, in quarter turns
 /// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`,
 ///        `halfedge_index_map`, and `parameters::singularity_index_map()` to receive `4·ind(v)`
 ///        of every vertex

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The code shown in the user manual (doc/Quad_cover/Quad_cover.txt, \snippet blocks). It is
-// compiled and run by the `doc_snippets` target, so that the manual follows the real API:
-//   cmake --build <build> --target doc_snippets && <build>/bin/doc_snippets
+// Frame-field analysis on a Surface_mesh, step by step: a height field, period jumps, exact
+// singularity indices, combing and the cut graph, seen through CGAL::Seam_mesh. The manual's
+// code blocks (\snippet) are taken from this file; ctest runs it.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Seam_mesh.h>
@@ -21,8 +21,10 @@ using Frame = QC::Frame<K::Vector_3>;
 
 int main()
 {
+  //! [mesh]
   Mesh mesh;
   QC::make_icosphere(mesh, 3); // 1280 faces, a vertex at each pole
+  //! [mesh]
 
   //! [height_field]
   auto frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// quad_cover: the package's command-line tool. Reads a triangle mesh (or builds a reference
+// surface), builds a frame field, and reports its period jumps, exact singularity indices and
+// cut graph. Exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure.
+#include <CGAL/Quad_cover.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace QC = CGAL::Quad_cover;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+using Frame = QC::Frame<K::Vector_3>;
+
+namespace {
+
+const char* const usage =
+  "usage: quad_cover [MESH] [--demo sphere|torus|graph] [--field SPEC] [--symmetry N] [--report FILE.json]\n"
+  "  MESH             OFF, OBJ or PLY triangle mesh; without it the built-in sphere (--demo) is used\n"
+  "  --demo NAME      sphere (subdivided icosahedron, a vertex at each pole), torus (of revolution\n"
+  "                   about z), graph (z = sin x cos y); default sphere\n"
+  "  --field SPEC     height:x|y|z, around:x|y|z, file:PATH (one line per face: K0, or K0 K1;\n"
+  "                   '#' comments); default height:z, and around:z on the demo torus\n"
+  "  --symmetry N     symmetry order 1, 2 or 4 (default: the field's own: 1 for height and around,\n"
+  "                   4 for file)\n"
+  "  --report FILE    write a JSON report\n"
+  "  --help           this text\n";
+
+struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
+
+struct Options
+{
+  std::string mesh, demo = "sphere", field, report; // field "" : height:z, around:z on the torus
+  int symmetry = 0; // 0: the field's own
+};
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  bool demo_given = false;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) throw Usage_error("option " + a + " needs a value");
+      return argv[++i];
+    };
+    if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
+    else if(a == "--demo") { o.demo = value(); demo_given = true; }
+    else if(a == "--field") o.field = value();
+    else if(a == "--report") o.report = value();
+    else if(a == "--symmetry")
+    {
+      const std::string v = value();
+      if(v != "1" && v != "2" && v != "4") throw Usage_error("--symmetry takes 1, 2 or 4, not '" + v + "'");
+      o.symmetry = std::stoi(v);
+    }
+    else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
+    else if(o.mesh.empty()) o.mesh = a;
+    else throw Usage_error("more than one mesh given ('" + o.mesh + "', '" + a + "')");
+  }
+  if(o.demo != "sphere" && o.demo != "torus" && o.demo != "graph")
+    throw Usage_error("--demo takes sphere, torus or graph, not '" + o.demo + "'");
+  if(demo_given && !o.mesh.empty()) throw Usage_error("give either a mesh or --demo, not both");
+  if(o.field.empty()) o.field = (o.mesh.empty() && o.demo == "torus") ? "around:z" : "height:z";
+  const auto colon = o.field.find(':');
+  const std::string kind = o.field.substr(0, colon), arg = colon == std::string::npos ? "" : o.field.substr(colon + 1);
+  if(kind == "height" || kind == "around")
+  {
+    if(arg != "x" && arg != "y" && arg != "z") throw Usage_error("--field " + kind + ": takes x, y or z, not '" + arg + "'");
+  }
+  else if(kind == "file")
+  {
+    if(arg.empty()) throw Usage_error("--field file: needs a path");
+  }
+  else
+    throw Usage_error("unknown field '" + o.field + "' (height:AXIS, around:AXIS, file:PATH)");
+  return o;
+}
+
+QC::Axis axis_of(const std::string& spec) { return QC::Axis(spec.back() - 'x'); }
+
+std::string json_string(const std::string& s)
+{
+  std::string out = "\"";
+  for(char c : s)
+  {
+    if(c == '"' || c == '\\') { out += '\\'; out += c; }
+    else if(static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); out += b; }
+    else out += c;
+  }
+  return out + "\"";
+}
+
+class Stopwatch
+{
+public:
+  void stage(const std::string& name)
+  {
+    const auto now = std::chrono::steady_clock::now();
+    stages_.emplace_back(name, std::chrono::duration<double>(now - last_).count());
+    last_ = now;
+  }
+  const std::vector<std::pair<std::string, double>>& stages() const { return stages_; }
+
+private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  std::vector<std::pair<std::string, double>> stages_;
+};
+
+int run(const Options& o)
+{
+  Stopwatch clock;
+  Mesh mesh;
+  std::string source;
+  if(!o.mesh.empty()) { QC::read_triangle_mesh(o.mesh, mesh); source = o.mesh; }
+  else if(o.demo == "sphere") { QC::make_icosphere(mesh, 4); source = "demo:sphere"; }
+  else if(o.demo == "torus") { QC::make_torus(mesh, 2.0, 0.7, 96, 32); source = "demo:torus"; }
+  else { QC::make_sin_cos_graph(mesh, 16); source = "demo:graph"; }
+  clock.stage("input");
+
+  auto frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
+  QC::Frame_field_report field;
+  const std::string kind = o.field.substr(0, o.field.find(':'));
+  if(kind == "height") field = QC::height_frame_field(mesh, axis_of(o.field), frames);
+  else if(kind == "around") field = QC::rotation_frame_field(mesh, axis_of(o.field), frames);
+  else
+  {
+    const auto file = QC::read_frame_field<K::Vector_3>(o.field.substr(5));
+    if(file.k1.empty()) field = QC::frames_from_vectors(mesh, file.k0, frames);
+    else
+    {
+      if(file.k1.size() != num_faces(mesh)) throw QC::Invalid_input("the field file does not have one line per face");
+      auto k1 = boost::make_function_property_map<Mesh::Face_index>([&](Mesh::Face_index f) { return file.k1[f]; });
+      field = QC::frames_from_vectors(mesh, file.k0, frames, QC::parameters::second_vector_map(k1));
+    }
+  }
+  const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
+  clock.stage("field");
+
+  auto jumps = mesh.add_property_map<Mesh::Halfedge_index, int>("h:period_jump", 0).first;
+  QC::compute_period_jumps(mesh, frames, jumps, QC::parameters::symmetry_order(symmetry));
+  clock.stage("period_jumps");
+  const auto singularities = QC::compute_singularities(mesh, jumps);
+  clock.stage("singularities");
+  auto seams = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
+  const QC::Cut_graph_report cut = QC::compute_cut_graph(mesh, jumps, singularities, seams);
+  clock.stage("cut_graph");
+
+  long index_quarters = 0;
+  int count[4] = {0, 0, 0, 0};
+  for(const auto& s : singularities)
+  {
+    index_quarters += s.quarter_index;
+    ++count[int(s.kind())];
+  }
+  const long chi = long(num_vertices(mesh)) - long(num_edges(mesh)) + long(num_faces(mesh));
+  std::ostringstream index_sum;
+  index_sum << index_quarters / 4.0;
+
+  std::cout << source << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces, "
+            << cut.components << " component(s), " << cut.boundary_loops << " boundary loop(s), Euler characteristic "
+            << chi << "\n"
+            << "field " << o.field << " (symmetry " << symmetry << ", " << field.filled_faces
+            << " faces filled from neighbours)\n"
+            << singularities.size() << " singularities: " << count[int(QC::Singularity_class::fractional)]
+            << " fractional, " << count[int(QC::Singularity_class::negative_integer)] << " negative integer, "
+            << count[int(QC::Singularity_class::positive_integer)] << " positive integer; index sum "
+            << index_sum.str() << "\n"
+            << "cut graph: " << cut.cut_edges << " edges\n";
+
+  if(!o.report.empty())
+  {
+    std::ofstream out(o.report);
+    if(!out) throw QC::Invalid_input("cannot write the report '" + o.report + "'");
+    out << "{\n  \"input\": " << json_string(source) << ",\n  \"field\": " << json_string(o.field)
+        << ",\n  \"symmetry_order\": " << symmetry << ",\n  \"filled_faces\": " << field.filled_faces
+        << ",\n  \"vertices\": " << num_vertices(mesh) << ",\n  \"faces\": " << num_faces(mesh)
+        << ",\n  \"components\": " << cut.components << ",\n  \"boundary_loops\": " << cut.boundary_loops
+        << ",\n  \"euler_characteristic\": " << chi << ",\n  \"singularities\": [";
+    for(std::size_t i = 0; i < singularities.size(); ++i)
+      out << (i ? ",\n    " : "\n    ") << "{\"vertex\": " << std::size_t(singularities[i].vertex)
+          << ", \"index\": " << singularities[i].index() << "}";
+    out << (singularities.empty() ? "" : "\n  ") << "],\n  \"index_sum\": " << index_sum.str()
+        << ",\n  \"cut_edges\": " << cut.cut_edges << ",\n  \"timings\": {";
+    const auto& st = clock.stages();
+    for(std::size_t i = 0; i < st.size(); ++i)
+      out << (i ? ", " : "") << json_string(st[i].first) << ": " << st[i].second;
+    out << "}\n}\n";
+    if(!out) throw QC::Invalid_input("cannot write the report '" + o.report + "'");
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(parse(argc, argv));
+  }
+  catch(const Usage_error& e)
+  {
+    std::cerr << "quad_cover: " << e.what() << "\n" << usage;
+    return 2;
+  }
+  catch(const QC::Invalid_input& e)
+  {
+    std::cerr << "quad_cover: invalid input: " << e.what() << "\n";
+    return 3;
+  }
+  catch(const QC::Numerical_failure& e)
+  {
+    std::cerr << "quad_cover: numerical failure: " << e.what() << "\n";
+    return 4;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "quad_cover: numerical failure: " << e.what() << "\n";
+    return 4;
+  }
+}

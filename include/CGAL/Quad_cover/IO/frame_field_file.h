@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_IO_FRAME_FIELD_FILE_H
+#define CGAL_QUAD_COVER_IO_FRAME_FIELD_FILE_H
+
+/// \file IO/frame_field_file.h
+/// The text format of per-face frame fields: one line per face, in the mesh's face order, with
+/// three numbers (`K0`; `K1 = n × K0`) or six (`K0 K1`). Blank lines and everything after `#`
+/// are ignored.
+
+#include <CGAL/Quad_cover/errors.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// The vectors of a frame-field file: `k0[i]` for face `i`, and `k1[i]` when the file gives six
+/// numbers per line (then `k1` has one entry per face; otherwise it is empty).
+template <class Vector_3>
+struct Frame_field_file
+{
+  std::vector<Vector_3> k0; ///< first frame vector per face
+  std::vector<Vector_3> k1; ///< second frame vector per face, or empty
+};
+
+/// \ingroup PkgQuadCoverRef
+/// Reads a frame-field file from `in` (`source` names it in messages).
+/// \throws Invalid_input naming the line when a line does not hold 3 or 6 finite numbers, or
+///         when lines of 3 and of 6 numbers are mixed
+template <class Vector_3>
+Frame_field_file<Vector_3> read_frame_field(std::istream& in, const std::string& source = "field file")
+{
+  Frame_field_file<Vector_3> out;
+  std::string line;
+  std::size_t line_no = 0;
+  int width = 0;
+  while(std::getline(in, line))
+  {
+    ++line_no;
+    const auto hash = line.find('#');
+    if(hash != std::string::npos) line.erase(hash);
+    std::istringstream s(line);
+    std::vector<double> x;
+    std::string token;
+    while(s >> token)
+    {
+      std::size_t used = 0;
+      double v = 0;
+      try { v = std::stod(token, &used); }
+      catch(const std::exception&) { used = 0; }
+      if(used != token.size() || !std::isfinite(v))
+        throw Invalid_input(source + ", line " + std::to_string(line_no) + ": '" + token + "' is not a finite number");
+      x.push_back(v);
+    }
+    if(x.empty()) continue;
+    if(x.size() != 3 && x.size() != 6)
+      throw Invalid_input(source + ", line " + std::to_string(line_no) + ": expected 3 or 6 numbers, found " +
+                          std::to_string(x.size()));
+    if(width != 0 && int(x.size()) != width)
+      throw Invalid_input(source + ", line " + std::to_string(line_no) + ": lines of 3 and of 6 numbers are mixed");
+    width = int(x.size());
+    out.k0.emplace_back(x[0], x[1], x[2]);
+    if(width == 6) out.k1.emplace_back(x[3], x[4], x[5]);
+  }
+  return out;
+}
+
+/// \ingroup PkgQuadCoverRef
+/// Reads a frame-field file by name. \throws Invalid_input if it cannot be opened, or as above.
+template <class Vector_3>
+Frame_field_file<Vector_3> read_frame_field(const std::string& path)
+{
+  std::ifstream in(path);
+  if(!in) throw Invalid_input("cannot open the field file '" + path + "'");
+  return read_frame_field<Vector_3>(in, path);
+}
+
+/// \ingroup PkgQuadCoverRef
+/// Writes the frame field `frames` of `tm` in face order (six numbers per line), in a form
+/// `read_frame_field()` reads back exactly (17 significant digits).
+template <class TriangleMesh, class FaceFrameMap>
+void write_frame_field(std::ostream& out, const TriangleMesh& tm, const FaceFrameMap& frames)
+{
+  out.precision(17);
+  out << "# K0 (3 numbers) K1 (3 numbers), one line per face\n";
+  for(auto f : faces(tm))
+  {
+    const auto fr = get(frames, f);
+    out << fr.k0.x() << ' ' << fr.k0.y() << ' ' << fr.k0.z() << ' ' << fr.k1.x() << ' ' << fr.k1.y() << ' '
+        << fr.k1.z() << '\n';
+  }
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_IO_FRAME_FIELD_FILE_H

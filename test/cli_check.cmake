@@ -1,0 +1,16 @@
+# Runs the command-line tool with ARGS (a |-separated list), expects exit code EXPECT_RC and, when given,
+# a regular expression EXPECT_OUT in its stdout+stderr and EXPECT_REPORT in the report file.
+string(REPLACE "|" ";" ARGS "${ARGS}")
+execute_process(COMMAND ${TOOL} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL EXPECT_RC)
+  message(FATAL_ERROR "exit code ${rc}, expected ${EXPECT_RC}\n${out}${err}")
+endif()
+if(DEFINED EXPECT_OUT AND NOT "${out}${err}" MATCHES "${EXPECT_OUT}")
+  message(FATAL_ERROR "output does not match '${EXPECT_OUT}':\n${out}${err}")
+endif()
+if(DEFINED REPORT)
+  file(READ ${REPORT} report)
+  if(NOT report MATCHES "${EXPECT_REPORT}")
+    message(FATAL_ERROR "report does not match '${EXPECT_REPORT}':\n${report}")
+  endif()
+endif()

@@ -8,6 +8,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -23,6 +24,8 @@ namespace {
 
 const char* const usage =
   "usage: quad_cover [MESH] [--demo sphere|torus|graph] [--field SPEC] [--symmetry N] [--report FILE.json]\n"
+  "                  [--out FILE.obj] [--density S | --edge-length H] [--rounding none|direct|greedy]\n"
+  "                  [--integer-singularities]\n"
   "  MESH             OFF, OBJ or PLY triangle mesh; without it the built-in sphere (--demo) is used\n"
   "  --demo NAME      sphere (subdivided icosahedron, a vertex at each pole), torus (of revolution\n"
   "                   about z), graph (z = sin x cos y); default sphere\n"
@@ -31,14 +34,22 @@ const char* const usage =
   "  --symmetry N     symmetry order 1, 2 or 4 (default: the field's own: 1 for height and around,\n"
   "                   4 for file)\n"
   "  --report FILE    write a JSON report\n"
+  "  --out FILE.obj   write the mesh with its texture coordinates (v, vt, f v/vt)\n"
+  "  --density S      grid density: parameter units per length unit (default 50 / bbox diagonal)\n"
+  "  --edge-length H  target quad edge length (the same as --density 1/H)\n"
+  "  --rounding MODE  none (first pass only), direct (default), greedy\n"
+  "  --integer-singularities  also put every cone on an integer point\n"
   "  --help           this text\n";
 
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
 struct Options
 {
-  std::string mesh, demo = "sphere", field, report; // field "" : height:z, around:z on the torus
+  std::string mesh, demo = "sphere", field, report, out; // field "" : height:z, around:z on the torus
   int symmetry = 0; // 0: the field's own
+  double density = 0, edge_length = 0;
+  QC::Rounding rounding = QC::Rounding::direct;
+  bool integer_singularities = false;
 };
 
 Options parse(int argc, char** argv)
@@ -56,6 +67,25 @@ Options parse(int argc, char** argv)
     else if(a == "--demo") { o.demo = value(); demo_given = true; }
     else if(a == "--field") o.field = value();
     else if(a == "--report") o.report = value();
+    else if(a == "--out") o.out = value();
+    else if(a == "--integer-singularities") o.integer_singularities = true;
+    else if(a == "--density" || a == "--edge-length")
+    {
+      const std::string v = value();
+      double x = 0;
+      std::size_t used = 0;
+      try { x = std::stod(v, &used); } catch(const std::exception&) { used = 0; }
+      if(used != v.size() || !(x > 0) || !std::isfinite(x)) throw Usage_error(a + " takes a positive number, not '" + v + "'");
+      (a == "--density" ? o.density : o.edge_length) = x;
+    }
+    else if(a == "--rounding")
+    {
+      const std::string v = value();
+      if(v == "none") o.rounding = QC::Rounding::none;
+      else if(v == "direct") o.rounding = QC::Rounding::direct;
+      else if(v == "greedy") o.rounding = QC::Rounding::greedy;
+      else throw Usage_error("--rounding takes none, direct or greedy, not '" + v + "'");
+    }
     else if(a == "--symmetry")
     {
       const std::string v = value();
@@ -69,6 +99,7 @@ Options parse(int argc, char** argv)
   if(o.demo != "sphere" && o.demo != "torus" && o.demo != "graph")
     throw Usage_error("--demo takes sphere, torus or graph, not '" + o.demo + "'");
   if(demo_given && !o.mesh.empty()) throw Usage_error("give either a mesh or --demo, not both");
+  if(o.density > 0 && o.edge_length > 0) throw Usage_error("give either --density or --edge-length, not both");
   if(o.field.empty()) o.field = (o.mesh.empty() && o.demo == "torus") ? "around:z" : "height:z";
   const auto colon = o.field.find(':');
   const std::string kind = o.field.substr(0, colon), arg = colon == std::string::npos ? "" : o.field.substr(colon + 1);
@@ -145,14 +176,21 @@ int run(const Options& o)
   const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
   clock.stage("field");
 
-  auto jumps = mesh.add_property_map<Mesh::Halfedge_index, int>("h:period_jump", 0).first;
-  QC::compute_period_jumps(mesh, frames, jumps, QC::parameters::symmetry_order(symmetry));
-  clock.stage("period_jumps");
-  const auto singularities = QC::compute_singularities(mesh, jumps);
-  clock.stage("singularities");
-  auto seams = mesh.add_property_map<Mesh::Edge_index, bool>("e:seam", false).first;
-  const QC::Cut_graph_report cut = QC::compute_cut_graph(mesh, jumps, singularities, seams);
-  clock.stage("cut_graph");
+  // Analysis (period jumps, singularities, cut graph) and the QuadCover solve.
+  const auto analysis = QC::parameters::combine(QC::parameters::symmetry_order(symmetry),
+                                                QC::parameters::integer_singularities(o.integer_singularities));
+  QC::Seamless_parameterizer<Mesh> parameterizer(mesh, frames, analysis);
+  const auto& singularities = parameterizer.singularities();
+  const QC::Cut_graph_report& cut = parameterizer.cut_graph_report();
+  clock.stage("analysis_and_factorization");
+  auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  const double density = o.edge_length > 0 ? 1 / o.edge_length : o.density; // 0: default
+  const auto solved = density > 0
+    ? parameterizer.solve(uv, QC::parameters::combine(QC::parameters::rounding(o.rounding), QC::parameters::density(density)))
+    : parameterizer.solve(uv, QC::parameters::rounding(o.rounding));
+  clock.stage("solve");
+  if(!o.out.empty()) QC::write_obj(o.out, mesh, uv);
+  clock.stage("output");
 
   long index_quarters = 0;
   int count[4] = {0, 0, 0, 0};
@@ -174,7 +212,11 @@ int run(const Options& o)
             << " fractional, " << count[int(QC::Singularity_class::negative_integer)] << " negative integer, "
             << count[int(QC::Singularity_class::positive_integer)] << " positive integer; index sum "
             << index_sum.str() << "\n"
-            << "cut graph: " << cut.cut_edges << " edges\n";
+            << "cut graph: " << cut.cut_edges << " edges, " << solved.cut_paths.size() << " cut paths\n"
+            << "parameterization: density " << solved.density << ", energy " << solved.energy_first_pass
+            << " (first pass) " << solved.energy << " (returned), " << solved.flipped_faces
+            << " flipped faces, seam error " << solved.seam_max_error << "\n";
+  if(!o.out.empty()) std::cout << "wrote " << o.out << "\n";
 
   if(!o.report.empty())
   {
@@ -189,7 +231,18 @@ int run(const Options& o)
       out << (i ? ",\n    " : "\n    ") << "{\"vertex\": " << std::size_t(singularities[i].vertex)
           << ", \"index\": " << singularities[i].index() << "}";
     out << (singularities.empty() ? "" : "\n  ") << "],\n  \"index_sum\": " << index_sum.str()
-        << ",\n  \"cut_edges\": " << cut.cut_edges << ",\n  \"timings\": {";
+        << ",\n  \"cut_edges\": " << cut.cut_edges << ",\n  \"density\": " << solved.density
+        << ",\n  \"energy_first_pass\": " << solved.energy_first_pass << ",\n  \"energy\": " << solved.energy
+        << ",\n  \"flipped_faces\": " << solved.flipped_faces << ",\n  \"seam_max_error\": " << solved.seam_max_error
+        << ",\n  \"gaps\": [";
+    for(std::size_t i = 0; i < solved.cut_paths.size(); ++i)
+    {
+      const auto& P = solved.cut_paths[i];
+      out << (i ? ",\n    " : "\n    ") << "{\"edges\": " << P.halfedges.size() << ", \"matching\": " << P.matching
+          << ", \"first_pass\": [" << P.gap_first_pass[0] << ", " << P.gap_first_pass[1] << "], \"rounded\": ["
+          << P.gap[0] << ", " << P.gap[1] << "]}";
+    }
+    out << (solved.cut_paths.empty() ? "" : "\n  ") << "],\n  \"timings\": {";
     const auto& st = clock.stages();
     for(std::size_t i = 0; i < st.size(); ++i)
       out << (i ? ", " : "") << json_string(st[i].first) << ": " << st[i].second;

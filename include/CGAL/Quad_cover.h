@@ -12,8 +12,10 @@
 #include <CGAL/Quad_cover/period_jumps.h>
 #include <CGAL/Quad_cover/singularities.h>
 #include <CGAL/Quad_cover/cut_graph.h>
+#include <CGAL/Quad_cover/parameterize.h>
 #include <CGAL/Quad_cover/reference_surfaces.h>
 #include <CGAL/Quad_cover/IO/frame_field_file.h>
 #include <CGAL/Quad_cover/IO/read_triangle_mesh.h>
+#include <CGAL/Quad_cover/IO/write_obj.h>
 
 #endif // CGAL_QUAD_COVER_H

@@ -15,6 +15,10 @@ enum second_vector_map_t { second_vector_map };
 enum singularity_index_map_t { singularity_index_map };
 enum face_rotation_map_t { face_rotation_map };
 enum edge_weight_map_t { edge_weight_map };
+enum density_t { density };
+enum target_edge_length_t { target_edge_length };
+enum rounding_t { rounding };
+enum integer_singularities_t { integer_singularities };
 } // namespace internal_np
 
 /// \ingroup PkgQuadCoverRef
@@ -63,6 +67,25 @@ Option<PMap, internal_np::face_rotation_map_t> face_rotation_map(const PMap& m)
 template <class PMap>
 Option<PMap, internal_np::edge_weight_map_t> edge_weight_map(const PMap& m)
 { return Option<PMap, internal_np::edge_weight_map_t>(m); }
+
+/// Grid density `s` of the parameterization: parameter units per model length unit (the
+/// energy matches `∇u` to `s·K0`). Default: `50 / (bounding-box diagonal)`.
+inline Option<double, internal_np::density_t> density(double s)
+{ return Option<double, internal_np::density_t>(s); }
+
+/// Target quad edge length `h` in model units, the same as `density(1 / h)` for unit frames.
+inline Option<double, internal_np::target_edge_length_t> target_edge_length(double h)
+{ return Option<double, internal_np::target_edge_length_t>(h); }
+
+/// How gaps are made integral, a `Rounding` value (default `Rounding::direct`).
+template <class R>
+Option<R, internal_np::rounding_t> rounding(R r)
+{ return Option<R, internal_np::rounding_t>(r); }
+
+/// Whether each cone (fractional singularity) is also placed on an integer point of the
+/// parameter plane, which makes the map an integer-grid map (default `false`).
+inline Option<bool, internal_np::integer_singularities_t> integer_singularities(bool b)
+{ return Option<bool, internal_np::integer_singularities_t>(b); }
 
 /// Returns its only argument.
 template <class T, class Tag, class Base>

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_IO_WRITE_OBJ_H
+#define CGAL_QUAD_COVER_IO_WRITE_OBJ_H
+
+/// \file IO/write_obj.h
+/// Wavefront OBJ output of a mesh with per-corner texture coordinates.
+
+#include <CGAL/Quad_cover/errors.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <fstream>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// Writes `v` lines (the points), one `vt` line per distinct corner value and `f v/vt ...` lines
+/// (any polygon size) to `out`: a file MeshLab and Blender open with its texture.
+/// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point (value of the corner of
+///         `face(h)` at `target(h)`), as written by `Seamless_parameterizer::solve()`
+/// \param np `vertex_point_map`, `vertex_index_map`
+template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+void write_obj(std::ostream& out, const PolygonMesh& pm, const UVMap& uv,
+               const NamedParameters& np = CGAL::parameters::default_values())
+{
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, pm));
+  const auto vim = CGAL::get_initialized_vertex_index_map(pm, np);
+  out.precision(17);
+  out << "# texture coordinates: QuadCover parameterization\n";
+  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> order(num_vertices(pm));
+  for(auto v : vertices(pm)) order[get(vim, v)] = v;
+  for(auto v : order)
+  {
+    const auto p = get(vpm, v);
+    out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  }
+  std::map<std::pair<double, double>, std::size_t> index;
+  std::vector<std::size_t> corner_vt;
+  for(auto f : faces(pm))
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+    {
+      const auto t = get(uv, h);
+      const std::pair<double, double> key(double(t.x()), double(t.y()));
+      auto it = index.find(key);
+      if(it == index.end())
+      {
+        it = index.emplace(key, index.size() + 1).first;
+        out << "vt " << key.first << ' ' << key.second << '\n';
+      }
+      corner_vt.push_back(it->second);
+    }
+  std::size_t k = 0;
+  for(auto f : faces(pm))
+  {
+    out << 'f';
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+      out << ' ' << get(vim, target(h, pm)) + 1 << '/' << corner_vt[k++];
+    out << '\n';
+  }
+}
+
+/// \ingroup PkgQuadCoverRef
+/// The same, into the file `path`. \throws Invalid_input if it cannot be written.
+template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+void write_obj(const std::string& path, const PolygonMesh& pm, const UVMap& uv,
+               const NamedParameters& np = CGAL::parameters::default_values())
+{
+  std::ofstream out(path);
+  if(!out) throw Invalid_input("cannot write '" + path + "'");
+  write_obj(out, pm, uv, np);
+  if(!out) throw Invalid_input("cannot write '" + path + "'");
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_IO_WRITE_OBJ_H

@@ -1,0 +1,320 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_INTERNAL_SEAMLESS_LAYOUT_H
+#define CGAL_QUAD_COVER_INTERNAL_SEAMLESS_LAYOUT_H
+
+// The unknowns of the QuadCover solve (DESIGN §3.1). The cut graph is split into cut paths
+// between nodes; each path P carries one transition (J^r_P, d_P). Every wedge of the cut mesh
+// is an affine function of its vertex's reference wedge and of the paths' translations:
+//   w = J^rho w_ref + sum_k M_k z_k,
+// found by walking counter-clockwise around the vertex and crossing cut paths (paper eq. 1).
+// Going once around a node closes a loop: (I - J^t) w_ref = tau, with t the vertex type. At a
+// node of type 0 this is a linear relation tau = 0 among translations; at a cone it fixes the
+// cone's position (or, with integer singular positions, relates the cone's own position
+// unknown to the translations). The relations are few (a handful per node) and are
+// eliminated once by Gauss-Jordan on a small dense matrix, preferring unit pivots so that
+// integer free values give integer eliminated values.
+
+#include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/halfedge_arrays.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+namespace internal {
+
+using Mat2 = Eigen::Matrix2d;
+
+/// J^k, the rotation by k quarter turns of the (u, v) plane: J(u, v) = (−v, u).
+inline Mat2 rotation(int k)
+{
+  k = ((k % 4) + 4) % 4;
+  Mat2 J;
+  J << 0, -1, 1, 0;
+  Mat2 R = Mat2::Identity();
+  for(int i = 0; i < k; ++i) R = J * R;
+  return R;
+}
+
+/// M z_var, z_var a 2-vector interface unknown (a path translation or a cone position).
+struct Term
+{
+  int var;
+  Mat2 M;
+};
+
+/// Adds `t` into `terms`, merging by variable.
+inline void add_term(std::vector<Term>& terms, int var, const Mat2& M)
+{
+  for(Term& t : terms)
+    if(t.var == var) { t.M += M; return; }
+  terms.push_back({var, M});
+}
+
+/// A wedge value: J^rho w_ref(vertex) + sum terms, or, when the vertex has no reference
+/// unknown (a cone whose position is eliminated), sum terms only.
+struct Wedge
+{
+  int vertex = -1;
+  int rho = 0;
+  std::vector<Term> terms;
+};
+
+struct Cut_path
+{
+  std::vector<int> halfedges; // along the path; face(h) is its left side
+  int matching = 0;           // r_P: w_right = J^r w_left + d_P
+};
+
+struct Seamless_layout
+{
+  std::vector<int> wedge_of;   // per halfedge h (not border): the wedge of corner (face(h), target(h))
+  std::vector<Wedge> wedges;
+  std::vector<Cut_path> paths; // vector unknown P is d_P
+  std::vector<int> cone_var;   // per vertex: its position's vector unknown (integer singular positions), or -1
+  std::vector<char> has_ref;   // per vertex: w_ref is an unknown
+  int vector_vars = 0;         // paths + cone positions
+  Eigen::MatrixXd relations;   // rows over the 2*vector_vars scalar interface unknowns
+  std::vector<int> path_of;    // per halfedge on the cut: its path; -1 elsewhere
+  std::vector<char> forward;   // per halfedge on the cut: along its path's direction
+};
+
+/// Builds wedges, paths and loop relations. `cut[h]` is true on both halfedges of cut edges;
+/// `jump[h]` the combed period jumps; `type[v]` the vertex types (0 on boundary vertices);
+/// `singular[v]` non-zero index.
+inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std::vector<char>& cut,
+                                             const std::vector<int>& jump, const std::vector<int>& type,
+                                             const std::vector<char>& singular, bool integer_singularities)
+{
+  Seamless_layout L;
+  const int nh = M.nh, nv = M.nv;
+  std::vector<int> degree(nv, 0);
+  std::vector<char> on_border(nv, 0);
+  for(int h = 0; h < nh; ++h)
+  {
+    if(cut[h]) ++degree[M.target[h]];
+    if(M.is_border(h)) on_border[M.target[h]] = 1;
+  }
+  std::vector<char> node(nv, 0);
+  for(int v = 0; v < nv; ++v)
+    node[v] = degree[v] > 0 && (degree[v] != 2 || singular[v] || on_border[v]);
+
+  // Outgoing cut halfedges of v, counter-clockwise (starting after the border on boundary vertices).
+  auto incoming = [&](int v) {
+    std::vector<int> in;
+    int h = M.vertex_halfedge[v];
+    if(M.is_border(h)) h = M.ccw_in(h);
+    const int start = h;
+    do {
+      in.push_back(h);
+      if(M.is_border(M.opposite[h])) break;
+      h = M.ccw_in(h);
+    } while(h != start);
+    return in;
+  };
+
+  // 1. Cut paths between nodes; cycles without a node get one.
+  L.path_of.assign(nh, -1);
+  L.forward.assign(nh, 0);
+  auto trace = [&](int h) {
+    Cut_path P;
+    for(;;)
+    {
+      P.halfedges.push_back(h);
+      L.path_of[h] = L.path_of[M.opposite[h]] = int(L.paths.size());
+      L.forward[h] = 1;
+      const int v = M.target[h];
+      if(node[v]) break;
+      int next = -1;
+      for(int g : incoming(v))
+        if(cut[g] && g != h && L.path_of[M.opposite[g]] < 0) { next = M.opposite[g]; break; }
+      if(next < 0) break; // closed a cycle back to its start
+      h = next;
+    }
+    P.matching = ((jump[P.halfedges.front()] % 4) + 4) % 4;
+    for(int g : P.halfedges)
+      if(((jump[g] % 4) + 4) % 4 != P.matching)
+        throw Numerical_failure("the matching is not constant along a cut path (the cut graph is inconsistent)");
+    L.paths.push_back(P);
+  };
+  for(int v = 0; v < nv; ++v)
+    if(node[v])
+      for(int g : incoming(v))
+        if(cut[g] && L.path_of[g] < 0) trace(M.opposite[g]);
+  for(int h = 0; h < nh; ++h)
+    if(cut[h] && L.path_of[h] < 0)
+    {
+      node[M.source(h)] = 1;
+      trace(h);
+    }
+
+  // 2. Vector unknowns: one per path, one per cone with integer singular positions.
+  L.vector_vars = int(L.paths.size());
+  L.cone_var.assign(nv, -1);
+  L.has_ref.assign(nv, 1);
+  for(int v = 0; v < nv; ++v)
+    if(type[v] != 0)
+    {
+      if(integer_singularities) L.cone_var[v] = L.vector_vars++;
+      L.has_ref[v] = 0;
+    }
+
+  // 3. Wedges by walking around each vertex; loop relations at nodes.
+  L.wedge_of.assign(nh, -1);
+  std::vector<Eigen::RowVectorXd> rows;
+  const int ns = 2 * L.vector_vars;
+  for(int v = 0; v < nv; ++v)
+  {
+    if(M.vertex_halfedge[v] < 0) continue;
+    std::vector<int> in = incoming(v);
+    if(degree[v] > 0 && !on_border[v])
+    {
+      // start right after a cut edge
+      std::size_t k = 0;
+      while(!cut[in[k]]) ++k;
+      std::rotate(in.begin(), in.begin() + (k + 1) % in.size(), in.end());
+    }
+    const int first = int(L.wedges.size());
+    L.wedges.push_back(Wedge());
+    L.wedges.back().vertex = v;
+    for(std::size_t k = 0; k < in.size(); ++k)
+    {
+      const int h = in[k];
+      L.wedge_of[h] = int(L.wedges.size()) - 1;
+      if(!cut[h]) continue;
+      // crossing edge(h) from face(h) to face(opposite(h))
+      const int P = L.path_of[h];
+      const int r = L.paths[P].matching;
+      Wedge nw;
+      nw.vertex = v;
+      const Wedge cur = L.wedges.back();
+      if(L.forward[h]) // left to right: w' = J^r w + d_P
+      {
+        nw.rho = cur.rho + r;
+        for(const Term& t : cur.terms) add_term(nw.terms, t.var, rotation(r) * t.M);
+        add_term(nw.terms, P, Mat2::Identity());
+      }
+      else // right to left: w' = J^-r (w - d_P)
+      {
+        nw.rho = cur.rho - r;
+        for(const Term& t : cur.terms) add_term(nw.terms, t.var, rotation(-r) * t.M);
+        add_term(nw.terms, P, -rotation(-r));
+      }
+      nw.rho = ((nw.rho % 4) + 4) % 4;
+      if(k + 1 < in.size())
+        L.wedges.push_back(nw);
+      else
+      {
+        // closed the loop around an interior vertex: w_first = J^rho w_first + tau
+        if(nw.rho != ((type[v] % 4) + 4) % 4)
+          throw Numerical_failure("the matchings around a vertex do not add up to its type");
+        const Mat2 A = Mat2::Identity() - rotation(nw.rho);
+        if(nw.rho == 0)
+        {
+          Eigen::RowVectorXd r0 = Eigen::RowVectorXd::Zero(ns), r1 = Eigen::RowVectorXd::Zero(ns);
+          for(const Term& t : nw.terms)
+          {
+            r0.segment<2>(2 * t.var) += t.M.row(0);
+            r1.segment<2>(2 * t.var) += t.M.row(1);
+          }
+          if(r0.cwiseAbs().maxCoeff() > 0.5) rows.push_back(r0);
+          if(r1.cwiseAbs().maxCoeff() > 0.5) rows.push_back(r1);
+        }
+        else if(L.cone_var[v] >= 0)
+        {
+          // (I - J^t) c_v - tau = 0; then w_ref = c_v
+          Eigen::RowVectorXd r0 = Eigen::RowVectorXd::Zero(ns), r1 = Eigen::RowVectorXd::Zero(ns);
+          r0.segment<2>(2 * L.cone_var[v]) += A.row(0);
+          r1.segment<2>(2 * L.cone_var[v]) += A.row(1);
+          for(const Term& t : nw.terms)
+          {
+            r0.segment<2>(2 * t.var) -= t.M.row(0);
+            r1.segment<2>(2 * t.var) -= t.M.row(1);
+          }
+          rows.push_back(r0);
+          rows.push_back(r1);
+          for(int i = first; i < int(L.wedges.size()); ++i)
+            add_term(L.wedges[i].terms, L.cone_var[v], rotation(L.wedges[i].rho));
+        }
+        else
+        {
+          // w_ref = (I - J^t)^-1 tau: the cone's position follows from the translations
+          const Mat2 Ainv = A.inverse();
+          std::vector<Term> ref;
+          for(const Term& t : nw.terms) add_term(ref, t.var, Ainv * t.M);
+          for(int i = first; i < int(L.wedges.size()); ++i)
+            for(const Term& t : ref) add_term(L.wedges[i].terms, t.var, rotation(L.wedges[i].rho) * t.M);
+        }
+      }
+    }
+  }
+
+  L.relations.resize(int(rows.size()), ns);
+  for(std::size_t i = 0; i < rows.size(); ++i) L.relations.row(int(i)) = rows[i];
+  return L;
+}
+
+/// Gauss-Jordan elimination of the loop relations R x = 0 over the scalar interface unknowns.
+/// Returns, per scalar unknown, -1 if it stays free, or the row of `expr` giving it as a
+/// combination of the free ones: x_p = expr.row(k) · x (expr has zero columns on pivots).
+struct Eliminated_relations
+{
+  std::vector<int> pivot_row; // per scalar interface unknown: row in expr, or -1 (free)
+  Eigen::MatrixXd expr;       // one row per eliminated unknown
+};
+
+inline Eliminated_relations eliminate_relations(Eigen::MatrixXd R)
+{
+  const int m = int(R.rows()), n = int(R.cols());
+  Eliminated_relations E;
+  E.pivot_row.assign(n, -1);
+  std::vector<int> pivots, pivot_rows;
+  std::vector<char> is_pivot(n, 0);
+  for(int row = 0; row < m; ++row)
+  {
+    // row is already reduced by every earlier pivot (full Gauss-Jordan below).
+    // Pivot: prefer |a| = 1 (keeps integers integral), else the largest.
+    int best = -1;
+    double best_score = 0;
+    for(int j = 0; j < n; ++j)
+    {
+      if(is_pivot[j]) continue;
+      const double a = std::abs(R(row, j));
+      if(a < 1e-9) continue;
+      const double score = std::abs(a - 1) < 1e-12 ? 1e9 : a;
+      if(score > best_score) { best_score = score; best = j; }
+    }
+    if(best < 0) continue; // a relation implied by the others
+    R.row(row) /= R(row, best);
+    for(int k = 0; k < m; ++k)
+      if(k != row && R(k, best) != 0) R.row(k) -= R(k, best) * R.row(row);
+    is_pivot[best] = 1;
+    pivots.push_back(best);
+    pivot_rows.push_back(row);
+  }
+  E.expr = Eigen::MatrixXd::Zero(int(pivots.size()), n);
+  for(std::size_t k = 0; k < pivots.size(); ++k)
+  {
+    E.pivot_row[pivots[k]] = int(k);
+    for(int j = 0; j < n; ++j)
+      if(!is_pivot[j]) E.expr(int(k), j) = -R(pivot_rows[k], j);
+  }
+  // clean round-off so that unit-pivot eliminations stay exact small integers
+  for(int i = 0; i < E.expr.rows(); ++i)
+    for(int j = 0; j < n; ++j)
+    {
+      const double r = std::round(E.expr(i, j));
+      if(std::abs(E.expr(i, j) - r) < 1e-12) E.expr(i, j) = r;
+    }
+  return E;
+}
+
+} // namespace internal
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,564 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_PARAMETERIZE_H
+#define CGAL_QUAD_COVER_PARAMETERIZE_H
+
+/// \file parameterize.h
+/// The QuadCover solve (DESIGN §3, paper §4): a seamless parameterization whose gradients match
+/// the frame field best, with grid-automorphism transitions across the cut and integer gaps.
+
+#include <CGAL/Quad_cover/cut_graph.h>
+#include <CGAL/Quad_cover/internal/seamless_layout.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <boost/property_map/property_map.hpp>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <array>
+#include <chrono>
+#include <limits>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// How the gaps (the translations `d` of the transitions) are made integral (DESIGN §3).
+enum class Rounding
+{
+  none,   ///< first pass only: gaps stay real, the map is not seamless on the integer grid
+  direct, ///< all gaps rounded at once, then one constrained re-solve (the paper's harmonic correction)
+  greedy  ///< one gap component at a time, the one closest to an integer first, re-solving each time
+};
+
+/// \ingroup PkgQuadCoverRef
+/// One cut path of the parameterization and its transition `(J^r, d)`: across it, from its
+/// left faces to its right faces, `(u, v)_right = J^r (u, v)_left + d` (paper eq. 1).
+template <class HalfedgeDescriptor>
+struct Cut_path_transition
+{
+  std::vector<HalfedgeDescriptor> halfedges; ///< the path, in order; `face(h)` is its left side
+  int matching = 0;                          ///< `r` in 0..3
+  std::array<double, 2> gap_first_pass{{0, 0}}; ///< `d` after the first pass
+  std::array<double, 2> gap{{0, 0}};            ///< `d` of the returned map (integral once rounded)
+};
+
+/// \ingroup PkgQuadCoverRef
+/// What a solve produced.
+template <class VertexDescriptor, class HalfedgeDescriptor>
+struct Parameterization_report
+{
+  double density = 0;           ///< grid density `s` used
+  double energy_first_pass = 0; ///< `E` of the continuous minimizer (gaps free)
+  double energy = 0;            ///< `E` of the returned map (≥ `energy_first_pass`)
+  std::vector<Singularity<VertexDescriptor>> singularities; ///< the field's singular vertices
+  std::vector<Cut_path_transition<HalfedgeDescriptor>> cut_paths; ///< transitions per cut path
+  std::size_t flipped_faces = 0; ///< faces whose (u, v) triangle is not positively oriented (exact test)
+  double seam_max_error = 0;     ///< largest seam violation, relative to the parameter range
+  std::size_t factorizations = 0; ///< sparse factorizations done by the parameterizer so far
+  std::vector<std::pair<std::string, double>> timings; ///< seconds per stage
+};
+
+namespace internal {
+
+using Form = std::vector<std::pair<int, double>>; // sum coef * unknown
+
+inline double evaluate(const Form& f, const Eigen::VectorXd& y)
+{
+  double s = 0;
+  for(const auto& t : f) s += t.second * y[t.first];
+  return s;
+}
+
+inline void add_scaled(Form& out, const Form& f, double c)
+{
+  if(c == 0) return;
+  for(const auto& t : f) out.emplace_back(t.first, c * t.second);
+}
+
+// Writes a Seam_mesh-style edge map into a per-halfedge array (both halfedges of an edge).
+template <class TM, class HIM>
+struct Seam_writer
+{
+  using key_type = typename boost::graph_traits<TM>::edge_descriptor;
+  using value_type = bool;
+  using reference = bool;
+  using category = boost::writable_property_map_tag;
+  const TM* tm;
+  std::vector<char>* seam;
+  HIM him;
+  friend void put(const Seam_writer& w, const key_type& e, bool b)
+  {
+    const auto g = halfedge(e, *w.tm);
+    (*w.seam)[get(w.him, g)] = (*w.seam)[get(w.him, opposite(g, *w.tm))] = b;
+  }
+};
+
+class Stage_clock
+{
+public:
+  double lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+} // namespace internal
+
+/// \ingroup PkgQuadCoverRef
+/// Keeps what a QuadCover solve can reuse on one mesh and one frame field: the period jumps,
+/// singularities and cut graph, the layout of the unknowns, the sparse matrix and its
+/// factorization. `solve()` can then be called for several densities and rounding modes at
+/// the cost of a few triangular solves each (the matrix does not depend on the density).
+/// `parameterize()` is the one-shot wrapper.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`, a triangle mesh
+template <class TriangleMesh>
+class Seamless_parameterizer
+{
+  using GT = typename GetGeomTraits<TriangleMesh>::type;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+
+public:
+  /// The report type of `solve()`.
+  using Report = Parameterization_report<vertex_descriptor, halfedge_descriptor>;
+
+  /// Analyses the field (period jumps, singularities, combing, cut graph), sets up the unknowns
+  /// and factorizes the matrix.
+  /// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+  /// \param tm the mesh; it must outlive the parameterizer and stay unchanged
+  /// \param frames the frame field
+  /// \param np `vertex_point_map`, `geom_traits`, the index maps, `parameters::symmetry_order()`
+  ///        (default 4), `parameters::matching_map()`, `parameters::integer_singularities()`
+  ///        (default false)
+  /// \throws Invalid_input for an invalid mesh or field (see `compute_period_jumps()`)
+  /// \throws Numerical_failure if the factorization fails
+  template <class FaceFrameMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Seamless_parameterizer(const TriangleMesh& tm, const FaceFrameMap& frames,
+                         const NamedParameters& np = CGAL::parameters::default_values())
+    : tm_(tm)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    internal::Stage_clock clock;
+    const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                      get_const_property_map(CGAL::vertex_point, tm));
+    const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
+    const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+    const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+    integer_singularities_ = choose_parameter(get_parameter(np, internal_np::integer_singularities), false);
+
+    // Field analysis into package-owned arrays (the caller's maps are not touched).
+    std::vector<int> jump(num_halfedges(tm), 0), rotation(num_faces(tm), 0);
+    std::vector<char> seam(num_halfedges(tm), 0);
+    auto jump_map = boost::make_iterator_property_map(jump.begin(), him);
+    compute_period_jumps(tm, frames, jump_map, np);
+    timings_.emplace_back("matching", clock.lap());
+    singularities_ = compute_singularities(tm, jump_map, np);
+    timings_.emplace_back("singularities", clock.lap());
+    cut_ = compute_cut_graph(tm, jump_map, singularities_, internal::Seam_writer<TriangleMesh, decltype(him)>{&tm, &seam, him},
+                      internal_np_combine_rotation(np, boost::make_iterator_property_map(rotation.begin(), fim)));
+    timings_.emplace_back("cut_graph", clock.lap());
+
+    // Dense connectivity, vertex types, layout of the unknowns.
+    M_ = std::make_unique<internal::Halfedge_arrays>(tm, vpm, np);
+    halfedge_of_.resize(num_halfedges(tm));
+    for(halfedge_descriptor h : halfedges(tm)) halfedge_of_[get(him, h)] = h;
+    std::vector<int> type(M_->nv, 0);
+    std::vector<char> singular(M_->nv, 0);
+    for(const auto& s : singularities_)
+    {
+      type[get(vim, s.vertex)] = s.type;
+      singular[get(vim, s.vertex)] = 1;
+    }
+    L_ = internal::build_seamless_layout(*M_, seam, jump, type, singular, integer_singularities_);
+    E_ = internal::eliminate_relations(L_.relations);
+    number_unknowns();
+    timings_.emplace_back("layout", clock.lap());
+
+    assemble(frames, rotation, fim);
+    timings_.emplace_back("assembly", clock.lap());
+
+    solver_.compute(H_);
+    ++factorizations_;
+    if(solver_.info() != Eigen::Success)
+      throw Numerical_failure("the sparse factorization of the QuadCover system failed");
+    timings_.emplace_back("factorization", clock.lap());
+
+    // Density-independent solutions: y1 = H^-1 g1 and the block of H^-1 on the integer unknowns.
+    y1_ = solver_.solve(g1_);
+    const int nF = int(fixed_.size());
+    S_.resize(nF, nF);
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(n_), z;
+    for(int k = 0; k < nF; ++k)
+    {
+      e[fixed_[k]] = 1;
+      z = solver_.solve(e);
+      e[fixed_[k]] = 0;
+      for(int j = 0; j < nF; ++j) S_(j, k) = z[fixed_[j]];
+    }
+    if(!y1_.allFinite() || !S_.allFinite())
+      throw Numerical_failure("the QuadCover solve gave non-finite values");
+    timings_.emplace_back("solve", clock.lap());
+  }
+
+  /// Solves for one density and rounding mode and writes the corner texture coordinates.
+  /// \tparam UVMap a `WritablePropertyMap` from halfedges to a 2D point type constructible from
+  ///         two doubles (`Kernel::Point_2`); the value of `h` is the corner of `face(h)` at
+  ///         `target(h)`; border halfedges are not written
+  /// \param uv receives the map; written only on success
+  /// \param np `parameters::density()` or `parameters::target_edge_length()` (default density:
+  ///        50 / bounding-box diagonal), `parameters::rounding()` (default `Rounding::direct`)
+  /// \throws Invalid_input for a non-positive or non-finite density
+  /// \throws Numerical_failure if the result is not finite
+  template <class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Report solve(UVMap uv, const NamedParameters& np = CGAL::parameters::default_values()) const
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    internal::Stage_clock clock;
+    double s = choose_parameter(get_parameter(np, internal_np::density), 0.0);
+    const double h = choose_parameter(get_parameter(np, internal_np::target_edge_length), 0.0);
+    if(h != 0) s = 1 / h;
+    if(s == 0) s = 50 / bbox_diagonal();
+    if(!(s > 0) || !std::isfinite(s))
+      throw Invalid_input("the density (or target edge length) must be positive and finite");
+    const Rounding rounding = choose_parameter(get_parameter(np, internal_np::rounding), Rounding::direct);
+
+    Report r;
+    r.density = s;
+    r.singularities = singularities_;
+    r.timings = timings_;
+    const Eigen::VectorXd y0 = s * y1_;
+    r.energy_first_pass = energy(y0, s);
+    Eigen::VectorXd y = y0;
+    if(rounding != Rounding::none && !fixed_.empty())
+      y = rounded(y0, rounding == Rounding::greedy);
+    r.energy = energy(y, s);
+    if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
+
+    // Wedge values, transitions, checks.
+    std::vector<Eigen::Vector2d> w(L_.wedges.size());
+    for(std::size_t i = 0; i < w.size(); ++i)
+      w[i] = Eigen::Vector2d(internal::evaluate(forms_[2 * i], y), internal::evaluate(forms_[2 * i + 1], y));
+    for(std::size_t P = 0; P < L_.paths.size(); ++P)
+    {
+      Cut_path_transition<halfedge_descriptor> t;
+      for(int g : L_.paths[P].halfedges) t.halfedges.push_back(halfedge_of_[g]);
+      t.matching = L_.paths[P].matching;
+      for(int c = 0; c < 2; ++c)
+      {
+        t.gap_first_pass[c] = internal::evaluate(interface_forms_[2 * P + c], y0);
+        t.gap[c] = internal::evaluate(interface_forms_[2 * P + c], y);
+      }
+      r.cut_paths.push_back(t);
+    }
+    r.seam_max_error = seam_error(w, rounding != Rounding::none);
+    r.flipped_faces = flipped_faces(w);
+    r.factorizations = factorizations_;
+    r.timings.emplace_back("rounding_and_output", clock.lap());
+
+    using UV = typename boost::property_traits<UVMap>::value_type;
+    for(int g = 0; g < M_->nh; ++g)
+      if(!M_->is_border(g)) put(uv, halfedge_of_[g], UV(w[L_.wedge_of[g]].x(), w[L_.wedge_of[g]].y()));
+    return r;
+  }
+
+  /// The singular vertices of the field.
+  const std::vector<Singularity<vertex_descriptor>>& singularities() const { return singularities_; }
+  /// What the cut graph computation found (components, boundary loops, cut edges).
+  const Cut_graph_report& cut_graph_report() const { return cut_; }
+  /// The number of sparse factorizations done so far (one per parameterizer).
+  std::size_t factorizations() const { return factorizations_; }
+  /// The number of scalar unknowns of the sparse system.
+  std::size_t number_of_unknowns() const { return std::size_t(n_); }
+
+private:
+  template <class NP, class RotationMap>
+  static auto internal_np_combine_rotation(const NP& np, const RotationMap& rot)
+  {
+    return parameters::combine(np, parameters::face_rotation_map(rot));
+  }
+
+  double bbox_diagonal() const
+  {
+    internal::Vec3 lo = M_->point[0], hi = lo;
+    for(const auto& p : M_->point) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    return (hi - lo).norm();
+  }
+
+  // Numbering: two unknowns per vertex reference wedge (one pinned vertex per component is
+  // left out), then the free scalar interface unknowns. Builds the linear forms of every wedge.
+  void number_unknowns()
+  {
+    const int nv = M_->nv;
+    // components of the mesh (through faces), and the pinned vertex of each: the one with the
+    // smallest coordinates, so that the choice does not depend on the vertex order
+    std::vector<int> comp(nv, -1);
+    std::vector<int> pinned;
+    for(int v0 = 0; v0 < nv; ++v0)
+    {
+      if(comp[v0] >= 0 || M_->vertex_halfedge[v0] < 0) continue;
+      const int c = int(pinned.size());
+      std::vector<int> q{v0};
+      comp[v0] = c;
+      int best = -1;
+      for(std::size_t i = 0; i < q.size(); ++i)
+      {
+        const int v = q[i];
+        if(L_.has_ref[v] && (best < 0 || std::lexicographical_compare(
+                                            M_->point[v].data(), M_->point[v].data() + 3,
+                                            M_->point[best].data(), M_->point[best].data() + 3)))
+          best = v;
+        int h = M_->vertex_halfedge[v];
+        const int start = h;
+        do {
+          const int u = M_->source(h);
+          if(comp[u] < 0) { comp[u] = c; q.push_back(u); }
+          h = M_->opposite[M_->next[h]];
+        } while(h != start);
+      }
+      if(best < 0) throw Numerical_failure("a connected component has no vertex that can be pinned");
+      pinned.push_back(best);
+    }
+    std::vector<char> is_pinned(nv, 0);
+    for(int v : pinned) is_pinned[v] = 1;
+    ref_.assign(nv, -1);
+    n_ = 0;
+    for(int v = 0; v < nv; ++v)
+      if(L_.has_ref[v] && !is_pinned[v] && M_->vertex_halfedge[v] >= 0) { ref_[v] = n_; n_ += 2; }
+    const int ns = 2 * L_.vector_vars;
+    std::vector<int> free_index(ns, -1);
+    for(int j = 0; j < ns; ++j)
+      if(E_.pivot_row[j] < 0) { free_index[j] = n_++; fixed_.push_back(free_index[j]); }
+    // every scalar interface unknown as a form over the unknowns
+    interface_forms_.assign(ns, internal::Form());
+    for(int j = 0; j < ns; ++j)
+    {
+      if(free_index[j] >= 0) interface_forms_[j].emplace_back(free_index[j], 1.0);
+      else
+        for(int k = 0; k < ns; ++k)
+          if(free_index[k] >= 0 && E_.expr(E_.pivot_row[j], k) != 0)
+            interface_forms_[j].emplace_back(free_index[k], E_.expr(E_.pivot_row[j], k));
+    }
+    // the u and v forms of every wedge
+    forms_.assign(2 * L_.wedges.size(), internal::Form());
+    for(std::size_t i = 0; i < L_.wedges.size(); ++i)
+    {
+      const internal::Wedge& w = L_.wedges[i];
+      internal::Form& fu = forms_[2 * i];
+      internal::Form& fv = forms_[2 * i + 1];
+      const int r = ref_[w.vertex];
+      if(r >= 0)
+      {
+        const internal::Mat2 R = internal::rotation(w.rho);
+        for(int c = 0; c < 2; ++c)
+        {
+          if(R(0, c) != 0) fu.emplace_back(r + c, R(0, c));
+          if(R(1, c) != 0) fv.emplace_back(r + c, R(1, c));
+        }
+      }
+      for(const internal::Term& t : w.terms)
+        for(int c = 0; c < 2; ++c)
+        {
+          internal::add_scaled(fu, interface_forms_[2 * t.var + c], t.M(0, c));
+          internal::add_scaled(fv, interface_forms_[2 * t.var + c], t.M(1, c));
+        }
+    }
+  }
+
+  // H = Σ_f A_f (DᵀD ⊗ forms), g1 = Σ_f A_f Dᵀ K (density 1); DESIGN §3's energy
+  // E = Σ_f A_f (|∇u − s K0|² + |∇v − s K1|²), with the combed frame (K_{f,s_f}, K_{f,s_f+1}).
+  template <class FaceFrameMap, class FIM>
+  void assemble(const FaceFrameMap& frames, const std::vector<int>& rotation, const FIM& fim)
+  {
+    std::vector<Eigen::Triplet<double>> T;
+    T.reserve(std::size_t(M_->nf) * 40);
+    g1_ = Eigen::VectorXd::Zero(n_);
+    c1_ = 0;
+    for(face_descriptor fd : faces(tm_))
+    {
+      const int f = int(get(fim, fd));
+      const internal::Face_basis B = M_->basis(f);
+      const int h0 = M_->face_halfedge[f], h1 = M_->next[h0], h2 = M_->next[h1];
+      const int corner[3] = {h2, h0, h1}; // halfedges pointing to B.p[0], B.p[1], B.p[2]
+      Eigen::Matrix<double, 2, 3> D;
+      for(int i = 0; i < 3; ++i)
+      {
+        const internal::Vec3 g = B.n.cross(B.p[(i + 2) % 3] - B.p[(i + 1) % 3]) / (2 * B.area);
+        D(0, i) = g.dot(B.e);
+        D(1, i) = g.dot(B.b);
+      }
+      const auto frame = get(frames, fd);
+      const internal::Vec3 k[2] = {internal::to_vec3(frame[rotation[f]]), internal::to_vec3(frame[rotation[f] + 1])};
+      const Eigen::Matrix3d Q = B.area * D.transpose() * D;
+      for(int c = 0; c < 2; ++c) // c = 0: u, c = 1: v
+      {
+        const internal::Vec3 kp = B.project(k[c]);
+        const Eigen::Vector2d k2(kp.dot(B.e), kp.dot(B.b));
+        const Eigen::Vector3d b = B.area * D.transpose() * k2;
+        c1_ += B.area * k2.squaredNorm();
+        for(int i = 0; i < 3; ++i)
+        {
+          const internal::Form& fi = forms_[2 * L_.wedge_of[corner[i]] + c];
+          for(const auto& ti : fi)
+          {
+            g1_[ti.first] += b[i] * ti.second;
+            for(int j = 0; j < 3; ++j)
+              for(const auto& tj : forms_[2 * L_.wedge_of[corner[j]] + c])
+                T.emplace_back(ti.first, tj.first, Q(i, j) * ti.second * tj.second);
+          }
+        }
+      }
+    }
+    H_.resize(n_, n_);
+    H_.setFromTriplets(T.begin(), T.end());
+  }
+
+  double energy(const Eigen::VectorXd& y, double s) const
+  {
+    return y.dot(H_ * y) - 2 * s * g1_.dot(y) + s * s * c1_;
+  }
+
+  // Constrained minimizer with y_F = integers: y = y0 + H^-1 E_F λ, S λ = c − y0_F (S the
+  // block of H^-1 on F, computed once). Direct: all of F at once. Greedy: one unknown at a
+  // time, the one nearest to an integer first.
+  Eigen::VectorXd rounded(const Eigen::VectorXd& y0, bool greedy) const
+  {
+    const int nF = int(fixed_.size());
+    Eigen::VectorXd yF(nF);
+    for(int k = 0; k < nF; ++k) yF[k] = y0[fixed_[k]];
+    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nF);
+    if(!greedy)
+    {
+      Eigen::VectorXd c = yF.array().round().matrix();
+      lambda = S_.ldlt().solve(c - yF);
+    }
+    else
+    {
+      std::vector<int> set;
+      std::vector<char> done(nF, 0);
+      Eigen::VectorXd c(nF), cur = yF;
+      for(int step = 0; step < nF; ++step)
+      {
+        int best = -1;
+        double dist = 2;
+        for(int k = 0; k < nF; ++k)
+          if(!done[k] && std::abs(cur[k] - std::round(cur[k])) < dist) { dist = std::abs(cur[k] - std::round(cur[k])); best = k; }
+        done[best] = 1;
+        c[best] = std::round(cur[best]);
+        set.push_back(best);
+        const int m = int(set.size());
+        Eigen::MatrixXd Ss(m, m);
+        Eigen::VectorXd rhs(m);
+        for(int a = 0; a < m; ++a)
+        {
+          rhs[a] = c[set[a]] - yF[set[a]];
+          for(int b = 0; b < m; ++b) Ss(a, b) = S_(set[a], set[b]);
+        }
+        const Eigen::VectorXd l = Ss.ldlt().solve(rhs);
+        lambda.setZero();
+        for(int a = 0; a < m; ++a) lambda[set[a]] = l[a];
+        cur = yF + S_ * lambda;
+      }
+    }
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(n_);
+    for(int k = 0; k < nF; ++k) e[fixed_[k]] = lambda[k];
+    Eigen::VectorXd y = y0 + solver_.solve(e);
+    for(int k = 0; k < nF; ++k) y[fixed_[k]] = std::round(y[fixed_[k]]); // exact integers
+    return y;
+  }
+
+  // Largest violation of uv_R = J^r uv_L + d with one d per path (integral when rounded), over
+  // both ends of every cut edge, relative to the parameter range.
+  double seam_error(const std::vector<Eigen::Vector2d>& w, bool integral) const
+  {
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::max()), hi = -lo;
+    for(const auto& x : w) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+    const double range = w.empty() ? 1 : (std::max)(1.0, (hi - lo).maxCoeff());
+    double err = 0;
+    for(const internal::Cut_path& P : L_.paths)
+    {
+      const internal::Mat2 R = internal::rotation(P.matching);
+      Eigen::Vector2d d0;
+      bool first = true;
+      for(int h : P.halfedges)
+      {
+        const int o = M_->opposite[h];
+        const Eigen::Vector2d da = w[L_.wedge_of[o]] - R * w[L_.wedge_of[M_->prev(h)]];
+        const Eigen::Vector2d db = w[L_.wedge_of[M_->prev(o)]] - R * w[L_.wedge_of[h]];
+        if(first) { d0 = da; first = false; }
+        err = (std::max)(err, (std::max)((da - d0).cwiseAbs().maxCoeff(), (db - d0).cwiseAbs().maxCoeff()));
+      }
+      if(integral && !first) err = (std::max)(err, (d0 - d0.array().round().matrix()).cwiseAbs().maxCoeff());
+    }
+    return err / range;
+  }
+
+  std::size_t flipped_faces(const std::vector<Eigen::Vector2d>& w) const
+  {
+    using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+    std::size_t n = 0;
+    for(int f = 0; f < M_->nf; ++f)
+    {
+      const int h0 = M_->face_halfedge[f], h1 = M_->next[h0], h2 = M_->next[h1];
+      const auto& a = w[L_.wedge_of[h2]];
+      const auto& b = w[L_.wedge_of[h0]];
+      const auto& c = w[L_.wedge_of[h1]];
+      if(CGAL::orientation(EK::Point_2(a.x(), a.y()), EK::Point_2(b.x(), b.y()), EK::Point_2(c.x(), c.y())) !=
+         CGAL::POSITIVE)
+        ++n;
+    }
+    return n;
+  }
+
+  const TriangleMesh& tm_;
+  bool integer_singularities_ = false;
+  std::vector<Singularity<vertex_descriptor>> singularities_;
+  Cut_graph_report cut_;
+  std::unique_ptr<internal::Halfedge_arrays> M_;
+  std::vector<halfedge_descriptor> halfedge_of_;
+  internal::Seamless_layout L_;
+  internal::Eliminated_relations E_;
+  std::vector<int> ref_, fixed_;
+  std::vector<internal::Form> forms_, interface_forms_;
+  int n_ = 0;
+  Eigen::SparseMatrix<double> H_;
+  Eigen::VectorXd g1_, y1_;
+  double c1_ = 0;
+  Eigen::MatrixXd S_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+  std::size_t factorizations_ = 0;
+  std::vector<std::pair<std::string, double>> timings_;
+};
+
+/// \ingroup PkgQuadCoverRef
+/// Computes a seamless QuadCover parameterization of `tm` guided by `frames` and writes the
+/// corner texture coordinates into `uv`: the one-shot form of `Seamless_parameterizer`.
+/// \param np the named parameters of both `Seamless_parameterizer`'s constructor and `solve()`
+template <class TriangleMesh, class FaceFrameMap, class UVMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+typename Seamless_parameterizer<TriangleMesh>::Report
+parameterize(const TriangleMesh& tm, const FaceFrameMap& frames, UVMap uv,
+             const NamedParameters& np = CGAL::parameters::default_values())
+{
+  Seamless_parameterizer<TriangleMesh> p(tm, frames, np);
+  return p.solve(uv, np);
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_PARAMETERIZE_H

@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The QuadCover solve: seamless maps with integer gaps (DESIGN §3).
+#define BOOST_TEST_MODULE quad_cover_solve
+#include "test_util.h"
+
+#include <functional>
+#include <limits>
+
+using UV = Mesh::Property_map<halfedge_descriptor, K::Point_2>;
+using Report = QC::Seamless_parameterizer<Mesh>::Report;
+
+namespace {
+
+UV uv_map(Mesh& m) { return m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first; }
+
+// Seam integrality checked independently of the report: for every cut path, both ends of
+// every edge have uv_right = J^r uv_left + d with one integral d.
+double independent_seam_error(const Mesh& m, const UV& uv, const Report& r)
+{
+  double err = 0, range = 1;
+  for(auto h : halfedges(m))
+    if(!is_border(h, m)) range = (std::max)(range, (std::max)(std::abs(uv[h].x()), std::abs(uv[h].y())));
+  for(const auto& P : r.cut_paths)
+  {
+    auto J = [&](const K::Point_2& p) {
+      double u = p.x(), v = p.y();
+      for(int k = 0; k < P.matching; ++k) { const double t = u; u = -v; v = t; }
+      return std::array<double, 2>{u, v};
+    };
+    for(auto h : P.halfedges)
+    {
+      const auto o = opposite(h, m);
+      // left: face(h); right: face(o). Corner at target(h) in left is h, at source(h) is prev(h).
+      const auto la = J(uv[prev(h, m)]), lb = J(uv[h]);
+      const auto ra = uv[o], rb = uv[prev(o, m)];
+      for(int c = 0; c < 2; ++c)
+      {
+        const double da = (c ? ra.y() : ra.x()) - la[c], db = (c ? rb.y() : rb.x()) - lb[c];
+        err = (std::max)(err, std::abs(da - P.gap[c]));
+        err = (std::max)(err, std::abs(db - P.gap[c]));
+        err = (std::max)(err, std::abs(P.gap[c] - std::round(P.gap[c])));
+      }
+    }
+  }
+  return err / range;
+}
+
+bool all_finite(const Mesh& m, const UV& uv)
+{
+  for(auto h : halfedges(m))
+    if(!is_border(h, m) && !(std::isfinite(uv[h].x()) && std::isfinite(uv[h].y()))) return false;
+  return true;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(torus_around_z_is_seamless_without_flips)
+{
+  Mesh m;
+  QC::make_torus(m, 2.0, 0.7, 48, 16);
+  auto frames = frame_map(m);
+  QC::rotation_frame_field(m, QC::Axis::z, frames);
+  UV uv = uv_map(m);
+  const Report r = QC::parameterize(m, frames, uv, QC::parameters::combine(QC::parameters::symmetry_order(1),
+                                                                           QC::parameters::density(3.0)));
+  BOOST_CHECK(r.singularities.empty());
+  BOOST_CHECK(all_finite(m, uv));
+  BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
+  BOOST_CHECK_LT(r.seam_max_error, 1e-9);
+  BOOST_CHECK_LT(independent_seam_error(m, uv, r), 1e-9);
+  BOOST_CHECK_GE(r.energy, r.energy_first_pass - 1e-9 * r.energy_first_pass);
+  BOOST_CHECK(!r.cut_paths.empty());
+}
+
+namespace {
+
+// The cube-projection cross field of a sphere: K0 = tangent projection of the axis that follows,
+// cyclically, the axis closest to the normal. Eight cones of index +1/4, at the cube corners.
+void cube_field(Mesh& m, Mesh::Property_map<face_descriptor, Frame> frames)
+{
+  std::vector<K::Vector_3> k0;
+  for(auto f : faces(m))
+  {
+    const auto h = halfedge(f, m);
+    const K::Vector_3 n = CGAL::cross_product(m.point(target(h, m)) - m.point(source(h, m)),
+                                              m.point(target(next(h, m), m)) - m.point(source(h, m)));
+    const double a[3] = {std::abs(n.x()), std::abs(n.y()), std::abs(n.z())};
+    const int i = a[0] >= a[1] && a[0] >= a[2] ? 0 : (a[1] >= a[2] ? 1 : 2);
+    const int j = (i + 1) % 3;
+    k0.push_back(K::Vector_3(j == 0, j == 1, j == 2));
+  }
+  QC::frames_from_vectors(m, k0, frames);
+}
+
+// Checks every property a returned map must have.
+void check_map(const Mesh& m, const UV& uv, const Report& r, bool rounded, const std::string& what)
+{
+  BOOST_TEST_CONTEXT(what)
+  {
+    BOOST_CHECK(all_finite(m, uv));
+    BOOST_CHECK_GE(r.energy, r.energy_first_pass * (1 - 1e-12));
+    if(rounded)
+    {
+      BOOST_CHECK_LT(r.seam_max_error, 1e-9);
+      BOOST_CHECK_LT(independent_seam_error(m, uv, r), 1e-9);
+    }
+  }
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(sphere_cube_field_has_eight_cones_on_integer_points)
+{
+  Mesh m;
+  QC::make_icosphere(m, 4);
+  auto frames = frame_map(m);
+  cube_field(m, frames);
+  UV uv = uv_map(m);
+  QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::integer_singularities(true));
+  BOOST_REQUIRE_EQUAL(p.singularities().size(), 8u);
+  for(const auto& s : p.singularities()) BOOST_CHECK_EQUAL(s.quarter_index, 1);
+  const Report r = p.solve(uv, QC::parameters::density(4.0));
+  check_map(m, uv, r, true, "cube field, integer singularities");
+  BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
+  for(const auto& s : r.singularities)
+    for(auto h : CGAL::halfedges_around_target(s.vertex, m))
+    {
+      BOOST_CHECK_SMALL(uv[h].x() - std::round(uv[h].x()), 1e-9);
+      BOOST_CHECK_SMALL(uv[h].y() - std::round(uv[h].y()), 1e-9);
+    }
+  // without integer singular positions: still seamless and without flips
+  UV uv2 = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv2").first;
+  const Report r2 = QC::parameterize(m, frames, uv2, QC::parameters::density(4.0));
+  check_map(m, uv2, r2, true, "cube field");
+  BOOST_CHECK_EQUAL(r2.flipped_faces, 0u);
+  BOOST_CHECK_LE(r2.energy, r.energy * (1 + 1e-12)); // fewer constraints, lower energy
+}
+
+BOOST_AUTO_TEST_CASE(rounding_none_leaves_gaps_that_direct_and_greedy_round)
+{
+  Mesh m = read_mesh("torus.off");
+  auto frames = frame_map(m);
+  QC::frames_from_vectors(m, CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(0.3, 0.8, 0.5)), frames);
+  QC::Seamless_parameterizer<Mesh> p(m, frames);
+  UV uv = uv_map(m);
+  const double density = 7.3;
+  const Report none = p.solve(uv, QC::parameters::combine(QC::parameters::rounding(QC::Rounding::none), QC::parameters::density(density)));
+  check_map(m, uv, none, false, "none");
+  double worst = 0;
+  for(const auto& P : none.cut_paths)
+    for(double d : P.gap) worst = (std::max)(worst, std::abs(d - std::round(d)));
+  BOOST_CHECK_GT(worst, 1e-3);
+  for(QC::Rounding mode : {QC::Rounding::direct, QC::Rounding::greedy})
+  {
+    const Report r = p.solve(uv, QC::parameters::combine(QC::parameters::rounding(mode), QC::parameters::density(density)));
+    check_map(m, uv, r, true, mode == QC::Rounding::direct ? "direct" : "greedy");
+    for(const auto& P : r.cut_paths)
+      for(double d : P.gap) BOOST_CHECK_EQUAL(d, std::round(d));
+  }
+  BOOST_CHECK_EQUAL(p.factorizations(), 1u); // three solves, one factorization
+}
+
+BOOST_AUTO_TEST_CASE(design_cases_and_shared_meshes_are_seamless)
+{
+  struct Case { std::string name; std::function<void(Mesh&)> make; int field; };
+  // field: 0 height z (N = 1), 1 around z (N = 1), 2 cross field from a projected direction (N = 4)
+  std::vector<Case> cases = {
+    {"sphere height", [](Mesh& m) { QC::make_icosphere(m, 3); }, 0},
+    {"sin cos graph", [](Mesh& m) { QC::make_sin_cos_graph(m, 8); }, 0},
+    {"3holes height", [](Mesh& m) { m = read_mesh("3holes.off"); }, 0},
+    {"skull cross", [](Mesh& m) { m = read_mesh("skull_lowres.off"); }, 2},
+    {"fandisk cross", [](Mesh& m) { m = read_mesh("fandisk.off"); }, 2},
+    {"bamboo pen around", [](Mesh& m) { m = read_mesh("bamboo_pen.off"); }, 1},
+    {"demosthenes height (boundary)", [](Mesh& m) { m = read_mesh("demosthenes_lowres.off"); }, 0},
+    {"plane with 27 holes, cross", [](Mesh& m) { m = read_mesh("plane_holes.off"); }, 2},
+    {"three components", [](Mesh& m) { QC::make_icosphere(m, 2); QC::make_torus(m, 2, 0.5, 30, 12); QC::make_sin_cos_graph(m, 4); }, 0},
+  };
+  for(const auto& c : cases)
+  {
+    Mesh m;
+    c.make(m);
+    auto frames = frame_map(m);
+    int N = 1;
+    if(c.field == 0) QC::height_frame_field(m, QC::Axis::z, frames);
+    else if(c.field == 1) QC::rotation_frame_field(m, QC::Axis::z, frames);
+    else
+    {
+      QC::frames_from_vectors(m, CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(0.2, 0.9, 0.4)), frames);
+      N = 4;
+    }
+    UV uv = uv_map(m);
+    const Report r = QC::parameterize(m, frames, uv, QC::parameters::symmetry_order(N));
+    check_map(m, uv, r, true, c.name);
+    long sum = 0;
+    for(const auto& s : r.singularities) sum += s.quarter_index;
+    if(c.name == "3holes height") BOOST_CHECK_EQUAL(sum, -16);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(class_and_free_function_agree_and_density_reuses_the_factorization)
+{
+  Mesh m = read_mesh("3holes.off");
+  auto frames = frame_map(m);
+  QC::rotation_frame_field(m, QC::Axis::x, frames);
+  const auto np = QC::parameters::combine(QC::parameters::symmetry_order(1), QC::parameters::density(5.0));
+  UV a = uv_map(m);
+  UV b = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv_b").first;
+  const Report ra = QC::parameterize(m, frames, a, np);
+  QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::symmetry_order(1));
+  const Report rb = p.solve(b, QC::parameters::density(5.0));
+  for(auto h : halfedges(m))
+    if(!is_border(h, m)) BOOST_CHECK(a[h] == b[h]);
+  BOOST_CHECK_EQUAL(ra.energy, rb.energy);
+  // a second density: no second factorization, and a seamless map again
+  const Report rc = p.solve(b, QC::parameters::target_edge_length(0.05));
+  BOOST_CHECK_EQUAL(p.factorizations(), 1u);
+  BOOST_CHECK_EQUAL(rc.factorizations, 1u);
+  BOOST_CHECK_CLOSE(rc.density, 20.0, 1e-12);
+  check_map(m, b, rc, true, "second density");
+  // bad options
+  BOOST_CHECK_THROW(p.solve(b, QC::parameters::density(-1.0)), QC::Invalid_input);
+  BOOST_CHECK_THROW(p.solve(b, QC::parameters::density(std::numeric_limits<double>::quiet_NaN())), QC::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(scaled_meshes_give_the_same_energy)
+{
+  // The energy depends on the mesh only through density * lengths: scaling by 1e8 (1e-8) with
+  // the density divided by the same factor gives the same first-pass energy and a seamless map
+  // again (libigl-style scale test). Texture coordinates themselves may differ by a grid
+  // automorphism when equal edge lengths order differently after scaling (another cut).
+  Mesh m;
+  QC::make_torus(m, 2.0, 0.7, 32, 12);
+  auto frames = frame_map(m);
+  QC::rotation_frame_field(m, QC::Axis::z, frames);
+  UV a = uv_map(m);
+  const Report ra = QC::parameterize(m, frames, a, QC::parameters::combine(QC::parameters::symmetry_order(1), QC::parameters::density(3.0)));
+  for(double s : {1e8, 1e-8})
+  {
+    auto scaled = m.add_property_map<vertex_descriptor, K::Point_3>("v:scaled").first;
+    for(auto v : vertices(m)) scaled[v] = K::Point_3(s * m.point(v).x(), s * m.point(v).y(), s * m.point(v).z());
+    UV b = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv_scaled").first;
+    const Report r = QC::parameterize(m, frames, b, QC::parameters::combine(QC::parameters::symmetry_order(1),
+                                      QC::parameters::density(3.0 / s), CGAL::parameters::vertex_point_map(scaled)));
+    BOOST_CHECK_LT(r.seam_max_error, 1e-9);
+    BOOST_CHECK_CLOSE(r.energy_first_pass, ra.energy_first_pass, 1e-7);
+    BOOST_CHECK_EQUAL(r.flipped_faces, ra.flipped_faces);
+    m.remove_property_map(scaled);
+    m.remove_property_map(b);
+  }
+}

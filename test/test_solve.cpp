@@ -74,24 +74,6 @@ BOOST_AUTO_TEST_CASE(torus_around_z_is_seamless_without_flips)
 
 namespace {
 
-// The cube-projection cross field of a sphere: K0 = tangent projection of the axis that follows,
-// cyclically, the axis closest to the normal. Eight cones of index +1/4, at the cube corners.
-void cube_field(Mesh& m, Mesh::Property_map<face_descriptor, Frame> frames)
-{
-  std::vector<K::Vector_3> k0;
-  for(auto f : faces(m))
-  {
-    const auto h = halfedge(f, m);
-    const K::Vector_3 n = CGAL::cross_product(m.point(target(h, m)) - m.point(source(h, m)),
-                                              m.point(target(next(h, m), m)) - m.point(source(h, m)));
-    const double a[3] = {std::abs(n.x()), std::abs(n.y()), std::abs(n.z())};
-    const int i = a[0] >= a[1] && a[0] >= a[2] ? 0 : (a[1] >= a[2] ? 1 : 2);
-    const int j = (i + 1) % 3;
-    k0.push_back(K::Vector_3(j == 0, j == 1, j == 2));
-  }
-  QC::frames_from_vectors(m, k0, frames);
-}
-
 // Checks every property a returned map must have.
 void check_map(const Mesh& m, const UV& uv, const Report& r, bool rounded, const std::string& what)
 {
@@ -114,10 +96,11 @@ BOOST_AUTO_TEST_CASE(sphere_cube_field_has_eight_cones_on_integer_points)
   Mesh m;
   QC::make_icosphere(m, 4);
   auto frames = frame_map(m);
-  cube_field(m, frames);
+  QC::cube_projection_frame_field(m, frames);
   UV uv = uv_map(m);
   QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::integer_singularities(true));
   BOOST_REQUIRE_EQUAL(p.singularities().size(), 8u);
+  BOOST_CHECK(!p.decoupled()); // quarter-turn matchings couple u and v
   for(const auto& s : p.singularities()) BOOST_CHECK_EQUAL(s.quarter_index, 1);
   const Report r = p.solve(uv, QC::parameters::density(4.0));
   check_map(m, uv, r, true, "cube field, integer singularities");
@@ -207,6 +190,7 @@ BOOST_AUTO_TEST_CASE(class_and_free_function_agree_and_density_reuses_the_factor
   UV b = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv_b").first;
   const Report ra = QC::parameterize(m, frames, a, np);
   QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::symmetry_order(1));
+  BOOST_CHECK(p.decoupled()); // N = 1: only matchings 0, u and v systems share one matrix
   const Report rb = p.solve(b, QC::parameters::density(5.0));
   for(auto h : halfedges(m))
     if(!is_border(h, m)) BOOST_CHECK(a[h] == b[h]);
@@ -219,6 +203,15 @@ BOOST_AUTO_TEST_CASE(class_and_free_function_agree_and_density_reuses_the_factor
   check_map(m, b, rc, true, "second density");
   // bad options
   BOOST_CHECK_THROW(p.solve(b, QC::parameters::density(-1.0)), QC::Invalid_input);
+  // both sparse solvers give the same map (to round-off)
+  QC::Seamless_parameterizer<Mesh> q(m, frames, QC::parameters::combine(QC::parameters::symmetry_order(1),
+                                     QC::parameters::linear_solver(QC::Linear_solver::eigen_ldlt)));
+  UV c = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv_c").first;
+  q.solve(c, QC::parameters::density(5.0));
+  double diff = 0;
+  for(auto h : halfedges(m))
+    if(!is_border(h, m)) diff = (std::max)(diff, std::abs(a[h].x() - c[h].x()) + std::abs(a[h].y() - c[h].y()));
+  BOOST_CHECK_LT(diff, 1e-8);
   BOOST_CHECK_THROW(p.solve(b, QC::parameters::density(std::numeric_limits<double>::quiet_NaN())), QC::Invalid_input);
 }
 
@@ -247,4 +240,28 @@ BOOST_AUTO_TEST_CASE(scaled_meshes_give_the_same_energy)
     m.remove_property_map(scaled);
     m.remove_property_map(b);
   }
+}
+
+BOOST_AUTO_TEST_CASE(stiffening_does_not_add_flips_and_keeps_the_map_seamless)
+{
+  // a rough cross field (a projected constant direction) on a genus-2 mesh folds some faces
+  Mesh m = read_mesh("skull_lowres.off");
+  auto frames = frame_map(m);
+  QC::frames_from_vectors(m, CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(0.2, 0.9, 0.4)), frames);
+  QC::Seamless_parameterizer<Mesh> p(m, frames);
+  UV uv = uv_map(m);
+  const Report plain = p.solve(uv);
+  const Report stiff = p.solve(uv, QC::parameters::stiffening_rounds(4));
+  BOOST_CHECK_EQUAL(stiff.flipped_faces_before_stiffening, plain.flipped_faces);
+  BOOST_CHECK_LE(stiff.flipped_faces, plain.flipped_faces);
+  BOOST_CHECK_LE(stiff.stiffening_rounds, 4);
+  BOOST_TEST_MESSAGE("stiffening: " << plain.flipped_faces << " -> " << stiff.flipped_faces << " flipped faces");
+  check_map(m, uv, stiff, true, "stiffened");
+  BOOST_CHECK_EQUAL(p.factorizations(), 1u + std::size_t(stiff.stiffening_rounds));
+  // the next solve starts from unit weights again: the plain map comes back
+  UV again = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv_again").first;
+  const Report back = p.solve(again);
+  BOOST_CHECK_EQUAL(back.flipped_faces, plain.flipped_faces);
+  BOOST_CHECK_CLOSE(back.energy, plain.energy, 1e-6);
+  BOOST_CHECK_THROW(p.solve(uv, QC::parameters::stiffening_rounds(-1)), QC::Invalid_input);
 }

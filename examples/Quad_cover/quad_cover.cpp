@@ -25,7 +25,7 @@ namespace {
 const char* const usage =
   "usage: quad_cover [MESH] [--demo sphere|torus|graph] [--field SPEC] [--symmetry N] [--report FILE.json]\n"
   "                  [--out FILE.obj] [--density S | --edge-length H] [--rounding none|direct|greedy]\n"
-  "                  [--integer-singularities]\n"
+  "                  [--integer-singularities] [--stiffening ROUNDS]\n"
   "  MESH             OFF, OBJ or PLY triangle mesh; without it the built-in sphere (--demo) is used\n"
   "  --demo NAME      sphere (subdivided icosahedron, a vertex at each pole), torus (of revolution\n"
   "                   about z), graph (z = sin x cos y); default sphere\n"
@@ -39,6 +39,7 @@ const char* const usage =
   "  --edge-length H  target quad edge length (the same as --density 1/H)\n"
   "  --rounding MODE  none (first pass only), direct (default), greedy\n"
   "  --integer-singularities  also put every cone on an integer point\n"
+  "  --stiffening R   up to R rounds of re-weighting flipped and distorted faces (default 0)\n"
   "  --help           this text\n";
 
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
@@ -50,6 +51,7 @@ struct Options
   double density = 0, edge_length = 0;
   QC::Rounding rounding = QC::Rounding::direct;
   bool integer_singularities = false;
+  int stiffening = 0;
 };
 
 Options parse(int argc, char** argv)
@@ -69,6 +71,13 @@ Options parse(int argc, char** argv)
     else if(a == "--report") o.report = value();
     else if(a == "--out") o.out = value();
     else if(a == "--integer-singularities") o.integer_singularities = true;
+    else if(a == "--stiffening")
+    {
+      const std::string v = value();
+      if(v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 3)
+        throw Usage_error("--stiffening takes a number of rounds (0 to 999), not '" + v + "'");
+      o.stiffening = std::stoi(v);
+    }
     else if(a == "--density" || a == "--edge-length")
     {
       const std::string v = value();
@@ -185,9 +194,10 @@ int run(const Options& o)
   clock.stage("analysis_and_factorization");
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   const double density = o.edge_length > 0 ? 1 / o.edge_length : o.density; // 0: default
-  const auto solved = density > 0
-    ? parameterizer.solve(uv, QC::parameters::combine(QC::parameters::rounding(o.rounding), QC::parameters::density(density)))
-    : parameterizer.solve(uv, QC::parameters::rounding(o.rounding));
+  const auto options = QC::parameters::combine(QC::parameters::rounding(o.rounding),
+                                               QC::parameters::stiffening_rounds(o.stiffening));
+  const auto solved = density > 0 ? parameterizer.solve(uv, QC::parameters::combine(options, QC::parameters::density(density)))
+                                  : parameterizer.solve(uv, options);
   clock.stage("solve");
   if(!o.out.empty()) QC::write_obj(o.out, mesh, uv);
   clock.stage("output");
@@ -214,8 +224,11 @@ int run(const Options& o)
             << index_sum.str() << "\n"
             << "cut graph: " << cut.cut_edges << " edges, " << solved.cut_paths.size() << " cut paths\n"
             << "parameterization: density " << solved.density << ", energy " << solved.energy_first_pass
-            << " (first pass) " << solved.energy << " (returned), " << solved.flipped_faces
-            << " flipped faces, seam error " << solved.seam_max_error << "\n";
+            << " (first pass) " << solved.energy << " (returned), " << solved.flipped_faces << " flipped faces";
+  if(solved.stiffening_rounds > 0)
+    std::cout << " (" << solved.flipped_faces_before_stiffening << " before " << solved.stiffening_rounds
+              << " stiffening rounds)";
+  std::cout << ", seam error " << solved.seam_max_error << "\n";
   if(!o.out.empty()) std::cout << "wrote " << o.out << "\n";
 
   if(!o.report.empty())
@@ -233,7 +246,9 @@ int run(const Options& o)
     out << (singularities.empty() ? "" : "\n  ") << "],\n  \"index_sum\": " << index_sum.str()
         << ",\n  \"cut_edges\": " << cut.cut_edges << ",\n  \"density\": " << solved.density
         << ",\n  \"energy_first_pass\": " << solved.energy_first_pass << ",\n  \"energy\": " << solved.energy
-        << ",\n  \"flipped_faces\": " << solved.flipped_faces << ",\n  \"seam_max_error\": " << solved.seam_max_error
+        << ",\n  \"flipped_faces\": " << solved.flipped_faces
+        << ",\n  \"flipped_faces_before_stiffening\": " << solved.flipped_faces_before_stiffening
+        << ",\n  \"stiffening_rounds\": " << solved.stiffening_rounds << ",\n  \"seam_max_error\": " << solved.seam_max_error
         << ",\n  \"gaps\": [";
     for(std::size_t i = 0; i < solved.cut_paths.size(); ++i)
     {

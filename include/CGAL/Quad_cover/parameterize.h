@@ -8,6 +8,7 @@
 
 #include <CGAL/Quad_cover/cut_graph.h>
 #include <CGAL/Quad_cover/internal/seamless_layout.h>
+#include <CGAL/Quad_cover/internal/sparse_solver.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <boost/property_map/property_map.hpp>
@@ -17,6 +18,7 @@
 
 #include <array>
 #include <chrono>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -27,12 +29,25 @@ namespace CGAL {
 namespace Quad_cover {
 
 /// \ingroup PkgQuadCoverRef
-/// How the gaps (the translations `d` of the transitions) are made integral (DESIGN §3).
+/// How the gaps (the translations `d` of the transitions) are made integral (DESIGN §3). What is
+/// rounded are the free integer unknowns: the gaps left after eliminating the loop relations
+/// and, with `parameters::integer_singularities()`, the cone positions. The eliminated gaps
+/// follow; they are integral whenever every elimination pivot is ±1, which the elimination
+/// prefers, and `Parameterization_report::seam_max_error` checks it on the result.
 enum class Rounding
 {
   none,   ///< first pass only: gaps stay real, the map is not seamless on the integer grid
   direct, ///< all gaps rounded at once, then one constrained re-solve (the paper's harmonic correction)
   greedy  ///< one gap component at a time, the one closest to an integer first, re-solving each time
+};
+
+/// \ingroup PkgQuadCoverRef
+/// The sparse solver of the QuadCover system (named parameter `parameters::linear_solver()`).
+enum class Linear_solver
+{
+  automatic,  ///< CHOLMOD if the package was built with SuiteSparse, else Eigen
+  eigen_ldlt, ///< `Eigen::SimplicialLDLT`
+  cholmod     ///< CHOLMOD's supernodal Cholesky (`Eigen::CholmodSupernodalLLT`); needs SuiteSparse
 };
 
 /// \ingroup PkgQuadCoverRef
@@ -54,13 +69,17 @@ struct Parameterization_report
 {
   double density = 0;           ///< grid density `s` used
   double energy_first_pass = 0; ///< `E` of the continuous minimizer (gaps free)
-  double energy = 0;            ///< `E` of the returned map (≥ `energy_first_pass`)
+  double energy = 0;            ///< `E` of the returned map, with unit weights (≥ `energy_first_pass`, also after stiffening)
   std::vector<Singularity<VertexDescriptor>> singularities; ///< the field's singular vertices
   std::vector<Cut_path_transition<HalfedgeDescriptor>> cut_paths; ///< transitions per cut path
   std::size_t flipped_faces = 0; ///< faces whose (u, v) triangle is not positively oriented (exact test)
-  double seam_max_error = 0;     ///< largest seam violation, relative to the parameter range
+  std::size_t flipped_faces_before_stiffening = 0; ///< the same before the stiffening rounds
+  int stiffening_rounds = 0;     ///< stiffening rounds done (stops early when nothing is flipped)
+  double seam_max_error = 0;     ///< largest seam violation (and, when rounded, distance of a gap to an integer), divided by max(1, parameter range)
   std::size_t factorizations = 0; ///< sparse factorizations done by the parameterizer so far
-  std::vector<std::pair<std::string, double>> timings; ///< seconds per stage
+  /// seconds per stage: matching, singularities, cut_graph, layout, assembly, factorization,
+  /// solve (of the constructor), rounding_and_output (of this solve)
+  std::vector<std::pair<std::string, double>> timings;
 };
 
 namespace internal {
@@ -119,10 +138,13 @@ private:
 /// Keeps what a QuadCover solve can reuse on one mesh and one frame field: the period jumps,
 /// singularities and cut graph, the layout of the unknowns, the sparse matrix and its
 /// factorization. `solve()` can then be called for several densities and rounding modes at
-/// the cost of a few triangular solves each (the matrix does not depend on the density).
+/// the cost of a few triangular solves each (the matrix does not depend on the density);
+/// stiffening rounds re-factorize (numerically only) and leave the stiffened weights in place
+/// until the next solve, which starts again from unit weights.
 /// `parameterize()` is the one-shot wrapper.
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`, a triangle mesh
+/// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph` and `VertexListGraph`, a
+///         triangle mesh
 template <class TriangleMesh>
 class Seamless_parameterizer
 {
@@ -142,13 +164,17 @@ public:
   /// \param frames the frame field
   /// \param np `vertex_point_map`, `geom_traits`, the index maps, `parameters::symmetry_order()`
   ///        (default 4), `parameters::matching_map()`, `parameters::integer_singularities()`
-  ///        (default false)
+  ///        (default false), `parameters::linear_solver()` (default `Linear_solver::automatic`)
   /// \throws Invalid_input for an invalid mesh or field (see `compute_period_jumps()`)
+  /// \throws Invalid_input also if `Linear_solver::cholmod` is asked for and the package was
+  ///         built without SuiteSparse
   /// \throws Numerical_failure if the factorization fails
   template <class FaceFrameMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Seamless_parameterizer(const TriangleMesh& tm, const FaceFrameMap& frames,
                          const NamedParameters& np = CGAL::parameters::default_values())
-    : tm_(tm)
+    : tm_(tm),
+      solver_(use_cholmod(CGAL::parameters::choose_parameter(
+        CGAL::parameters::get_parameter(np, internal_np::linear_solver), Linear_solver::automatic)))
   {
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
@@ -188,29 +214,13 @@ public:
     number_unknowns();
     timings_.emplace_back("layout", clock.lap());
 
-    assemble(frames, rotation, fim);
+    prepare_faces(frames, rotation, fim);
+    weight_.assign(M_->nf, 1.0);
+    assemble();
     timings_.emplace_back("assembly", clock.lap());
-
-    solver_.compute(H_);
-    ++factorizations_;
-    if(solver_.info() != Eigen::Success)
-      throw Numerical_failure("the sparse factorization of the QuadCover system failed");
+    factorize(false);
     timings_.emplace_back("factorization", clock.lap());
-
-    // Density-independent solutions: y1 = H^-1 g1 and the block of H^-1 on the integer unknowns.
-    y1_ = solver_.solve(g1_);
-    const int nF = int(fixed_.size());
-    S_.resize(nF, nF);
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(n_), z;
-    for(int k = 0; k < nF; ++k)
-    {
-      e[fixed_[k]] = 1;
-      z = solver_.solve(e);
-      e[fixed_[k]] = 0;
-      for(int j = 0; j < nF; ++j) S_(j, k) = z[fixed_[j]];
-    }
-    if(!y1_.allFinite() || !S_.allFinite())
-      throw Numerical_failure("the QuadCover solve gave non-finite values");
+    precompute();
     timings_.emplace_back("solve", clock.lap());
   }
 
@@ -220,11 +230,15 @@ public:
   ///         `target(h)`; border halfedges are not written
   /// \param uv receives the map; written only on success
   /// \param np `parameters::density()` or `parameters::target_edge_length()` (default density:
-  ///        50 / bounding-box diagonal), `parameters::rounding()` (default `Rounding::direct`)
-  /// \throws Invalid_input for a non-positive or non-finite density
+  ///        50 / bounding-box diagonal), `parameters::rounding()` (default `Rounding::direct`),
+  ///        `parameters::stiffening_rounds()` (default 0). Every solve starts from the energy
+  ///        with unit weights; stiffening re-factorizes with the same pattern, once per round.
+  /// \throws Invalid_input for a non-positive or non-finite density, or a negative number of
+  ///         stiffening rounds. When both a density and a target edge length are given, the
+  ///         target edge length is used.
   /// \throws Numerical_failure if the result is not finite
   template <class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
-  Report solve(UVMap uv, const NamedParameters& np = CGAL::parameters::default_values()) const
+  Report solve(UVMap uv, const NamedParameters& np = CGAL::parameters::default_values())
   {
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
@@ -236,23 +250,41 @@ public:
     if(!(s > 0) || !std::isfinite(s))
       throw Invalid_input("the density (or target edge length) must be positive and finite");
     const Rounding rounding = choose_parameter(get_parameter(np, internal_np::rounding), Rounding::direct);
+    const int rounds = choose_parameter(get_parameter(np, internal_np::stiffening_rounds), 0);
+    if(rounds < 0) throw Invalid_input("the number of stiffening rounds must not be negative");
 
     Report r;
     r.density = s;
     r.singularities = singularities_;
     r.timings = timings_;
+    if(stiffened_) // every solve starts from the energy with unit weights
+    {
+      weight_.assign(M_->nf, 1.0);
+      refactorize();
+    }
     const Eigen::VectorXd y0 = s * y1_;
     r.energy_first_pass = energy(y0, s);
-    Eigen::VectorXd y = y0;
-    if(rounding != Rounding::none && !fixed_.empty())
-      y = rounded(y0, rounding == Rounding::greedy);
+    Eigen::VectorXd y = (rounding != Rounding::none && !fixed_.empty()) ? rounded(y0, rounding == Rounding::greedy) : y0;
+    std::size_t flips = flipped_faces(wedge_values(y));
+    r.flipped_faces_before_stiffening = flips;
+    // Stiffening: raise the weight of flipped faces, re-solve with the same pattern; keep the
+    // map with the fewest flips.
+    Eigen::VectorXd z = y;
+    for(int round = 0; round < rounds && flips > 0; ++round)
+    {
+      stiffen(z, s); // the faces flipped in the latest map
+      refactorize();
+      const Eigen::VectorXd z0 = s * y1_;
+      z = (rounding != Rounding::none && !fixed_.empty()) ? rounded(z0, rounding == Rounding::greedy) : z0;
+      ++r.stiffening_rounds;
+      const std::size_t f = flipped_faces(wedge_values(z));
+      if(f < flips) { flips = f; y = z; }
+    }
     r.energy = energy(y, s);
     if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
 
     // Wedge values, transitions, checks.
-    std::vector<Eigen::Vector2d> w(L_.wedges.size());
-    for(std::size_t i = 0; i < w.size(); ++i)
-      w[i] = Eigen::Vector2d(internal::evaluate(forms_[2 * i], y), internal::evaluate(forms_[2 * i + 1], y));
+    const std::vector<Eigen::Vector2d> w = wedge_values(y);
     for(std::size_t P = 0; P < L_.paths.size(); ++P)
     {
       Cut_path_transition<halfedge_descriptor> t;
@@ -260,7 +292,7 @@ public:
       t.matching = L_.paths[P].matching;
       for(int c = 0; c < 2; ++c)
       {
-        t.gap_first_pass[c] = internal::evaluate(interface_forms_[2 * P + c], y0);
+        t.gap_first_pass[c] = internal::evaluate(interface_forms_[2 * P + c], y0); // unit weights
         t.gap[c] = internal::evaluate(interface_forms_[2 * P + c], y);
       }
       r.cut_paths.push_back(t);
@@ -280,12 +312,21 @@ public:
   const std::vector<Singularity<vertex_descriptor>>& singularities() const { return singularities_; }
   /// What the cut graph computation found (components, boundary loops, cut edges).
   const Cut_graph_report& cut_graph_report() const { return cut_; }
-  /// The number of sparse factorizations done so far (one per parameterizer).
+  /// The number of sparse factorizations done so far: one by the constructor, plus one per
+  /// stiffening round and one for the first solve after a stiffened one (same pattern each).
   std::size_t factorizations() const { return factorizations_; }
+  /// Whether the system splits into equal u and v blocks (only even matchings), so that only
+  /// one block is factorized.
+  bool decoupled() const { return decoupled_; }
   /// The number of scalar unknowns of the sparse system.
   std::size_t number_of_unknowns() const { return std::size_t(n_); }
 
 private:
+  static bool use_cholmod(Linear_solver s)
+  {
+    return s == Linear_solver::cholmod || (s == Linear_solver::automatic && internal::Spd_solver::cholmod_available());
+  }
+
   template <class NP, class RotationMap>
   static auto internal_np_combine_rotation(const NP& np, const RotationMap& rot)
   {
@@ -335,14 +376,37 @@ private:
     }
     std::vector<char> is_pinned(nv, 0);
     for(int v : pinned) is_pinned[v] = 1;
-    ref_.assign(nv, -1);
-    n_ = 0;
-    for(int v = 0; v < nv; ++v)
-      if(L_.has_ref[v] && !is_pinned[v] && M_->vertex_halfedge[v] >= 0) { ref_[v] = n_; n_ += 2; }
+    // With only even matchings and types (always for symmetry orders 1 and 2), u and v do not
+    // mix: the system is two copies of one matrix, u unknowns first, then v unknowns in the same
+    // order, and only one copy is factorized.
     const int ns = 2 * L_.vector_vars;
+    decoupled_ = true;
+    for(const auto& P : L_.paths) decoupled_ = decoupled_ && P.matching % 2 == 0;
+    for(const auto& w : L_.wedges) decoupled_ = decoupled_ && w.rho % 2 == 0;
+    for(int j = 0; j < ns; j += 2) decoupled_ = decoupled_ && (E_.pivot_row[j] < 0) == (E_.pivot_row[j + 1] < 0);
+    int count = 0;
+    for(int v = 0; v < nv; ++v)
+      if(L_.has_ref[v] && !is_pinned[v] && M_->vertex_halfedge[v] >= 0) ++count;
+    for(int j = 0; j < ns; j += 2) count += E_.pivot_row[j] < 0 ? 1 : 0;
+    half_ = decoupled_ ? count : 0;
+    // index of the (c = 0: first, 1: second) scalar of the k-th unknown pair
+    auto index = [&](int k, int c) { return decoupled_ ? k + c * count : 2 * k + c; };
+    ref_.assign(nv, -1);
+    int k = 0;
+    for(int v = 0; v < nv; ++v)
+      if(L_.has_ref[v] && !is_pinned[v] && M_->vertex_halfedge[v] >= 0) ref_[v] = k++;
     std::vector<int> free_index(ns, -1);
+    for(int j = 0; j < ns; j += 2)
+      if(E_.pivot_row[j] < 0)
+      {
+        free_index[j] = index(k, 0);
+        free_index[j + 1] = index(k, 1);
+        ++k;
+      }
+    n_ = 2 * count;
     for(int j = 0; j < ns; ++j)
-      if(E_.pivot_row[j] < 0) { free_index[j] = n_++; fixed_.push_back(free_index[j]); }
+      if(free_index[j] >= 0) fixed_.push_back(free_index[j]);
+    ref_index_ = [index](int r, int c) { return index(r, c); };
     // every scalar interface unknown as a form over the unknowns
     interface_forms_.assign(ns, internal::Form());
     for(int j = 0; j < ns; ++j)
@@ -366,8 +430,8 @@ private:
         const internal::Mat2 R = internal::rotation(w.rho);
         for(int c = 0; c < 2; ++c)
         {
-          if(R(0, c) != 0) fu.emplace_back(r + c, R(0, c));
-          if(R(1, c) != 0) fv.emplace_back(r + c, R(1, c));
+          if(R(0, c) != 0) fu.emplace_back(ref_index_(r, c), R(0, c));
+          if(R(1, c) != 0) fv.emplace_back(ref_index_(r, c), R(1, c));
         }
       }
       for(const internal::Term& t : w.terms)
@@ -379,57 +443,156 @@ private:
     }
   }
 
-  // H = Σ_f A_f (DᵀD ⊗ forms), g1 = Σ_f A_f Dᵀ K (density 1); DESIGN §3's energy
-  // E = Σ_f A_f (|∇u − s K0|² + |∇v − s K1|²), with the combed frame (K_{f,s_f}, K_{f,s_f+1}).
-  template <class FaceFrameMap, class FIM>
-  void assemble(const FaceFrameMap& frames, const std::vector<int>& rotation, const FIM& fim)
+  // Per face: area, the gradient operator D (2×3, in the face basis, corners in the order of
+  // Face_basis::p), the combed frame (K_{f,s_f}, K_{f,s_f+1}) projected to the face, the corner
+  // wedges.
+  struct Face_data
   {
-    std::vector<Eigen::Triplet<double>> T;
-    T.reserve(std::size_t(M_->nf) * 40);
-    g1_ = Eigen::VectorXd::Zero(n_);
-    c1_ = 0;
+    double area;
+    Eigen::Matrix<double, 2, 3> D;
+    Eigen::Vector2d k[2];
+    int wedge[3];
+  };
+
+  template <class FaceFrameMap, class FIM>
+  void prepare_faces(const FaceFrameMap& frames, const std::vector<int>& rotation, const FIM& fim)
+  {
+    face_.resize(M_->nf);
     for(face_descriptor fd : faces(tm_))
     {
       const int f = int(get(fim, fd));
       const internal::Face_basis B = M_->basis(f);
+      Face_data& F = face_[f];
       const int h0 = M_->face_halfedge[f], h1 = M_->next[h0], h2 = M_->next[h1];
       const int corner[3] = {h2, h0, h1}; // halfedges pointing to B.p[0], B.p[1], B.p[2]
-      Eigen::Matrix<double, 2, 3> D;
+      F.area = B.area;
       for(int i = 0; i < 3; ++i)
       {
         const internal::Vec3 g = B.n.cross(B.p[(i + 2) % 3] - B.p[(i + 1) % 3]) / (2 * B.area);
-        D(0, i) = g.dot(B.e);
-        D(1, i) = g.dot(B.b);
+        F.D(0, i) = g.dot(B.e);
+        F.D(1, i) = g.dot(B.b);
+        F.wedge[i] = L_.wedge_of[corner[i]];
       }
       const auto frame = get(frames, fd);
-      const internal::Vec3 k[2] = {internal::to_vec3(frame[rotation[f]]), internal::to_vec3(frame[rotation[f] + 1])};
-      const Eigen::Matrix3d Q = B.area * D.transpose() * D;
+      for(int c = 0; c < 2; ++c)
+      {
+        const internal::Vec3 kp = B.project(internal::to_vec3(frame[rotation[f] + c]));
+        F.k[c] = Eigen::Vector2d(kp.dot(B.e), kp.dot(B.b));
+      }
+    }
+  }
+
+  // H = Σ_f w_f A_f DᵀD on the u and the v forms, g1 = Σ_f w_f A_f Dᵀ K (density 1): the
+  // normal equations of DESIGN §3's energy E = Σ_f A_f (|∇u − s K0|² + |∇v − s K1|²), with
+  // face weights w_f (1 unless stiffened). The sparsity pattern does not depend on the weights.
+  void assemble()
+  {
+    std::vector<Eigen::Triplet<double>> T;
+    T.reserve(std::size_t(M_->nf) * 40);
+    g1_ = Eigen::VectorXd::Zero(n_);
+    for(int f = 0; f < M_->nf; ++f)
+    {
+      const Face_data& F = face_[f];
+      const double a = weight_[f] * F.area;
+      const Eigen::Matrix3d Q = a * F.D.transpose() * F.D;
       for(int c = 0; c < 2; ++c) // c = 0: u, c = 1: v
       {
-        const internal::Vec3 kp = B.project(k[c]);
-        const Eigen::Vector2d k2(kp.dot(B.e), kp.dot(B.b));
-        const Eigen::Vector3d b = B.area * D.transpose() * k2;
-        c1_ += B.area * k2.squaredNorm();
+        const Eigen::Vector3d b = a * F.D.transpose() * F.k[c];
         for(int i = 0; i < 3; ++i)
-        {
-          const internal::Form& fi = forms_[2 * L_.wedge_of[corner[i]] + c];
-          for(const auto& ti : fi)
+          for(const auto& ti : forms_[2 * F.wedge[i] + c])
           {
             g1_[ti.first] += b[i] * ti.second;
             for(int j = 0; j < 3; ++j)
-              for(const auto& tj : forms_[2 * L_.wedge_of[corner[j]] + c])
+              for(const auto& tj : forms_[2 * F.wedge[j] + c])
                 T.emplace_back(ti.first, tj.first, Q(i, j) * ti.second * tj.second);
           }
-        }
       }
     }
     H_.resize(n_, n_);
     H_.setFromTriplets(T.begin(), T.end());
   }
 
+  void factorize(bool same_pattern)
+  {
+    const bool ok = solver_.factorize(H_, half_, same_pattern);
+    ++factorizations_;
+    if(!ok) throw Numerical_failure("the sparse factorization of the QuadCover system failed");
+  }
+
+  // Density-independent solutions: y1 = H^-1 g1 and S, the block of H^-1 on the integer unknowns.
+  void precompute()
+  {
+    y1_ = solver_.solve(g1_);
+    const int nF = int(fixed_.size());
+    S_.resize(nF, nF);
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(n_), z;
+    for(int k = 0; k < nF; ++k)
+    {
+      e[fixed_[k]] = 1;
+      z = solver_.solve(e);
+      e[fixed_[k]] = 0;
+      for(int j = 0; j < nF; ++j) S_(j, k) = z[fixed_[j]];
+    }
+    if(!y1_.allFinite() || !S_.allFinite())
+      throw Numerical_failure("the QuadCover solve gave non-finite values");
+  }
+
+  void refactorize()
+  {
+    assemble();
+    factorize(true);
+    precompute();
+    stiffened_ = false;
+    for(double w : weight_) stiffened_ = stiffened_ || w != 1.0;
+  }
+
+  std::vector<Eigen::Vector2d> wedge_values(const Eigen::VectorXd& y) const
+  {
+    std::vector<Eigen::Vector2d> w(L_.wedges.size());
+    for(std::size_t i = 0; i < w.size(); ++i)
+      w[i] = Eigen::Vector2d(internal::evaluate(forms_[2 * i], y), internal::evaluate(forms_[2 * i + 1], y));
+    return w;
+  }
+
+  // Per-face Jacobian error |∇(u, v) − s K| relative to |s K|, and whether the face is flipped
+  // (det ≤ 0: the same as a non-positive (u, v) triangle).
+  std::pair<double, bool> distortion(const std::vector<Eigen::Vector2d>& w, int f, double s) const
+  {
+    const Face_data& F = face_[f];
+    Eigen::Matrix<double, 2, 3> uv;
+    for(int i = 0; i < 3; ++i) uv.col(i) = w[F.wedge[i]];
+    const Eigen::Matrix2d J = uv * F.D.transpose(); // rows: ∇u, ∇v in the face basis
+    Eigen::Matrix2d K;
+    K.row(0) = s * F.k[0].transpose();
+    K.row(1) = s * F.k[1].transpose();
+    return {(J - K).norm() / (std::max)(K.norm(), 1e-300), J.determinant() <= 0};
+  }
+
+  // Stiffening: the weight of every flipped face is tripled, so that the next solve pulls its
+  // Jacobian toward the frame (the factor was chosen on the shared meshes among additive and
+  // multiplicative rules: it removed the most fold-overs per round).
+  void stiffen(const Eigen::VectorXd& y, double s)
+  {
+    const std::vector<Eigen::Vector2d> w = wedge_values(y);
+    for(int f = 0; f < M_->nf; ++f)
+      if(distortion(w, f, s).second) weight_[f] *= 3;
+  }
+
+  // E = Σ_f A_f (|∇u − s K0|² + |∇v − s K1|²), with unit weights.
   double energy(const Eigen::VectorXd& y, double s) const
   {
-    return y.dot(H_ * y) - 2 * s * g1_.dot(y) + s * s * c1_;
+    const std::vector<Eigen::Vector2d> w = wedge_values(y);
+    double e = 0;
+    for(int f = 0; f < M_->nf; ++f)
+    {
+      const Face_data& F = face_[f];
+      for(int c = 0; c < 2; ++c)
+      {
+        const Eigen::Vector3d x(w[F.wedge[0]][c], w[F.wedge[1]][c], w[F.wedge[2]][c]);
+        e += F.area * (F.D * x - s * F.k[c]).squaredNorm();
+      }
+    }
+    return e;
   }
 
   // Constrained minimizer with y_F = integers: y = y0 + H^-1 E_F λ, S λ = c − y0_F (S the
@@ -533,13 +696,18 @@ private:
   internal::Seamless_layout L_;
   internal::Eliminated_relations E_;
   std::vector<int> ref_, fixed_;
+  std::function<int(int, int)> ref_index_;
+  bool decoupled_ = false;
+  int half_ = 0; // > 0: H is two equal diagonal blocks of this size
   std::vector<internal::Form> forms_, interface_forms_;
   int n_ = 0;
   Eigen::SparseMatrix<double> H_;
+  std::vector<Face_data> face_;
+  std::vector<double> weight_;
+  bool stiffened_ = false;
   Eigen::VectorXd g1_, y1_;
-  double c1_ = 0;
   Eigen::MatrixXd S_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+  internal::Spd_solver solver_;
   std::size_t factorizations_ = 0;
   std::vector<std::pair<std::string, double>> timings_;
 };
@@ -547,6 +715,9 @@ private:
 /// \ingroup PkgQuadCoverRef
 /// Computes a seamless QuadCover parameterization of `tm` guided by `frames` and writes the
 /// corner texture coordinates into `uv`: the one-shot form of `Seamless_parameterizer`.
+/// \param tm the mesh, as in the constructor of `Seamless_parameterizer`
+/// \param frames the frame field
+/// \param uv receives the map, as in `Seamless_parameterizer::solve()`
 /// \param np the named parameters of both `Seamless_parameterizer`'s constructor and `solve()`
 template <class TriangleMesh, class FaceFrameMap, class UVMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>

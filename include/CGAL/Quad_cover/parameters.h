@@ -19,6 +19,8 @@ enum density_t { density };
 enum target_edge_length_t { target_edge_length };
 enum rounding_t { rounding };
 enum integer_singularities_t { integer_singularities };
+enum linear_solver_t { linear_solver };
+enum stiffening_rounds_t { stiffening_rounds };
 } // namespace internal_np
 
 /// \ingroup PkgQuadCoverRef
@@ -86,6 +88,18 @@ Option<R, internal_np::rounding_t> rounding(R r)
 /// parameter plane, which makes the map an integer-grid map (default `false`).
 inline Option<bool, internal_np::integer_singularities_t> integer_singularities(bool b)
 { return Option<bool, internal_np::integer_singularities_t>(b); }
+
+/// The sparse solver of the QuadCover system, a `Linear_solver` value (default
+/// `Linear_solver::automatic`: CHOLMOD when the package was built with it, else Eigen's LDLT).
+template <class S>
+Option<S, internal_np::linear_solver_t> linear_solver(S s)
+{ return Option<S, internal_np::linear_solver_t>(s); }
+
+/// Rounds of stiffening against fold-overs (default 0): after a solve, the flipped and the most
+/// distorted faces get a larger weight in the energy and the map is solved again with the same
+/// sparsity pattern (the symbolic factorization is reused), at most this many times.
+inline Option<int, internal_np::stiffening_rounds_t> stiffening_rounds(int n)
+{ return Option<int, internal_np::stiffening_rounds_t>(n); }
 
 /// Returns its only argument.
 template <class T, class Tag, class Base>

@@ -6,6 +6,8 @@
 /// The reference cases of the manual (DESIGN §7), generated in code: a sphere with a vertex at
 /// each pole, a torus of revolution about z, and the graph of z = sin x · cos y.
 
+#include <CGAL/Quad_cover/frame_field.h>
+
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <array>
@@ -144,6 +146,31 @@ void make_sin_cos_graph(PolygonMesh& pm, std::size_t cells_per_pi)
       }
     }
   internal::soup_to_mesh(v, t, pm);
+}
+
+/// \ingroup PkgQuadCoverRef
+/// The cube-projection cross field of a sphere-like surface (symmetry order 4): on each face,
+/// `K0` is the tangent projection of the coordinate axis that follows, cyclically (x → y → z →
+/// x), the axis closest to the face normal; `K1 = n × K0`. On a sphere centred at the origin it
+/// has eight singularities of index +1/4, near the corners of the cube.
+/// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \returns the report of `frames_from_vectors()`
+template <class TriangleMesh, class FaceFrameMap>
+Frame_field_report cube_projection_frame_field(const TriangleMesh& tm, FaceFrameMap frames)
+{
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  using Vector_3 = typename GetGeomTraits<TriangleMesh>::type::Vector_3;
+  const auto vpm = get_const_property_map(CGAL::vertex_point, tm);
+  auto axis = boost::make_function_property_map<face_descriptor>([&](face_descriptor f) {
+    const auto h = halfedge(f, tm);
+    const internal::Vec3 a = internal::to_vec3(get(vpm, source(h, tm))), b = internal::to_vec3(get(vpm, target(h, tm))),
+                         c = internal::to_vec3(get(vpm, target(next(h, tm), tm)));
+    const internal::Vec3 n = (b - a).cross(c - a).cwiseAbs();
+    const int i = n.x() >= n.y() && n.x() >= n.z() ? 0 : (n.y() >= n.z() ? 1 : 2);
+    const int j = (i + 1) % 3;
+    return Vector_3(j == 0 ? 1 : 0, j == 1 ? 1 : 0, j == 2 ? 1 : 0);
+  });
+  return frames_from_vectors(tm, axis, frames);
 }
 
 } // namespace Quad_cover

@@ -24,6 +24,9 @@ namespace Quad_cover {
 /// (any polygon size) to `out`: a file MeshLab and Blender open with its texture.
 /// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point (value of the corner of
 ///         `face(h)` at `target(h)`), as written by `Seamless_parameterizer::solve()`
+/// \param out the stream written to
+/// \param pm the mesh
+/// \param uv the texture coordinates of the corners of every face
 /// \param np `vertex_point_map`, `vertex_index_map`
 template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void write_obj(std::ostream& out, const PolygonMesh& pm, const UVMap& uv,

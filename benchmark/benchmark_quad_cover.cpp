@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Times every stage of the QuadCover pipeline (field, matching, singularities, cut graph,
+// layout, assembly, factorization, solve, rounding) and the peak memory, and, for reference, one
+// sparse Cholesky factorization + solve of the same mesh's cotangent Laplacian; prints one JSON
+// line per run with the ratio total / Laplacian.
+//
+// Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube] [mesh.off ...]
+//   generated cases: torus (around:z, N = 1, no singularity), sphere (height:z, N = 1, two +1
+//   poles), cube (icosphere with the cube-projection cross field, N = 4, eight cones);
+//   face counts are approximate (a torus grid, or the icosphere level nearest in log scale).
+#include <CGAL/Quad_cover.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <Eigen/SparseCholesky>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace QC = CGAL::Quad_cover;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+namespace {
+
+double peak_rss_mib()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// One Cholesky factorization + solve of the cotangent Laplacian (plus a tiny mass term so that
+// it is definite) with the same sparse solver as the QuadCover solve: the reference cost of "a
+// sparse factorization of the mesh's size".
+double laplacian_seconds(const Mesh& m)
+{
+  const auto t = std::chrono::steady_clock::now();
+  std::vector<Eigen::Triplet<double>> T;
+  T.reserve(num_faces(m) * 12);
+  for(auto f : faces(m))
+  {
+    auto h = halfedge(f, m);
+    for(int k = 0; k < 3; ++k, h = next(h, m))
+    {
+      const auto a = source(h, m), b = target(h, m), c = target(next(h, m), m);
+      const K::Vector_3 u = m.point(a) - m.point(c), v = m.point(b) - m.point(c);
+      const double cot = (u * v) / std::sqrt(CGAL::cross_product(u, v).squared_length());
+      T.emplace_back(a, b, -0.5 * cot);
+      T.emplace_back(b, a, -0.5 * cot);
+      T.emplace_back(a, a, 0.5 * cot + 1e-8);
+      T.emplace_back(b, b, 0.5 * cot + 1e-8);
+    }
+  }
+  Eigen::SparseMatrix<double> L(num_vertices(m), num_vertices(m));
+  L.setFromTriplets(T.begin(), T.end());
+  QC::internal::Spd_solver solver(QC::internal::Spd_solver::cholmod_available()); // the solve's own solver
+  solver.factorize(L);
+  const Eigen::VectorXd x = solver.solve(Eigen::VectorXd::Ones(num_vertices(m)));
+  if(!x.allFinite()) std::cerr << "benchmark: Laplacian solve failed\n";
+  return seconds_since(t);
+}
+
+void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
+{
+  std::ostringstream line;
+  auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
+  auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  auto t = std::chrono::steady_clock::now();
+  QC::Frame_field_report field;
+  if(field_kind == "around") field = QC::rotation_frame_field(mesh, QC::Axis::z, frames);
+  else if(field_kind == "height") field = QC::height_frame_field(mesh, QC::Axis::z, frames);
+  else field = QC::cube_projection_frame_field(mesh, frames);
+  const double t_field = seconds_since(t);
+  t = std::chrono::steady_clock::now();
+  QC::Seamless_parameterizer<Mesh> p(mesh, frames, QC::parameters::symmetry_order(field.symmetry_order));
+  const auto r = p.solve(uv);
+  const double total = t_field + seconds_since(t);
+  const double lap = laplacian_seconds(mesh);
+  line << "{\"benchmark\": \"quad_cover\", \"mesh\": \"" << name << "\", \"field\": \"" << field_kind
+       << "\", \"faces\": " << num_faces(mesh) << ", \"unknowns\": " << p.number_of_unknowns()
+       << ", \"decoupled\": " << (p.decoupled() ? "true" : "false")
+       << ", \"solver\": \"" << (QC::internal::Spd_solver::cholmod_available() ? "cholmod" : "eigen_ldlt") << "\""
+       << ", \"singularities\": " << r.singularities.size() << ", \"cut_paths\": " << r.cut_paths.size()
+       << ", \"flipped_faces\": " << r.flipped_faces << ", \"seam_max_error\": " << r.seam_max_error
+       << ", \"field_s\": " << t_field;
+  for(const auto& st : r.timings) line << ", \"" << st.first << "_s\": " << st.second;
+  line << ", \"total_s\": " << total << ", \"laplacian_s\": " << lap << ", \"ratio_to_laplacian\": " << total / lap
+       << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";
+  std::cout << line.str() << std::endl;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<double> sizes = {1e4, 1e5, 1e6};
+  std::string kind = "torus";
+  std::vector<std::string> files;
+  for(int i = 1; i < argc; ++i)
+  {
+    if(!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
+    {
+      sizes.clear();
+      std::stringstream s(argv[++i]);
+      std::string x;
+      while(std::getline(s, x, ',')) sizes.push_back(std::stod(x));
+    }
+    else if(!std::strcmp(argv[i], "--case") && i + 1 < argc) kind = argv[++i];
+    else files.push_back(argv[i]);
+  }
+  try
+  {
+    if(files.empty())
+      for(double n : sizes)
+      {
+        Mesh m;
+        if(kind == "torus")
+        {
+          const std::size_t nv = std::size_t(std::round(std::sqrt(n / 4))), nu = 2 * nv; // 2·nu·nv faces
+          QC::make_torus(m, 2.0, 0.7, nu, nv);
+          run("torus", "around", m);
+        }
+        else
+        {
+          const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
+          QC::make_icosphere(m, level);
+          run("icosphere", kind == "sphere" ? "height" : "cube", m);
+        }
+      }
+    for(const auto& f : files)
+    {
+      Mesh m;
+      QC::read_triangle_mesh(f, m);
+      run(f, kind == "cube" ? "cube" : "height", m);
+    }
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "benchmark_quad_cover: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -4,7 +4,10 @@
 // sparse Cholesky factorization + solve of the same mesh's cotangent Laplacian; prints one JSON
 // line per run with the ratio total / Laplacian.
 //
-// Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube] [mesh.off ...]
+// Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube]
+//                             [--stiffening R] [--subdivide K] [mesh.off ...]
+//   --stiffening R: also solve with up to R stiffening rounds and report the flipped faces with
+//   and without (default 3; 0 skips it); --subdivide K: Loop-subdivide each mesh file K times.
 //   generated cases: torus (around:z, N = 1, no singularity), sphere (height:z, N = 1, two +1
 //   poles), cube (icosphere with the cube-projection cross field, N = 4, eight cones);
 //   face counts are approximate (a torus grid, or the icosphere level nearest in log scale).
@@ -12,6 +15,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/subdivision_method_3.h>
 
 #include <Eigen/SparseCholesky>
 
@@ -73,6 +77,8 @@ double laplacian_seconds(const Mesh& m)
   return seconds_since(t);
 }
 
+int stiffening = 3;
+
 void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
 {
   std::ostringstream line;
@@ -89,6 +95,17 @@ void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
   const auto r = p.solve(uv);
   const double total = t_field + seconds_since(t);
   const double lap = laplacian_seconds(mesh);
+  std::size_t stiffened_flips = r.flipped_faces;
+  int rounds = 0;
+  double t_stiff = 0;
+  if(stiffening > 0 && r.flipped_faces > 0)
+  {
+    t = std::chrono::steady_clock::now();
+    const auto rs = p.solve(uv, QC::parameters::stiffening_rounds(stiffening));
+    t_stiff = seconds_since(t);
+    stiffened_flips = rs.flipped_faces;
+    rounds = rs.stiffening_rounds;
+  }
   line << "{\"benchmark\": \"quad_cover\", \"mesh\": \"" << name << "\", \"field\": \"" << field_kind
        << "\", \"faces\": " << num_faces(mesh) << ", \"unknowns\": " << p.number_of_unknowns()
        << ", \"decoupled\": " << (p.decoupled() ? "true" : "false")
@@ -97,6 +114,8 @@ void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
        << ", \"flipped_faces\": " << r.flipped_faces << ", \"seam_max_error\": " << r.seam_max_error
        << ", \"field_s\": " << t_field;
   for(const auto& st : r.timings) line << ", \"" << st.first << "_s\": " << st.second;
+  line << ", \"flipped_faces_stiffened\": " << stiffened_flips << ", \"stiffening_rounds\": " << rounds
+       << ", \"stiffening_s\": " << t_stiff;
   line << ", \"total_s\": " << total << ", \"laplacian_s\": " << lap << ", \"ratio_to_laplacian\": " << total / lap
        << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";
   std::cout << line.str() << std::endl;
@@ -108,6 +127,7 @@ int main(int argc, char** argv)
 {
   std::vector<double> sizes = {1e4, 1e5, 1e6};
   std::string kind = "torus";
+  int subdivisions = 0;
   std::vector<std::string> files;
   for(int i = 1; i < argc; ++i)
   {
@@ -119,6 +139,8 @@ int main(int argc, char** argv)
       while(std::getline(s, x, ',')) sizes.push_back(std::stod(x));
     }
     else if(!std::strcmp(argv[i], "--case") && i + 1 < argc) kind = argv[++i];
+    else if(!std::strcmp(argv[i], "--stiffening") && i + 1 < argc) stiffening = std::atoi(argv[++i]);
+    else if(!std::strcmp(argv[i], "--subdivide") && i + 1 < argc) subdivisions = std::atoi(argv[++i]);
     else files.push_back(argv[i]);
   }
   try
@@ -144,7 +166,9 @@ int main(int argc, char** argv)
     {
       Mesh m;
       QC::read_triangle_mesh(f, m);
-      run(f, kind == "cube" ? "cube" : "height", m);
+      if(subdivisions > 0)
+        CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(subdivisions));
+      run(f + (subdivisions > 0 ? " loop" + std::to_string(subdivisions) : std::string()), kind == "cube" ? "cube" : "height", m);
     }
   }
   catch(const std::exception& e)

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <limits>
+#include <map>
 
 using UV = Mesh::Property_map<halfedge_descriptor, K::Point_2>;
 using Report = QC::Seamless_parameterizer<Mesh>::Report;
@@ -264,4 +265,53 @@ BOOST_AUTO_TEST_CASE(stiffening_does_not_add_flips_and_keeps_the_map_seamless)
   BOOST_CHECK_EQUAL(back.flipped_faces, plain.flipped_faces);
   BOOST_CHECK_CLOSE(back.energy, plain.energy, 1e-6);
   BOOST_CHECK_THROW(p.solve(uv, QC::parameters::stiffening_rounds(-1)), QC::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(the_map_does_not_depend_on_the_vertex_order)
+{
+  // The same surface with its vertices listed in reverse order (faces in the same order, each
+  // with the same first corner) gives the same texture coordinates at every face corner.
+  for(const std::string name : {"3holes.off", "demosthenes_lowres.off", "skull_lowres.off"})
+  {
+    const bool cross = name == "skull_lowres.off"; // N = 4 with many cones and cut-graph junctions
+    Mesh a = read_mesh(name);
+    const std::size_t n = num_vertices(a);
+    std::vector<vertex_descriptor> image(n); // vertex i of a is vertex n - 1 - i of r
+    for(std::size_t i = 0; i < n; ++i) image[i] = vertex_descriptor(std::uint32_t(n - 1 - i));
+    Mesh r;
+    for(std::size_t i = 0; i < n; ++i) r.add_vertex(a.point(vertex_descriptor(std::uint32_t(n - 1 - i))));
+    for(auto f : faces(a))
+    {
+      std::vector<vertex_descriptor> corners;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, a), a)) corners.push_back(image[v]);
+      BOOST_REQUIRE(r.add_face(corners) != Mesh::null_face());
+    }
+    std::vector<Report> reports;
+    std::vector<std::map<std::pair<std::size_t, std::size_t>, K::Point_2>> corner_uv(2);
+    for(int k = 0; k < 2; ++k)
+    {
+      Mesh& m = k == 0 ? a : r;
+      auto frames = frame_map(m);
+      if(cross)
+        QC::frames_from_vectors(m, CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(0.2, 0.9, 0.4)), frames);
+      else
+        QC::height_frame_field(m, QC::Axis::y, frames);
+      UV uv = uv_map(m);
+      reports.push_back(QC::parameterize(m, frames, uv, QC::parameters::symmetry_order(cross ? 4 : 1)));
+      for(auto h : halfedges(m))
+        if(!is_border(h, m))
+        {
+          const std::size_t v = k == 0 ? std::size_t(target(h, m)) : n - 1 - std::size_t(target(h, m));
+          corner_uv[k][{std::size_t(face(h, m)), v}] = uv[h];
+        }
+    }
+    BOOST_CHECK_CLOSE(reports[0].energy, reports[1].energy, 1e-9);
+    double diff = 0;
+    for(const auto& c : corner_uv[0])
+    {
+      const auto& q = corner_uv[1].at(c.first);
+      diff = (std::max)(diff, std::abs(c.second.x() - q.x()) + std::abs(c.second.y() - q.y()));
+    }
+    BOOST_TEST_CONTEXT(name) { BOOST_CHECK_LT(diff, 1e-9); }
+  }
 }

@@ -103,7 +103,20 @@ inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std
   for(int v = 0; v < nv; ++v)
     node[v] = degree[v] > 0 && (degree[v] != 2 || singular[v] || on_border[v]);
 
-  // Outgoing cut halfedges of v, counter-clockwise (starting after the border on boundary vertices).
+  // Everything below is numbered in an order that depends on the geometry only (points in
+  // lexicographic order), not on the vertex or halfedge indices, so that the elimination picks
+  // the same free unknowns, and the solve gives the same map, whatever the vertex order.
+  auto less_point = [&](int a, int b) {
+    const Vec3 &p = M.point[a], &q = M.point[b];
+    return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3) ||
+           (p == q && a < b);
+  };
+  std::vector<int> order(nv);
+  for(int v = 0; v < nv; ++v) order[v] = v;
+  std::sort(order.begin(), order.end(), less_point);
+
+  // Halfedges pointing to v, counter-clockwise: after the border on boundary vertices, else
+  // from the one whose source comes first in point order.
   auto incoming = [&](int v) {
     std::vector<int> in;
     int h = M.vertex_halfedge[v];
@@ -114,6 +127,13 @@ inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std
       if(M.is_border(M.opposite[h])) break;
       h = M.ccw_in(h);
     } while(h != start);
+    if(!M.is_border(M.opposite[in.back()]))
+    {
+      std::size_t first = 0;
+      for(std::size_t k = 1; k < in.size(); ++k)
+        if(less_point(M.source(in[k]), M.source(in[first]))) first = k;
+      std::rotate(in.begin(), in.begin() + first, in.end());
+    }
     return in;
   };
 
@@ -141,22 +161,23 @@ inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std
         throw Numerical_failure("the matching is not constant along a cut path (the cut graph is inconsistent)");
     L.paths.push_back(P);
   };
-  for(int v = 0; v < nv; ++v)
+  for(int v : order)
     if(node[v])
       for(int g : incoming(v))
         if(cut[g] && L.path_of[g] < 0) trace(M.opposite[g]);
-  for(int h = 0; h < nh; ++h)
-    if(cut[h] && L.path_of[h] < 0)
-    {
-      node[M.source(h)] = 1;
-      trace(h);
-    }
+  for(int v : order) // cycles without a node: start at their first vertex in point order
+    for(int g : incoming(v))
+      if(cut[g] && L.path_of[g] < 0)
+      {
+        node[v] = 1;
+        trace(M.opposite[g]);
+      }
 
   // 2. Vector unknowns: one per path, one per cone with integer singular positions.
   L.vector_vars = int(L.paths.size());
   L.cone_var.assign(nv, -1);
   L.has_ref.assign(nv, 1);
-  for(int v = 0; v < nv; ++v)
+  for(int v : order)
     if(type[v] != 0)
     {
       if(integer_singularities) L.cone_var[v] = L.vector_vars++;
@@ -167,7 +188,7 @@ inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std
   L.wedge_of.assign(nh, -1);
   std::vector<Eigen::RowVectorXd> rows;
   const int ns = 2 * L.vector_vars;
-  for(int v = 0; v < nv; ++v)
+  for(int v : order)
   {
     if(M.vertex_halfedge[v] < 0) continue;
     std::vector<int> in = incoming(v);

@@ -126,6 +126,8 @@ BOOST_AUTO_TEST_CASE(rounding_none_leaves_gaps_that_direct_and_greedy_round)
   auto frames = frame_map(m);
   QC::frames_from_vectors(m, CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(0.3, 0.8, 0.5)), frames);
   QC::Seamless_parameterizer<Mesh> p(m, frames);
+  const std::size_t factorized = p.factorizations(); // the system, and the system with gaps fixed
+  BOOST_CHECK_EQUAL(factorized, 2u);
   UV uv = uv_map(m);
   const double density = 7.3;
   const Report none = p.solve(uv, QC::parameters::combine(QC::parameters::rounding(QC::Rounding::none), QC::parameters::density(density)));
@@ -141,7 +143,7 @@ BOOST_AUTO_TEST_CASE(rounding_none_leaves_gaps_that_direct_and_greedy_round)
     for(const auto& P : r.cut_paths)
       for(double d : P.gap) BOOST_CHECK_EQUAL(d, std::round(d));
   }
-  BOOST_CHECK_EQUAL(p.factorizations(), 1u); // three solves, one factorization
+  BOOST_CHECK_EQUAL(p.factorizations(), factorized); // three solves, no new factorization
 }
 
 BOOST_AUTO_TEST_CASE(design_cases_and_shared_meshes_are_seamless)
@@ -191,6 +193,7 @@ BOOST_AUTO_TEST_CASE(class_and_free_function_agree_and_density_reuses_the_factor
   UV b = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv_b").first;
   const Report ra = QC::parameterize(m, frames, a, np);
   QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::symmetry_order(1));
+  const std::size_t factorized = p.factorizations();
   BOOST_CHECK(p.decoupled()); // N = 1: only matchings 0, u and v systems share one matrix
   const Report rb = p.solve(b, QC::parameters::density(5.0));
   for(auto h : halfedges(m))
@@ -198,8 +201,8 @@ BOOST_AUTO_TEST_CASE(class_and_free_function_agree_and_density_reuses_the_factor
   BOOST_CHECK_EQUAL(ra.energy, rb.energy);
   // a second density: no second factorization, and a seamless map again
   const Report rc = p.solve(b, QC::parameters::target_edge_length(0.05));
-  BOOST_CHECK_EQUAL(p.factorizations(), 1u);
-  BOOST_CHECK_EQUAL(rc.factorizations, 1u);
+  BOOST_CHECK_EQUAL(p.factorizations(), factorized);
+  BOOST_CHECK_EQUAL(rc.factorizations, factorized);
   BOOST_CHECK_CLOSE(rc.density, 20.0, 1e-12);
   check_map(m, b, rc, true, "second density");
   // bad options
@@ -250,6 +253,7 @@ BOOST_AUTO_TEST_CASE(stiffening_does_not_add_flips_and_keeps_the_map_seamless)
   auto frames = frame_map(m);
   QC::frames_from_vectors(m, CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(0.2, 0.9, 0.4)), frames);
   QC::Seamless_parameterizer<Mesh> p(m, frames);
+  const std::size_t factorized = p.factorizations();
   UV uv = uv_map(m);
   const Report plain = p.solve(uv);
   const Report stiff = p.solve(uv, QC::parameters::stiffening_rounds(4));
@@ -258,7 +262,7 @@ BOOST_AUTO_TEST_CASE(stiffening_does_not_add_flips_and_keeps_the_map_seamless)
   BOOST_CHECK_LE(stiff.stiffening_rounds, 4);
   BOOST_TEST_MESSAGE("stiffening: " << plain.flipped_faces << " -> " << stiff.flipped_faces << " flipped faces");
   check_map(m, uv, stiff, true, "stiffened");
-  BOOST_CHECK_EQUAL(p.factorizations(), 1u + std::size_t(stiff.stiffening_rounds));
+  BOOST_CHECK_EQUAL(p.factorizations(), factorized * (1 + std::size_t(stiff.stiffening_rounds)));
   // the next solve starts from unit weights again: the plain map comes back
   UV again = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv_again").first;
   const Report back = p.solve(again);

@@ -38,6 +38,7 @@ int main(int argc, char* argv[])
   // The texture coordinates: one point per corner, the value of the corner of face(h) at target(h).
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   // Default density (50 / bounding-box diagonal) and rounding (Rounding::direct).
+  const std::size_t factorized = parameterizer.factorizations(); // by the constructor
   const QC::Seamless_parameterizer<Mesh>::Report report = parameterizer.solve(uv);
   //! [parameterizer]
 
@@ -54,12 +55,12 @@ int main(int argc, char* argv[])
   //! [report]
 
   //! [second_density]
-  // Another target edge length: the same factorization, a few triangular solves.
+  // Another target edge length: the same factorizations, a few triangular solves.
   auto uv_fine = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv_fine").first;
   const auto fine = parameterizer.solve(uv_fine, QC::parameters::target_edge_length(0.05));
   std::cout << "target edge length 0.05: density " << fine.density << ", energy " << fine.energy
-            << ", seam error " << fine.seam_max_error << ", factorizations " << parameterizer.factorizations()
-            << "\n";
+            << ", seam error " << fine.seam_max_error << ", new factorizations "
+            << parameterizer.factorizations() - factorized << "\n";
   //! [second_density]
 
   //! [free_function]
@@ -77,7 +78,7 @@ int main(int argc, char* argv[])
   std::cout << "wrote " << output << "\n";
 
   const bool ok = report.seam_max_error <= 1e-9 && fine.seam_max_error <= 1e-9 && once.seam_max_error <= 1e-9 &&
-                  parameterizer.factorizations() == 1;
+                  parameterizer.factorizations() == factorized;
   if(ok) std::cout << "seamless parameterization: OK\n";
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

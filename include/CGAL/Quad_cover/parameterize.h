@@ -174,6 +174,8 @@ public:
                          const NamedParameters& np = CGAL::parameters::default_values())
     : tm_(tm),
       solver_(use_cholmod(CGAL::parameters::choose_parameter(
+        CGAL::parameters::get_parameter(np, internal_np::linear_solver), Linear_solver::automatic))),
+      solver_fixed_(use_cholmod(CGAL::parameters::choose_parameter(
         CGAL::parameters::get_parameter(np, internal_np::linear_solver), Linear_solver::automatic)))
   {
     using CGAL::parameters::choose_parameter;
@@ -264,7 +266,7 @@ public:
     }
     const Eigen::VectorXd y0 = s * y1_;
     r.energy_first_pass = energy(y0, s);
-    Eigen::VectorXd y = (rounding != Rounding::none && !fixed_.empty()) ? rounded(y0, rounding == Rounding::greedy) : y0;
+    Eigen::VectorXd y = (rounding != Rounding::none && !fixed_.empty()) ? rounded(y0, s, rounding == Rounding::greedy) : y0;
     std::size_t flips = flipped_faces(wedge_values(y));
     r.flipped_faces_before_stiffening = flips;
     // Stiffening: raise the weight of flipped faces, re-solve with the same pattern; keep the
@@ -275,7 +277,7 @@ public:
       stiffen(z, s); // the faces flipped in the latest map
       refactorize();
       const Eigen::VectorXd z0 = s * y1_;
-      z = (rounding != Rounding::none && !fixed_.empty()) ? rounded(z0, rounding == Rounding::greedy) : z0;
+      z = (rounding != Rounding::none && !fixed_.empty()) ? rounded(z0, s, rounding == Rounding::greedy) : z0;
       ++r.stiffening_rounds;
       const std::size_t f = flipped_faces(wedge_values(z));
       if(f < flips) { flips = f; y = z; }
@@ -312,8 +314,10 @@ public:
   const std::vector<Singularity<vertex_descriptor>>& singularities() const { return singularities_; }
   /// What the cut graph computation found (components, boundary loops, cut edges).
   const Cut_graph_report& cut_graph_report() const { return cut_; }
-  /// The number of sparse factorizations done so far: one by the constructor, plus one per
-  /// stiffening round and one for the first solve after a stiffened one (same pattern each).
+  /// The number of sparse factorizations done so far: two by the constructor (the system, and
+  /// the system with the integer unknowns fixed, for the rounded pass; one if there is no
+  /// integer unknown), and as many again per stiffening round and for the first solve after a
+  /// stiffened one (numerical only: same sparsity pattern).
   std::size_t factorizations() const { return factorizations_; }
   /// Whether the system splits into equal u and v blocks (only even matchings), so that only
   /// one block is factorized.
@@ -519,22 +523,25 @@ private:
     if(!ok) throw Numerical_failure("the sparse factorization of the QuadCover system failed");
   }
 
-  // Density-independent solutions: y1 = H^-1 g1 and S, the block of H^-1 on the integer unknowns.
+  // Density-independent: y1 = H^-1 g1 (the first pass is s·y1), and the factorization of H with
+  // the integer unknowns F fixed (their rows and columns replaced by the identity: the same
+  // sparsity pattern), which gives every rounded pass with one solve.
   void precompute()
   {
     y1_ = solver_.solve(g1_);
-    const int nF = int(fixed_.size());
-    S_.resize(nF, nF);
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(n_), z;
-    for(int k = 0; k < nF; ++k)
-    {
-      e[fixed_[k]] = 1;
-      z = solver_.solve(e);
-      e[fixed_[k]] = 0;
-      for(int j = 0; j < nF; ++j) S_(j, k) = z[fixed_[j]];
-    }
-    if(!y1_.allFinite() || !S_.allFinite())
-      throw Numerical_failure("the QuadCover solve gave non-finite values");
+    if(!y1_.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
+    S_.resize(0, 0); // the block of H^-1 on F, computed by greedy rounding when asked for
+    if(fixed_.empty()) return;
+    std::vector<char> is_fixed(n_, 0);
+    for(int k : fixed_) is_fixed[k] = 1;
+    H_fixed_ = H_;
+    for(int c = 0; c < H_fixed_.outerSize(); ++c)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(H_fixed_, c); it; ++it)
+        if(is_fixed[it.row()] || is_fixed[it.col()]) it.valueRef() = it.row() == it.col() ? 1.0 : 0.0;
+    const bool ok = solver_fixed_.factorize(H_fixed_, half_, fixed_factorized_);
+    fixed_factorized_ = true;
+    ++factorizations_;
+    if(!ok) throw Numerical_failure("the sparse factorization of the QuadCover system failed");
   }
 
   void refactorize()
@@ -595,25 +602,47 @@ private:
     return e;
   }
 
-  // Constrained minimizer with y_F = integers: y = y0 + H^-1 E_F λ, S λ = c − y0_F (S the
-  // block of H^-1 on F, computed once). Direct: all of F at once. Greedy: one unknown at a
-  // time, the one nearest to an integer first.
-  Eigen::VectorXd rounded(const Eigen::VectorXd& y0, bool greedy) const
+  // The minimizer with y_F = c: one solve with the fixed-F factorization,
+  // H_fixed y = s g1 − H_{:,F} c off F, y_F = c.
+  Eigen::VectorXd solve_fixed(const Eigen::VectorXd& c, double s) const
+  {
+    Eigen::VectorXd cf = Eigen::VectorXd::Zero(n_);
+    for(std::size_t k = 0; k < fixed_.size(); ++k) cf[fixed_[k]] = c[k];
+    Eigen::VectorXd rhs = s * g1_ - H_ * cf;
+    for(std::size_t k = 0; k < fixed_.size(); ++k) rhs[fixed_[k]] = c[k];
+    Eigen::VectorXd y = solver_fixed_.solve(rhs);
+    for(std::size_t k = 0; k < fixed_.size(); ++k) y[fixed_[k]] = c[k]; // exact integers
+    return y;
+  }
+
+  // Rounding of the integer unknowns F. Direct: all to their nearest integer at once. Greedy
+  // (as MIQ): one at a time, the one nearest to an integer first, the others following the
+  // constrained minimizer; that needs S = (H^-1)_FF (one solve per unknown of F, kept for later
+  // solves) and an incrementally grown Cholesky factor of S restricted to the fixed set.
+  Eigen::VectorXd rounded(const Eigen::VectorXd& y0, double s, bool greedy)
   {
     const int nF = int(fixed_.size());
     Eigen::VectorXd yF(nF);
     for(int k = 0; k < nF; ++k) yF[k] = y0[fixed_[k]];
-    Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nF);
-    if(!greedy)
+    Eigen::VectorXd c = yF.array().round().matrix();
+    if(greedy)
     {
-      Eigen::VectorXd c = yF.array().round().matrix();
-      lambda = S_.ldlt().solve(c - yF);
-    }
-    else
-    {
+      if(S_.rows() != nF)
+      {
+        S_.resize(nF, nF);
+        Eigen::VectorXd e = Eigen::VectorXd::Zero(n_), z;
+        for(int k = 0; k < nF; ++k)
+        {
+          e[fixed_[k]] = 1;
+          z = solver_.solve(e);
+          e[fixed_[k]] = 0;
+          for(int j = 0; j < nF; ++j) S_(j, k) = z[fixed_[j]];
+        }
+      }
       std::vector<int> set;
       std::vector<char> done(nF, 0);
-      Eigen::VectorXd c(nF), cur = yF;
+      Eigen::MatrixXd L = Eigen::MatrixXd::Zero(nF, nF); // Cholesky factor of S[set, set]
+      Eigen::VectorXd cur = yF;
       for(int step = 0; step < nF; ++step)
       {
         int best = -1;
@@ -622,26 +651,23 @@ private:
           if(!done[k] && std::abs(cur[k] - std::round(cur[k])) < dist) { dist = std::abs(cur[k] - std::round(cur[k])); best = k; }
         done[best] = 1;
         c[best] = std::round(cur[best]);
-        set.push_back(best);
         const int m = int(set.size());
-        Eigen::MatrixXd Ss(m, m);
-        Eigen::VectorXd rhs(m);
-        for(int a = 0; a < m; ++a)
-        {
-          rhs[a] = c[set[a]] - yF[set[a]];
-          for(int b = 0; b < m; ++b) Ss(a, b) = S_(set[a], set[b]);
-        }
-        const Eigen::VectorXd l = Ss.ldlt().solve(rhs);
-        lambda.setZero();
-        for(int a = 0; a < m; ++a) lambda[set[a]] = l[a];
-        cur = yF + S_ * lambda;
+        Eigen::VectorXd b(m);
+        for(int a = 0; a < m; ++a) b[a] = S_(set[a], best);
+        const Eigen::VectorXd l = L.topLeftCorner(m, m).triangularView<Eigen::Lower>().solve(b);
+        L.row(m).head(m) = l.transpose();
+        L(m, m) = std::sqrt((std::max)(S_(best, best) - l.squaredNorm(), 1e-300));
+        set.push_back(best);
+        // λ = S[set,set]^-1 (c − y0)[set]; cur = y0_F + S[:, set] λ
+        Eigen::VectorXd rhs(m + 1);
+        for(int a = 0; a <= m; ++a) rhs[a] = c[set[a]] - yF[set[a]];
+        const auto Lm = L.topLeftCorner(m + 1, m + 1).triangularView<Eigen::Lower>();
+        const Eigen::VectorXd lambda = Lm.transpose().solve(Lm.solve(rhs));
+        cur = yF;
+        for(int a = 0; a <= m; ++a) cur += S_.col(set[a]) * lambda[a];
       }
     }
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(n_);
-    for(int k = 0; k < nF; ++k) e[fixed_[k]] = lambda[k];
-    Eigen::VectorXd y = y0 + solver_.solve(e);
-    for(int k = 0; k < nF; ++k) y[fixed_[k]] = std::round(y[fixed_[k]]); // exact integers
-    return y;
+    return solve_fixed(c, s);
   }
 
   // Largest violation of uv_R = J^r uv_L + d with one d per path (integral when rounded), over
@@ -707,7 +733,9 @@ private:
   bool stiffened_ = false;
   Eigen::VectorXd g1_, y1_;
   Eigen::MatrixXd S_;
-  internal::Spd_solver solver_;
+  Eigen::SparseMatrix<double> H_fixed_;
+  internal::Spd_solver solver_, solver_fixed_;
+  bool fixed_factorized_ = false;
   std::size_t factorizations_ = 0;
   std::vector<std::pair<std::string, double>> timings_;
 };

@@ -49,21 +49,26 @@ struct Face_basis
   Vec3 rotate(const Vec3& d) const { return n.cross(d); } // J, +90° about n
 };
 
+/// The basis of the triangle (p0, p1, p2), with e along p0 → p1.
+inline Face_basis triangle_basis(const Vec3& p0, const Vec3& p1, const Vec3& p2)
+{
+  Face_basis B;
+  B.p = {p0, p1, p2};
+  const Vec3 c = (p1 - p0).cross(p2 - p0);
+  const double len = c.stableNorm(); // no underflow on tiny faces
+  B.area = 0.5 * len;
+  B.n = c / len;
+  B.e = (p1 - p0) / (p1 - p0).stableNorm();
+  B.b = B.n.cross(B.e);
+  return B;
+}
+
 template <class TM, class VPM>
 Face_basis face_basis(typename boost::graph_traits<TM>::face_descriptor f, const TM& tm, const VPM& vpm)
 {
   const auto h = halfedge(f, tm);
-  Face_basis B;
-  B.p[0] = to_vec3(get(vpm, source(h, tm)));
-  B.p[1] = to_vec3(get(vpm, target(h, tm)));
-  B.p[2] = to_vec3(get(vpm, target(next(h, tm), tm)));
-  const Vec3 c = (B.p[1] - B.p[0]).cross(B.p[2] - B.p[0]);
-  const double len = c.stableNorm(); // no underflow on tiny faces
-  B.area = 0.5 * len;
-  B.n = c / len;
-  B.e = (B.p[1] - B.p[0]) / (B.p[1] - B.p[0]).stableNorm();
-  B.b = B.n.cross(B.e);
-  return B;
+  return triangle_basis(to_vec3(get(vpm, source(h, tm))), to_vec3(get(vpm, target(h, tm))),
+                    to_vec3(get(vpm, target(next(h, tm), tm))));
 }
 
 /// The gradient of the linear interpolant of (f0, f1, f2) on the corners of `B`:

@@ -42,17 +42,7 @@ struct Halfedge_arrays
   Face_basis basis(int f) const
   {
     const int h = face_halfedge[f];
-    Face_basis B;
-    B.p[0] = point[source(h)];
-    B.p[1] = point[target[h]];
-    B.p[2] = point[target[next[h]]];
-    const Vec3 c = (B.p[1] - B.p[0]).cross(B.p[2] - B.p[0]);
-    const double len = c.stableNorm();
-    B.area = 0.5 * len;
-    B.n = c / len;
-    B.e = (B.p[1] - B.p[0]) / (B.p[1] - B.p[0]).stableNorm();
-    B.b = B.n.cross(B.e);
-    return B;
+    return triangle_basis(point[source(h)], point[target[h]], point[target[next[h]]]);
   }
 };
 

@@ -72,7 +72,8 @@ double laplacian_seconds(const Mesh& m)
   L.setFromTriplets(T.begin(), T.end());
   QC::internal::Spd_solver solver(QC::internal::Spd_solver::cholmod_available()); // the solve's own solver
   solver.factorize(L);
-  const Eigen::VectorXd x = solver.solve(Eigen::VectorXd::Ones(num_vertices(m)));
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(num_vertices(m));
+  const Eigen::VectorXd x = solver.solve(ones);
   if(!x.allFinite()) std::cerr << "benchmark: Laplacian solve failed\n";
   return seconds_since(t);
 }

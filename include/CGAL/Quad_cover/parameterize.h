@@ -314,10 +314,11 @@ public:
   const std::vector<Singularity<vertex_descriptor>>& singularities() const { return singularities_; }
   /// What the cut graph computation found (components, boundary loops, cut edges).
   const Cut_graph_report& cut_graph_report() const { return cut_; }
-  /// The number of sparse factorizations done so far: two by the constructor (the system, and
-  /// the system with the integer unknowns fixed, for the rounded pass; one if there is no
-  /// integer unknown), and as many again per stiffening round and for the first solve after a
-  /// stiffened one (numerical only: same sparsity pattern).
+  /// The number of sparse factorizations done so far: by the constructor, one of the system,
+  /// plus, when there are more than 64 integer unknowns, one of the system with them fixed (for
+  /// the rounded pass); as many again per stiffening round and for the first solve after a
+  /// stiffened one (numerical only: the same sparsity pattern). Solves for other densities or
+  /// rounding modes do not factorize.
   std::size_t factorizations() const { return factorizations_; }
   /// Whether the system splits into equal u and v blocks (only even matchings), so that only
   /// one block is factorized.
@@ -523,25 +524,52 @@ private:
     if(!ok) throw Numerical_failure("the sparse factorization of the QuadCover system failed");
   }
 
-  // Density-independent: y1 = H^-1 g1 (the first pass is s·y1), and the factorization of H with
-  // the integer unknowns F fixed (their rows and columns replaced by the identity: the same
-  // sparsity pattern), which gives every rounded pass with one solve.
+  // Density-independent data of the rounded pass, whichever is cheaper: with few integer
+  // unknowns F, S = (H^-1)_FF (solves for |F| right-hand sides, in blocks); with many, the
+  // factorization of H with F fixed (their rows and columns replaced by the identity: the same
+  // sparsity pattern), which then gives every rounded pass with one solve.
+  static constexpr int max_schur_unknowns = 64;
+
   void precompute()
   {
     y1_ = solver_.solve(g1_);
     if(!y1_.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
-    S_.resize(0, 0); // the block of H^-1 on F, computed by greedy rounding when asked for
+    S_.resize(0, 0);
+    has_fixed_factorization_ = false;
     if(fixed_.empty()) return;
+    if(int(fixed_.size()) <= max_schur_unknowns)
+    {
+      compute_schur_block();
+      return;
+    }
     std::vector<char> is_fixed(n_, 0);
     for(int k : fixed_) is_fixed[k] = 1;
     H_fixed_ = H_;
     for(int c = 0; c < H_fixed_.outerSize(); ++c)
       for(Eigen::SparseMatrix<double>::InnerIterator it(H_fixed_, c); it; ++it)
         if(is_fixed[it.row()] || is_fixed[it.col()]) it.valueRef() = it.row() == it.col() ? 1.0 : 0.0;
-    const bool ok = solver_fixed_.factorize(H_fixed_, half_, fixed_factorized_);
-    fixed_factorized_ = true;
+    const bool ok = solver_fixed_.factorize(H_fixed_, half_, fixed_analyzed_);
+    fixed_analyzed_ = true;
+    has_fixed_factorization_ = true;
     ++factorizations_;
     if(!ok) throw Numerical_failure("the sparse factorization of the QuadCover system failed");
+  }
+
+  // S = (H^-1)_FF, by solves for the unit vectors of F, 16 right-hand sides at a time.
+  void compute_schur_block()
+  {
+    const int nF = int(fixed_.size());
+    S_.resize(nF, nF);
+    for(int k0 = 0; k0 < nF; k0 += 16)
+    {
+      const int m = (std::min)(16, nF - k0);
+      Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n_, m);
+      for(int k = 0; k < m; ++k) E(fixed_[k0 + k], k) = 1;
+      const Eigen::MatrixXd Z = solver_.solve(E);
+      for(int k = 0; k < m; ++k)
+        for(int j = 0; j < nF; ++j) S_(j, k0 + k) = Z(fixed_[j], k);
+    }
+    if(!S_.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
   }
 
   void refactorize()
@@ -602,23 +630,37 @@ private:
     return e;
   }
 
-  // The minimizer with y_F = c: one solve with the fixed-F factorization,
-  // H_fixed y = s g1 − H_{:,F} c off F, y_F = c.
-  Eigen::VectorXd solve_fixed(const Eigen::VectorXd& c, double s) const
+  // The minimizer with y_F = c (one solve): with the fixed-F factorization,
+  // H_fixed y = s g1 − H_{:,F} c off F; else y = y0 + H^-1 E_F λ with S λ = c − y0_F.
+  Eigen::VectorXd solve_fixed(const Eigen::VectorXd& y0, const Eigen::VectorXd& c, double s) const
   {
-    Eigen::VectorXd cf = Eigen::VectorXd::Zero(n_);
-    for(std::size_t k = 0; k < fixed_.size(); ++k) cf[fixed_[k]] = c[k];
-    Eigen::VectorXd rhs = s * g1_ - H_ * cf;
-    for(std::size_t k = 0; k < fixed_.size(); ++k) rhs[fixed_[k]] = c[k];
-    Eigen::VectorXd y = solver_fixed_.solve(rhs);
-    for(std::size_t k = 0; k < fixed_.size(); ++k) y[fixed_[k]] = c[k]; // exact integers
+    const int nF = int(fixed_.size());
+    Eigen::VectorXd y;
+    if(has_fixed_factorization_)
+    {
+      Eigen::VectorXd cf = Eigen::VectorXd::Zero(n_);
+      for(int k = 0; k < nF; ++k) cf[fixed_[k]] = c[k];
+      Eigen::VectorXd rhs = s * g1_ - H_ * cf;
+      for(int k = 0; k < nF; ++k) rhs[fixed_[k]] = c[k];
+      y = solver_fixed_.solve(rhs);
+    }
+    else
+    {
+      Eigen::VectorXd d(nF);
+      for(int k = 0; k < nF; ++k) d[k] = c[k] - y0[fixed_[k]];
+      const Eigen::VectorXd lambda = S_.ldlt().solve(d);
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(n_);
+      for(int k = 0; k < nF; ++k) e[fixed_[k]] = lambda[k];
+      y = y0 + solver_.solve(e);
+    }
+    for(int k = 0; k < nF; ++k) y[fixed_[k]] = c[k]; // exact integers
     return y;
   }
 
   // Rounding of the integer unknowns F. Direct: all to their nearest integer at once. Greedy
   // (as MIQ): one at a time, the one nearest to an integer first, the others following the
-  // constrained minimizer; that needs S = (H^-1)_FF (one solve per unknown of F, kept for later
-  // solves) and an incrementally grown Cholesky factor of S restricted to the fixed set.
+  // constrained minimizer; that needs S = (H^-1)_FF (solves for |F| right-hand sides, kept for
+  // later solves) and an incrementally grown Cholesky factor of S restricted to the fixed set.
   Eigen::VectorXd rounded(const Eigen::VectorXd& y0, double s, bool greedy)
   {
     const int nF = int(fixed_.size());
@@ -627,18 +669,7 @@ private:
     Eigen::VectorXd c = yF.array().round().matrix();
     if(greedy)
     {
-      if(S_.rows() != nF)
-      {
-        S_.resize(nF, nF);
-        Eigen::VectorXd e = Eigen::VectorXd::Zero(n_), z;
-        for(int k = 0; k < nF; ++k)
-        {
-          e[fixed_[k]] = 1;
-          z = solver_.solve(e);
-          e[fixed_[k]] = 0;
-          for(int j = 0; j < nF; ++j) S_(j, k) = z[fixed_[j]];
-        }
-      }
+      if(S_.rows() != nF) compute_schur_block(); // kept for later solves
       std::vector<int> set;
       std::vector<char> done(nF, 0);
       Eigen::MatrixXd L = Eigen::MatrixXd::Zero(nF, nF); // Cholesky factor of S[set, set]
@@ -667,7 +698,7 @@ private:
         for(int a = 0; a <= m; ++a) cur += S_.col(set[a]) * lambda[a];
       }
     }
-    return solve_fixed(c, s);
+    return solve_fixed(y0, c, s);
   }
 
   // Largest violation of uv_R = J^r uv_L + d with one d per path (integral when rounded), over
@@ -735,7 +766,7 @@ private:
   Eigen::MatrixXd S_;
   Eigen::SparseMatrix<double> H_fixed_;
   internal::Spd_solver solver_, solver_fixed_;
-  bool fixed_factorized_ = false;
+  bool fixed_analyzed_ = false, has_fixed_factorization_ = false;
   std::size_t factorizations_ = 0;
   std::vector<std::pair<std::string, double>> timings_;
 };

@@ -59,14 +59,24 @@ public:
 
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const
   {
-    if(half_ == 0) return solve_block(b);
+    if(half_ == 0) return solve_block<Eigen::VectorXd>(b);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
     for(int c = 0; c < 2; ++c)
     {
       const Eigen::VectorXd bc = b.segment(c * half_, half_);
-      if(!bc.isZero(0)) x.segment(c * half_, half_) = solve_block(bc);
+      if(!bc.isZero(0)) x.segment(c * half_, half_) = solve_block<Eigen::VectorXd>(bc);
     }
     return x;
+  }
+
+  /// Solves for several right-hand sides at once (BLAS-3 in CHOLMOD's supernodal solve).
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const
+  {
+    if(half_ == 0) return solve_block<Eigen::MatrixXd>(B);
+    Eigen::MatrixXd X(B.rows(), B.cols());
+    X.topRows(half_) = solve_block<Eigen::MatrixXd>(B.topRows(half_));
+    X.bottomRows(half_) = solve_block<Eigen::MatrixXd>(B.bottomRows(half_));
+    return X;
   }
 
 private:
@@ -85,7 +95,8 @@ private:
     return ldlt_.info() == Eigen::Success;
   }
 
-  Eigen::VectorXd solve_block(const Eigen::VectorXd& b) const
+  template <class Dense>
+  Dense solve_block(const Dense& b) const
   {
 #ifdef CGAL_QUAD_COVER_USE_CHOLMOD
     if(cholmod_) return cholmod_->solve(b);

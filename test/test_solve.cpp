@@ -319,3 +319,23 @@ BOOST_AUTO_TEST_CASE(the_map_does_not_depend_on_the_vertex_order)
     BOOST_TEST_CONTEXT(name) { BOOST_CHECK_LT(diff, 1e-9); }
   }
 }
+
+BOOST_AUTO_TEST_CASE(bad_input_to_the_solve_is_an_error_and_leaves_the_map)
+{
+  Mesh m = read_mesh("bamboo_pen_quads.off"); // quads
+  auto frames = m.add_property_map<face_descriptor, Frame>("f:frame", Frame{K::Vector_3(1, 0, 0), K::Vector_3(0, 1, 0)}).first;
+  UV uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(7, 7)).first;
+  BOOST_CHECK_THROW(QC::parameterize(m, frames, uv), QC::Invalid_input);
+  Mesh t;
+  QC::make_torus(t, 2.0, 0.7, 24, 8);
+  auto tf = t.add_property_map<face_descriptor, Frame>("f:frame", Frame{K::Vector_3(0, 0, 0), K::Vector_3(0, 0, 0)}).first;
+  UV tuv = t.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(7, 7)).first;
+  BOOST_CHECK_THROW(QC::parameterize(t, tf, tuv), QC::Invalid_input); // zero frame vectors
+  for(auto h : halfedges(t)) BOOST_CHECK(tuv[h] == K::Point_2(7, 7));
+  QC::rotation_frame_field(t, QC::Axis::z, tf);
+  QC::Seamless_parameterizer<Mesh> p(t, tf, QC::parameters::symmetry_order(1));
+  BOOST_CHECK_THROW(p.solve(tuv, QC::parameters::target_edge_length(-1.0)), QC::Invalid_input);
+  BOOST_CHECK_THROW(p.solve(tuv, QC::parameters::target_edge_length(0.0)), QC::Invalid_input);
+  BOOST_CHECK_THROW(p.solve(tuv, QC::parameters::density(0.0)), QC::Invalid_input);
+  for(auto h : halfedges(t)) BOOST_CHECK(tuv[h] == K::Point_2(7, 7));
+}

@@ -245,10 +245,13 @@ public:
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     internal::Stage_clock clock;
-    double s = choose_parameter(get_parameter(np, internal_np::density), 0.0);
-    const double h = choose_parameter(get_parameter(np, internal_np::target_edge_length), 0.0);
-    if(h != 0) s = 1 / h;
-    if(s == 0) s = 50 / bbox_diagonal();
+    constexpr bool has_density = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::density_t>::value;
+    constexpr bool has_length = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::target_edge_length_t>::value;
+    const double given_s = choose_parameter(get_parameter(np, internal_np::density), 1.0);
+    const double given_h = choose_parameter(get_parameter(np, internal_np::target_edge_length), 1.0);
+    if(!(given_s > 0) || !std::isfinite(given_s) || !(given_h > 0) || !std::isfinite(given_h))
+      throw Invalid_input("the density and the target edge length must be positive and finite");
+    const double s = has_length ? 1 / given_h : (has_density ? given_s : 50 / bbox_diagonal());
     if(!(s > 0) || !std::isfinite(s))
       throw Invalid_input("the density (or target edge length) must be positive and finite");
     const Rounding rounding = choose_parameter(get_parameter(np, internal_np::rounding), Rounding::direct);

@@ -9,8 +9,9 @@
 //   --stiffening R: also solve with up to R stiffening rounds and report the flipped faces with
 //   and without (default 3; 0 skips it); --subdivide K: Loop-subdivide each mesh file K times.
 //   generated cases: torus (around:z, N = 1, no singularity), sphere (height:z, N = 1, two +1
-//   poles), cube (icosphere with the cube-projection cross field, N = 4, eight cones);
-//   face counts are approximate (a torus grid, or the icosphere level nearest in log scale).
+//   poles), cube (icosphere with the cube-projection cross field, N = 4, eight cones),
+//   cubesphere (a cube grid projected to the sphere, 12 n² faces, with the same cross field);
+//   face counts are approximate (a grid, or the icosphere level nearest in log scale).
 #include <CGAL/Quad_cover.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -24,6 +25,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <array>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -79,6 +82,39 @@ double laplacian_seconds(const Mesh& m)
 }
 
 int stiffening = 3;
+
+// The cube [0, n]³'s surface grid, two triangles per unit square, projected to the unit sphere.
+void make_cube_sphere(Mesh& m, int n)
+{
+  std::map<std::array<int, 3>, Mesh::Vertex_index> id;
+  auto vertex = [&](std::array<int, 3> g) {
+    auto it = id.find(g);
+    if(it != id.end()) return it->second;
+    K::Vector_3 p(2.0 * g[0] / n - 1, 2.0 * g[1] / n - 1, 2.0 * g[2] / n - 1);
+    p = p / std::sqrt(p.squared_length());
+    return id[g] = m.add_vertex(K::Point_3(p.x(), p.y(), p.z()));
+  };
+  for(int a = 0; a < 3; ++a)
+    for(int side : {0, n})
+    {
+      // (b, c) with e_b × e_c pointing outward
+      int b = (a + 1) % 3, c = (a + 2) % 3;
+      if(side == 0) std::swap(b, c);
+      for(int u = 0; u < n; ++u)
+        for(int v = 0; v < n; ++v)
+        {
+          auto g = [&](int du, int dv) {
+            std::array<int, 3> x;
+            x[a] = side;
+            x[b] = u + du;
+            x[c] = v + dv;
+            return vertex(x);
+          };
+          m.add_face(g(0, 0), g(1, 0), g(1, 1));
+          m.add_face(g(0, 0), g(1, 1), g(0, 1));
+        }
+    }
+}
 
 void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
 {
@@ -155,6 +191,11 @@ int main(int argc, char** argv)
           const std::size_t nv = std::size_t(std::round(std::sqrt(n / 4))), nu = 2 * nv; // 2·nu·nv faces
           QC::make_torus(m, 2.0, 0.7, nu, nv);
           run("torus", "around", m);
+        }
+        else if(kind == "cubesphere")
+        {
+          make_cube_sphere(m, int(std::round(std::sqrt(n / 12))));
+          run("cubesphere", "cube", m);
         }
         else
         {

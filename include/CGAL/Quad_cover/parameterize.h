@@ -192,12 +192,13 @@ public:
     std::vector<int> jump(num_halfedges(tm), 0), rotation(num_faces(tm), 0);
     std::vector<char> seam(num_halfedges(tm), 0);
     auto jump_map = boost::make_iterator_property_map(jump.begin(), him);
-    compute_period_jumps(tm, frames, jump_map, np);
+    compute_period_jumps(tm, frames, jump_map, np); // validates the mesh, once for all stages
     timings_.emplace_back("matching", clock.lap());
-    singularities_ = compute_singularities(tm, jump_map, np);
+    const auto checked = parameters::combine(np, CGAL::Named_function_parameters<bool, internal_np::mesh_checked_t>(true));
+    singularities_ = compute_singularities(tm, jump_map, checked);
     timings_.emplace_back("singularities", clock.lap());
     cut_ = compute_cut_graph(tm, jump_map, singularities_, internal::Seam_writer<TriangleMesh, decltype(him)>{&tm, &seam, him},
-                      internal_np_combine_rotation(np, boost::make_iterator_property_map(rotation.begin(), fim)));
+                      internal_np_combine_rotation(checked, boost::make_iterator_property_map(rotation.begin(), fim)));
     timings_.emplace_back("cut_graph", clock.lap());
 
     // Dense connectivity, vertex types, layout of the unknowns.

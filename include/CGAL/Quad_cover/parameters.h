@@ -21,6 +21,7 @@ enum rounding_t { rounding };
 enum integer_singularities_t { integer_singularities };
 enum linear_solver_t { linear_solver };
 enum stiffening_rounds_t { stiffening_rounds };
+enum mesh_checked_t { mesh_checked }; // package-internal: the mesh was validated by the caller stage
 } // namespace internal_np
 
 /// \ingroup PkgQuadCoverRef

@@ -6,6 +6,7 @@
 // message that names the element by its index; nothing is modified.
 
 #include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/parameters.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -51,6 +52,8 @@ std::size_t edge_key(typename boost::graph_traits<TM>::halfedge_descriptor h, co
 template <class TM, class VPM, class GT, class NP>
 void check_triangle_mesh(const TM& tm, const VPM& vpm, const GT& gt, const NP& np)
 {
+  // a stage called by another one that has already checked the same mesh skips this
+  if constexpr(!CGAL::parameters::is_default_parameter<NP, internal_np::mesh_checked_t>::value) return;
   using halfedge_descriptor = typename boost::graph_traits<TM>::halfedge_descriptor;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);

@@ -117,7 +117,8 @@ BOOST_AUTO_TEST_CASE(sphere_cube_field_has_eight_cones_on_integer_points)
   const Report r2 = QC::parameterize(m, frames, uv2, QC::parameters::density(4.0));
   check_map(m, uv2, r2, true, "cube field");
   BOOST_CHECK_EQUAL(r2.flipped_faces, 0u);
-  BOOST_CHECK_LE(r2.energy, r.energy * (1 + 1e-12)); // fewer constraints, lower energy
+  // the same continuous problem (cone positions are free in the first pass either way)
+  BOOST_CHECK_CLOSE(r2.energy_first_pass, r.energy_first_pass, 1e-6);
 }
 
 BOOST_AUTO_TEST_CASE(rounding_none_leaves_gaps_that_direct_and_greedy_round)

@@ -12,7 +12,12 @@
 #include <boost/graph/filtered_graph.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
 
+#include <algorithm>
+#include <functional>
 #include <iterator>
+#include <limits>
+#include <queue>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -45,9 +50,12 @@ struct Interior_edge
 /// \ingroup PkgQuadCoverRef
 /// Combs the frame field and computes the cut graph.
 ///
-/// 1. A spanning tree of the dual graph (Kruskal, Boost.Graph on `CGAL::Dual`, border edges
-///    left out) that prefers to cross edges of large weight, so that short edges end up in the
-///    cut. One tree per connected component.
+/// 1. Tree-cotree: a shortest-path forest grown from the singular and boundary vertices, then a
+///    spanning tree of the dual graph (Kruskal, Boost.Graph on `CGAL::Dual`, border edges left
+///    out) that avoids that forest and prefers edges that close long loops (as Erickson and
+///    Whittlesey's greedy system of loops): the cut joins the singularities and boundary loops
+///    by short paths of short edges. One tree per connected component; nothing depends on the
+///    vertex order.
 /// 2. Combing: each face's frame is re-indexed by a rotation `s_f` (its combed frame is
 ///    `(K_{f,s_f}, K_{f,s_f+1})`) so that every dual-tree edge has matching 0. The period jumps
 ///    are rewritten in place: `p'_ij = p_ij + s_i − s_j` (exact; indices do not change).
@@ -93,20 +101,84 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
   const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
   const std::size_t nv = num_vertices(tm), nf = num_faces(tm), ne = num_halfedges(tm); // edges keyed by edge_key()
 
-  // 1. Dual spanning forest, maximizing the crossed weight.
+  // 1. Tree-cotree: a shortest-path forest T grown from the singular and boundary vertices (from
+  //    the first vertex in point order in a component without them; ties broken by point order,
+  //    so nothing depends on the vertex order), then a dual spanning forest that avoids T and
+  //    prefers edges of long loops σ(e) = d(u) + |e| + d(v). The edges left over join
+  //    neighbouring trees of T by their shortest bridges, so after pruning the cut joins the
+  //    singularities and boundary loops by short paths (and, with no feature, is Erickson and
+  //    Whittlesey's greedy system of loops).
   auto length = boost::make_function_property_map<edge_descriptor>([&](edge_descriptor e) {
     const halfedge_descriptor h = halfedge(e, tm);
     return (internal::to_vec3(get(vpm, target(h, tm))) - internal::to_vec3(get(vpm, source(h, tm)))).norm();
   });
   const auto weight = choose_parameter(get_parameter(np, internal_np::edge_weight_map), length);
-  auto negated = boost::make_function_property_map<edge_descriptor>(
-    [&weight](edge_descriptor e) { return -double(get(weight, e)); });
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  std::vector<vertex_descriptor> by_point(vertices(tm).begin(), vertices(tm).end());
+  std::vector<internal::Vec3> point(nv);
+  for(auto v : vertices(tm)) point[get(vim, v)] = internal::to_vec3(get(vpm, v));
+  std::sort(by_point.begin(), by_point.end(), [&](vertex_descriptor a, vertex_descriptor b) {
+    const internal::Vec3 &p = point[get(vim, a)], &q = point[get(vim, b)];
+    return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3) ||
+           (p == q && get(vim, a) < get(vim, b));
+  });
+  std::vector<std::size_t> rank(nv);
+  for(std::size_t i = 0; i < nv; ++i) rank[get(vim, by_point[i])] = i;
+  std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> parent_edge(nv, std::size_t(-1)), parent_rank(nv, std::size_t(-1));
+  using Entry = std::pair<double, std::size_t>; // (distance, rank)
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  // sources: the singular and boundary vertices (the features the cut must reach)
+  for(const auto& sing : singularities)
+    if(dist[get(vim, sing.vertex)] != 0) { dist[get(vim, sing.vertex)] = 0; heap.push({0.0, rank[get(vim, sing.vertex)]}); }
+  for(auto v : vertices(tm))
+    if(is_border(v, tm) && dist[get(vim, v)] != 0) { dist[get(vim, v)] = 0; heap.push({0.0, rank[get(vim, v)]}); }
+  for(vertex_descriptor root : by_point)
+  {
+    if(heap.empty())
+    {
+      if(dist[get(vim, root)] < std::numeric_limits<double>::infinity()) continue;
+      dist[get(vim, root)] = 0; // a component without features: its first vertex
+      heap.push({0.0, rank[get(vim, root)]});
+    }
+    while(!heap.empty())
+    {
+      const Entry top = heap.top();
+      heap.pop();
+      const vertex_descriptor u = by_point[top.second];
+      const std::size_t iu = get(vim, u);
+      if(top.first > dist[iu]) continue;
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(u, tm))
+      {
+        const std::size_t iw = get(vim, source(h, tm));
+        const double d = dist[iu] + double(get(weight, edge(h, tm)));
+        if(d < dist[iw] || (d == dist[iw] && rank[iu] < parent_rank[iw]))
+        {
+          const bool shorter = d < dist[iw];
+          dist[iw] = d;
+          parent_edge[iw] = internal::edge_key(h, tm, him);
+          parent_rank[iw] = rank[iu];
+          if(shorter) heap.push({d, rank[iw]});
+        }
+      }
+    }
+  }
+  std::vector<char> in_spt(ne, 0);
+  for(std::size_t v = 0; v < nv; ++v)
+    if(parent_edge[v] != std::size_t(-1)) in_spt[parent_edge[v]] = 1;
+  // Kruskal minimizes: edges off T first, longest loops first; edges of T only where needed
+  // (on meshes with boundary a path of T can separate faces).
+  auto order_key = boost::make_function_property_map<edge_descriptor>([&](edge_descriptor e) {
+    const halfedge_descriptor h = halfedge(e, tm);
+    const double sigma = dist[get(vim, source(h, tm))] + double(get(weight, e)) + dist[get(vim, target(h, tm))];
+    return in_spt[internal::edge_key(h, tm, him)] ? sigma : -sigma;
+  });
   CGAL::Dual<TriangleMesh> dual(tm);
   boost::filtered_graph<CGAL::Dual<TriangleMesh>, internal::Interior_edge<TriangleMesh>> interior_dual(
     dual, internal::Interior_edge<TriangleMesh>{&tm});
   std::vector<edge_descriptor> tree;
   boost::kruskal_minimum_spanning_tree(interior_dual, std::back_inserter(tree),
-                                       boost::weight_map(negated).vertex_index_map(fim));
+                                       boost::weight_map(order_key).vertex_index_map(fim));
   std::vector<char> in_tree(ne, 0);
   for(edge_descriptor e : tree) in_tree[internal::edge_key(halfedge(e, tm), tm, him)] = 1;
 

@@ -64,9 +64,8 @@ template <class PMap>
 Option<PMap, internal_np::face_rotation_map_t> face_rotation_map(const PMap& m)
 { return Option<PMap, internal_np::face_rotation_map_t>(m); }
 
-/// A readable edge property map (value `double`) of weights for the cut graph: the dual
-/// spanning tree prefers to cross edges of large weight, so edges of small weight end up in
-/// the cut. Default: edge length.
+/// A readable edge property map (value `double`, positive) of lengths for the cut graph, which
+/// follows shortest paths for these lengths. Default: the Euclidean edge length.
 template <class PMap>
 Option<PMap, internal_np::edge_weight_map_t> edge_weight_map(const PMap& m)
 { return Option<PMap, internal_np::edge_weight_map_t>(m); }

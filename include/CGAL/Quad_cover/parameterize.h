@@ -220,6 +220,17 @@ public:
     prepare_faces(frames, rotation, fim);
     weight_.assign(M_->nf, 1.0);
     assemble();
+    if(decoupled_)
+    {
+      // only one block is factorized: make sure that H really is diag(B, B)
+      const Eigen::SparseMatrix<double> B = H_.topLeftCorner(half_, half_), C = H_.bottomRightCorner(half_, half_),
+                                        X = H_.topRightCorner(half_, half_);
+      if(X.norm() != 0 || (B - C).norm() > 1e-12 * B.norm())
+      {
+        decoupled_ = false;
+        half_ = 0;
+      }
+    }
     timings_.emplace_back("assembly", clock.lap());
     factorize(false);
     timings_.emplace_back("factorization", clock.lap());

@@ -290,9 +290,9 @@ int main(int argc, char** argv)
     std::cerr << "quad_cover: numerical failure: " << e.what() << "\n";
     return 4;
   }
-  catch(const std::exception& e)
+  catch(const std::exception& e) // anything else (out of memory, ...): reported as a failure
   {
-    std::cerr << "quad_cover: numerical failure: " << e.what() << "\n";
+    std::cerr << "quad_cover: error: " << e.what() << "\n";
     return 4;
   }
 }

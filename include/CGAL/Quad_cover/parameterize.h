@@ -198,7 +198,7 @@ public:
     singularities_ = compute_singularities(tm, jump_map, checked);
     timings_.emplace_back("singularities", clock.lap());
     cut_ = compute_cut_graph(tm, jump_map, singularities_, internal::Seam_writer<TriangleMesh, decltype(him)>{&tm, &seam, him},
-                      internal_np_combine_rotation(checked, boost::make_iterator_property_map(rotation.begin(), fim)));
+                      parameters::combine(checked, parameters::face_rotation_map(boost::make_iterator_property_map(rotation.begin(), fim))));
     timings_.emplace_back("cut_graph", clock.lap());
 
     // Dense connectivity, vertex types, layout of the unknowns.
@@ -345,12 +345,6 @@ private:
   static bool use_cholmod(Linear_solver s)
   {
     return s == Linear_solver::cholmod || (s == Linear_solver::automatic && internal::Spd_solver::cholmod_available());
-  }
-
-  template <class NP, class RotationMap>
-  static auto internal_np_combine_rotation(const NP& np, const RotationMap& rot)
-  {
-    return parameters::combine(np, parameters::face_rotation_map(rot));
   }
 
   double bbox_diagonal() const

@@ -13,6 +13,9 @@
 #include <CGAL/Quad_cover/singularities.h>
 #include <CGAL/Quad_cover/cut_graph.h>
 #include <CGAL/Quad_cover/parameterize.h>
+#include <CGAL/Quad_cover/quad_star_checks.h>
+#include <CGAL/Quad_cover/positive_index_stars.h>
+#include <CGAL/Quad_cover/evaluate.h>
 #include <CGAL/Quad_cover/reference_surfaces.h>
 #include <CGAL/Quad_cover/IO/frame_field_file.h>
 #include <CGAL/Quad_cover/IO/read_triangle_mesh.h>

@@ -69,7 +69,7 @@ struct Parameterization_report
 {
   double density = 0;           ///< grid density `s` used
   double energy_first_pass = 0; ///< `E` of the continuous minimizer (gaps free)
-  double energy = 0;            ///< `E` of the returned map, with unit weights (≥ `energy_first_pass`, also after stiffening)
+  double energy = 0;            ///< `E` of the returned map, with the weights of `parameters::face_weight_map()`, not the stiffened ones (≥ `energy_first_pass`)
   std::vector<Singularity<VertexDescriptor>> singularities; ///< the field's singular vertices
   std::vector<Cut_path_transition<HalfedgeDescriptor>> cut_paths; ///< transitions per cut path
   std::size_t flipped_faces = 0; ///< faces whose (u, v) triangle is not positively oriented (exact test)
@@ -140,7 +140,7 @@ private:
 /// factorization. `solve()` can then be called for several densities and rounding modes at
 /// the cost of a few triangular solves each (the matrix does not depend on the density);
 /// stiffening rounds re-factorize (numerically only) and leave the stiffened weights in place
-/// until the next solve, which starts again from unit weights.
+/// until the next solve, which starts again from the base weights.
 /// `parameterize()` is the one-shot wrapper.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph` and `VertexListGraph`, a
@@ -164,8 +164,10 @@ public:
   /// \param frames the frame field
   /// \param np `vertex_point_map`, `geom_traits`, the index maps, `parameters::symmetry_order()`
   ///        (default 4), `parameters::matching_map()`, `parameters::integer_singularities()`
-  ///        (default false), `parameters::linear_solver()` (default `Linear_solver::automatic`)
-  /// \throws Invalid_input for an invalid mesh or field (see `compute_period_jumps()`)
+  ///        (default false), `parameters::linear_solver()` (default `Linear_solver::automatic`),
+  ///        `parameters::face_weight_map()` (default 1 on every face)
+  /// \throws Invalid_input for an invalid mesh or field (see `compute_period_jumps()`), or a
+  ///         face weight that is not positive and finite
   /// \throws Invalid_input also if `Linear_solver::cholmod` is asked for and the package was
   ///         built without SuiteSparse
   /// \throws Numerical_failure if the factorization fails
@@ -205,6 +207,7 @@ public:
     M_ = std::make_unique<internal::Halfedge_arrays>(tm, vpm, np);
     halfedge_of_.resize(num_halfedges(tm));
     for(halfedge_descriptor h : halfedges(tm)) halfedge_of_[get(him, h)] = h;
+    halfedge_index_ = [him](halfedge_descriptor h) { return int(get(him, h)); };
     std::vector<int> type(M_->nv, 0);
     std::vector<char> singular(M_->nv, 0);
     for(const auto& s : singularities_)
@@ -218,7 +221,19 @@ public:
     timings_.emplace_back("layout", clock.lap());
 
     prepare_faces(frames, rotation, fim);
-    weight_.assign(M_->nf, 1.0);
+    base_weight_.assign(M_->nf, 1.0);
+    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::face_weight_map_t>::value)
+    {
+      const auto wm = get_parameter(np, internal_np::face_weight_map);
+      for(face_descriptor fd : faces(tm))
+      {
+        const double w = double(get(wm, fd));
+        if(!(w > 0) || !std::isfinite(w))
+          throw Invalid_input("the weight of " + internal::name("face", fd, fim) + " must be positive and finite");
+        base_weight_[get(fim, fd)] = w;
+      }
+    }
+    weight_ = base_weight_;
     assemble();
     if(decoupled_)
     {
@@ -246,7 +261,7 @@ public:
   /// \param np `parameters::density()` or `parameters::target_edge_length()` (default density:
   ///        50 / bounding-box diagonal), `parameters::rounding()` (default `Rounding::direct`),
   ///        `parameters::stiffening_rounds()` (default 0). Every solve starts from the energy
-  ///        with unit weights; stiffening re-factorizes with the same pattern, once per round.
+  ///        with the base weights; stiffening re-factorizes with the same pattern, once per round.
   /// \throws Invalid_input for a non-positive or non-finite density, or a negative number of
   ///         stiffening rounds. When both a density and a target edge length are given, the
   ///         target edge length is used.
@@ -274,9 +289,9 @@ public:
     r.density = s;
     r.singularities = singularities_;
     r.timings = timings_;
-    if(stiffened_) // every solve starts from the energy with unit weights
+    if(stiffened_) // every solve starts from the energy with the base weights
     {
-      weight_.assign(M_->nf, 1.0);
+      weight_ = base_weight_;
       refactorize();
     }
     const Eigen::VectorXd y0 = s * y1_;
@@ -309,7 +324,7 @@ public:
       t.matching = L_.paths[P].matching;
       for(int c = 0; c < 2; ++c)
       {
-        t.gap_first_pass[c] = internal::evaluate(interface_forms_[2 * P + c], y0); // unit weights
+        t.gap_first_pass[c] = internal::evaluate(interface_forms_[2 * P + c], y0); // base weights
         t.gap[c] = internal::evaluate(interface_forms_[2 * P + c], y);
       }
       r.cut_paths.push_back(t);
@@ -324,6 +339,13 @@ public:
       if(!M_->is_border(g)) put(uv, halfedge_of_[g], UV(w[L_.wedge_of[g]].x(), w[L_.wedge_of[g]].y()));
     return r;
   }
+
+  /// The chart rotation `ρ` of a corner, in quarter turns (DESIGN §3.1): the value of the corner
+  /// of `face(h)` at `target(h)` is `J^ρ w_ref + τ`, with `w_ref` the value of the vertex's
+  /// reference corner and `τ` a combination of the cut paths' translations. Two corners `h1`,
+  /// `h2` at one vertex are therefore related by the grid automorphism
+  /// `x ↦ J^(ρ2 − ρ1) (x − uv(h1)) + uv(h2)`. `h` must not be a border halfedge.
+  int corner_rotation(halfedge_descriptor h) const { return L_.wedges[L_.wedge_of[halfedge_index_(h)]].rho; }
 
   /// The singular vertices of the field.
   const std::vector<Singularity<vertex_descriptor>>& singularities() const { return singularities_; }
@@ -498,7 +520,7 @@ private:
 
   // H = Σ_f w_f A_f DᵀD on the u and the v forms, g1 = Σ_f w_f A_f Dᵀ K (density 1): the
   // normal equations of DESIGN §3's energy E = Σ_f A_f (|∇u − s K0|² + |∇v − s K1|²), with
-  // face weights w_f (1 unless stiffened). The sparsity pattern does not depend on the weights.
+  // face weights w_f (the base weights, raised by stiffening). The sparsity pattern does not depend on the weights.
   void assemble()
   {
     std::vector<Eigen::Triplet<double>> T;
@@ -587,7 +609,7 @@ private:
     factorize(true);
     precompute();
     stiffened_ = false;
-    for(double w : weight_) stiffened_ = stiffened_ || w != 1.0;
+    for(int f = 0; f < M_->nf; ++f) stiffened_ = stiffened_ || weight_[f] != base_weight_[f];
   }
 
   std::vector<Eigen::Vector2d> wedge_values(const Eigen::VectorXd& y) const
@@ -622,7 +644,7 @@ private:
       if(distortion(w, f, s).second) weight_[f] *= 3;
   }
 
-  // E = Σ_f A_f (|∇u − s K0|² + |∇v − s K1|²), with unit weights.
+  // E = Σ_f w_f A_f (|∇u − s K0|² + |∇v − s K1|²), with the base weights (not the stiffened ones).
   double energy(const Eigen::VectorXd& y, double s) const
   {
     const std::vector<Eigen::Vector2d> w = wedge_values(y);
@@ -633,7 +655,7 @@ private:
       for(int c = 0; c < 2; ++c)
       {
         const Eigen::Vector3d x(w[F.wedge[0]][c], w[F.wedge[1]][c], w[F.wedge[2]][c]);
-        e += F.area * (F.D * x - s * F.k[c]).squaredNorm();
+        e += base_weight_[f] * F.area * (F.D * x - s * F.k[c]).squaredNorm();
       }
     }
     return e;
@@ -763,13 +785,14 @@ private:
   internal::Eliminated_relations E_;
   std::vector<int> ref_, fixed_;
   std::function<int(int, int)> ref_index_;
+  std::function<int(halfedge_descriptor)> halfedge_index_;
   bool decoupled_ = false;
   int half_ = 0; // > 0: H is two equal diagonal blocks of this size
   std::vector<internal::Form> forms_, interface_forms_;
   int n_ = 0;
   Eigen::SparseMatrix<double> H_;
   std::vector<Face_data> face_;
-  std::vector<double> weight_;
+  std::vector<double> base_weight_, weight_;
   bool stiffened_ = false;
   Eigen::VectorXd g1_, y1_;
   Eigen::MatrixXd S_;

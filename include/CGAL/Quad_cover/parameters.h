@@ -21,6 +21,9 @@ enum rounding_t { rounding };
 enum integer_singularities_t { integer_singularities };
 enum linear_solver_t { linear_solver };
 enum stiffening_rounds_t { stiffening_rounds };
+enum face_weight_map_t { face_weight_map };
+enum positive_index_stars_t { positive_index_stars };
+enum face_origin_map_t { face_origin_map };
 enum mesh_checked_t { mesh_checked }; // package-internal: the mesh was validated by the caller stage
 } // namespace internal_np
 
@@ -100,6 +103,25 @@ Option<S, internal_np::linear_solver_t> linear_solver(S s)
 /// sparsity pattern (the symbolic factorization is reused), at most this many times.
 inline Option<int, internal_np::stiffening_rounds_t> stiffening_rounds(int n)
 { return Option<int, internal_np::stiffening_rounds_t>(n); }
+
+/// A face property map (value `double`, positive and finite) of weights `w_f` of the energy:
+/// `E = Σ_f w_f A_f (|∇u − s K0|² + |∇v − s K1|²)` (default 1 on every face). Use it to trust
+/// the field more where it is reliable (an alignment confidence).
+template <class PMap>
+Option<PMap, internal_np::face_weight_map_t> face_weight_map(const PMap& m)
+{ return Option<PMap, internal_np::face_weight_map_t>(m); }
+
+/// Whether `parameterize_with_quad_stars()` resolves the vertices of positive integral index
+/// by degenerate quad stars (default `true`); `false` gives the classic QuadCover map.
+inline Option<bool, internal_np::positive_index_stars_t> positive_index_stars(bool b)
+{ return Option<bool, internal_np::positive_index_stars_t>(b); }
+
+/// A writable face property map (value `std::size_t`) of the output mesh of
+/// `parameterize_with_quad_stars()`: for each output face, the index of the input face it
+/// covers (its position in the input's `faces()` range).
+template <class PMap>
+Option<PMap, internal_np::face_origin_map_t> face_origin_map(const PMap& m)
+{ return Option<PMap, internal_np::face_origin_map_t>(m); }
 
 /// Returns its only argument.
 template <class T, class Tag, class Base>

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 
 using UV = Mesh::Property_map<halfedge_descriptor, K::Point_2>;
 using Star_report = QC::Quad_star_parameterization_report<vertex_descriptor, halfedge_descriptor>;
@@ -176,4 +177,280 @@ BOOST_AUTO_TEST_CASE(sphere_height_field_classic_and_extended)
     BOOST_CHECK_LE(std::abs(r2.stars[i].period[1] - r.stars[i].period[1]), 1.0);
   }
   BOOST_CHECK_GE(r2.parameterization.energy, r.parameterization.energy_first_pass * (1 - 1e-12));
+}
+
+// Paper fig. 10 left: both extrema resolved, the saddles need nothing special, border handled.
+BOOST_AUTO_TEST_CASE(sin_cos_graph)
+{
+  Mesh m;
+  QC::make_sin_cos_graph(m, 16);
+  auto frames = frame_map(m);
+  QC::height_frame_field(m, QC::Axis::z, frames);
+  Mesh out;
+  UV uv = uv_map(out);
+  const Star_report r = QC::parameterize_with_quad_stars_into(m, frames, out, uv, QC::parameters::symmetry_order(1));
+  check_resolved(out, r, 2);
+  std::size_t saddles = 0;
+  for(const auto& s : r.parameterization.singularities) saddles += s.kind() == QC::Singularity_class::negative_integer;
+  BOOST_CHECK_EQUAL(saddles, 2u);
+  BOOST_CHECK_EQUAL(r.parameterization.flipped_faces, 0u);
+}
+
+// Paper fig. 10 right, with a genus-3 mesh: Σ ind = −4 and every +1 star resolved.
+BOOST_AUTO_TEST_CASE(genus_three_height_field)
+{
+  Mesh m = read_mesh("3holes.off");
+  auto frames = frame_map(m);
+  QC::height_frame_field(m, QC::Axis::y, frames);
+  const Analysis a = analyze(m, 1);
+  BOOST_CHECK_EQUAL(a.index_sum_quarters, -16);
+  std::size_t positive = count_positive(a.singularities);
+  BOOST_CHECK_GE(positive, 2u);
+  UV uv = uv_map(m);
+  const Star_report r = QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::symmetry_order(1));
+  check_resolved(m, r, positive);
+  long sum = 0;
+  for(const auto& s : r.stars) sum += 4 * s.index;
+  for(const auto& s : r.parameterization.singularities) sum += s.quarter_index;
+  BOOST_CHECK_EQUAL(sum, -16);
+  BOOST_TEST_MESSAGE("genus 3: " << r.stars.size() << " stars, flipped " << r.parameterization.flipped_faces);
+}
+
+// Index +2 by the same method: K0 at angle 2φ around the centre of a planar grid (the direction
+// field of z²). No orientation-preserving map follows such a field (its least-squares map turns
+// the wrong way round the centre), so the star is built and checked, and the checker reports
+// exactly the texture quads that are not convex, nothing else.
+BOOST_AUTO_TEST_CASE(index_two)
+{
+  Mesh m = make_grid(20);
+  auto frames = frame_map(m);
+  for(auto f : faces(m))
+  {
+    const auto h = halfedge(f, m);
+    const K::Point_3 c = CGAL::centroid(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
+    const double phi = std::atan2(c.y(), c.x());
+    frames[f] = Frame{K::Vector_3(std::cos(2 * phi), std::sin(2 * phi), 0), K::Vector_3(-std::sin(2 * phi), std::cos(2 * phi), 0)};
+  }
+  Mesh out;
+  UV uv = uv_map(out);
+  const Star_report r = QC::parameterize_with_quad_stars_into(m, frames, out, uv, QC::parameters::symmetry_order(1));
+  BOOST_REQUIRE_EQUAL(r.stars.size(), 1u);
+  BOOST_CHECK_EQUAL(r.stars[0].index, 2);
+  BOOST_CHECK_EQUAL(r.stars[0].valence, 6u);
+  BOOST_CHECK_EQUAL(r.stars[0].monodromy_rotation, 0);
+  BOOST_CHECK(integral(r.stars[0].period));
+  BOOST_CHECK_EQUAL(count_positive(r.parameterization.singularities), 0u);
+  BOOST_CHECK_LT(r.parameterization.seam_max_error, 1e-9);
+  BOOST_CHECK_EQUAL(r.check.stars, 1u);
+  BOOST_CHECK_EQUAL(r.check.quads, 6u);
+  for(const auto& f : r.check.failures) BOOST_CHECK(f.defect == QC::Quad_star_defect::texture_not_convex);
+  // the checker's verdict agrees with an independent orientation test of each texture quad
+  std::size_t not_convex = 0;
+  for(auto f : faces(out))
+    if(!is_tri(out, f))
+    {
+      std::vector<K::Point_2> t;
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, out), out)) t.push_back(uv[h]);
+      bool ok = true;
+      for(int c = 0; c < 4; ++c) ok = ok && CGAL::orientation(t[c], t[(c + 1) % 4], t[(c + 2) % 4]) == CGAL::LEFT_TURN;
+      not_convex += !ok;
+    }
+  BOOST_CHECK_EQUAL(r.check.failures.size(), not_convex);
+  BOOST_TEST_MESSAGE("index 2: " << not_convex << " non-convex quads, " << r.parameterization.flipped_faces << " flipped triangles");
+}
+
+namespace {
+
+// A copy of `m` whose single star has been broken by `breaker`, checked.
+template <class Breaker>
+QC::Quad_star_check_report broken(const Mesh& m, const UV& uv, Breaker breaker)
+{
+  Mesh b = m;
+  UV buv = b.property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+  halfedge_descriptor inner; // q_{k+1} -> q_k of some quad
+  for(auto h : halfedges(b))
+    if(is_border(h, b)) { inner = opposite(h, b); break; }
+  breaker(b, buv, inner);
+  (void)uv;
+  return QC::check_quad_stars(b, buv);
+}
+
+bool has(const QC::Quad_star_check_report& r, QC::Quad_star_defect d)
+{
+  for(const auto& f : r.failures)
+    if(f.defect == d) return true;
+  return false;
+}
+
+} // namespace
+
+// DESIGN §4.5: the checker rejects hand-broken stars, each with the right reason.
+BOOST_AUTO_TEST_CASE(checker_rejects_broken_stars)
+{
+  Sphere S(3);
+  Mesh out;
+  UV uv = uv_map(out);
+  const Star_report r = QC::parameterize_with_quad_stars_into(S.m, S.frames, out, uv, QC::parameters::symmetry_order(1));
+  BOOST_REQUIRE(r.check.ok());
+  BOOST_REQUIRE_EQUAL(QC::check_quad_stars(out, uv).quads, 10u);
+
+  const auto moved = broken(out, uv, [](Mesh& b, UV&, halfedge_descriptor h) {
+    b.point(target(h, b)) = b.point(target(h, b)) + K::Vector_3(0, 0, 1e-12);
+  });
+  BOOST_CHECK(has(moved, QC::Quad_star_defect::q_not_at_center));
+  BOOST_CHECK(!has(moved, QC::Quad_star_defect::texture_not_convex));
+
+  const auto flipped = broken(out, uv, [](Mesh& b, UV& t, halfedge_descriptor h) {
+    const halfedge_descriptor a0 = next(h, b), a1 = next(a0, b);
+    std::swap(t[a0], t[a1]);
+  });
+  BOOST_CHECK(has(flipped, QC::Quad_star_defect::texture_not_convex));
+
+  const auto mismatched = broken(out, uv, [](Mesh& b, UV& t, halfedge_descriptor h) {
+    const halfedge_descriptor a0 = next(h, b);
+    t[a0] = K::Point_2(t[a0].x() + 1e-4, t[a0].y() + 1e-4);
+  });
+  BOOST_REQUIRE(!mismatched.ok());
+  for(const auto& f : mismatched.failures) BOOST_CHECK(f.defect == QC::Quad_star_defect::shared_edge_mismatch);
+
+  const auto collinear = broken(out, uv, [](Mesh& b, UV&, halfedge_descriptor h) {
+    const auto q = b.point(target(h, b)), a0 = b.point(target(next(h, b), b));
+    b.point(target(next(next(h, b), b), b)) = q + 2 * (a0 - q);
+  });
+  BOOST_CHECK(has(collinear, QC::Quad_star_defect::collinear_corners));
+}
+
+// DESIGN §4.6: stars that are not disjoint are refused, naming both vertices; the mesh is untouched.
+BOOST_AUTO_TEST_CASE(adjacent_and_border_stars_refused)
+{
+  // the gradient of sharp bumps: +1 at each centre (a maximum at `up`, a minimum at `down`)
+  auto field_with_extrema = [](Mesh& m, const K::Point_3& up, const K::Point_3& down) {
+    auto frames = frame_map(m);
+    auto f = m.add_property_map<vertex_descriptor, double>("v:f", 0).first;
+    for(auto v : vertices(m))
+      f[v] = std::exp(-CGAL::squared_distance(m.point(v), up) / 0.0025) - std::exp(-CGAL::squared_distance(m.point(v), down) / 0.0025);
+    QC::frames_from_gradient(m, f, frames);
+    return frames;
+  };
+  {
+    Mesh m = make_grid(20);
+    auto frames = field_with_extrema(m, K::Point_3(0, 0, 0), K::Point_3(0.1, 0, 0));
+    const Analysis a = analyze(m, 1);
+    BOOST_REQUIRE_EQUAL(count_positive(a.singularities), 2u);
+    const Mesh before = m;
+    UV uv = uv_map(m);
+    try
+    {
+      QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::symmetry_order(1));
+      BOOST_ERROR("adjacent stars accepted");
+    }
+    catch(const QC::Invalid_input& e)
+    {
+      BOOST_TEST_MESSAGE(e.what());
+      BOOST_CHECK(std::string(e.what()).find("share a face") != std::string::npos);
+      BOOST_CHECK(std::string(e.what()).find("(0 0 0)") != std::string::npos);
+      BOOST_CHECK(std::string(e.what()).find("(0.1 0 0)") != std::string::npos);
+    }
+    BOOST_CHECK_EQUAL(num_faces(m), num_faces(before));
+    BOOST_CHECK_EQUAL(num_vertices(m), num_vertices(before));
+  }
+  {
+    Mesh m = make_grid(20);
+    auto frames = field_with_extrema(m, K::Point_3(-0.9, 0, 0), K::Point_3(0.5, 0, 0));
+    UV uv = uv_map(m);
+    BOOST_CHECK_EXCEPTION(QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::symmetry_order(1)), QC::Invalid_input,
+                          [](const QC::Invalid_input& e) { return std::string(e.what()).find("touches the border") != std::string::npos; });
+  }
+  {
+    Mesh m = make_grid(20);
+    auto frames = field_with_extrema(m, K::Point_3(0, 0, 0), K::Point_3(0.2, 0, 0));
+    UV uv = uv_map(m);
+    BOOST_CHECK_EXCEPTION(QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::symmetry_order(1)), QC::Invalid_input,
+                          [](const QC::Invalid_input& e) { return std::string(e.what()).find("share vertex") != std::string::npos; });
+  }
+}
+
+// The face map sends every output face to the input face it covers; the in-place and the
+// copying variants agree.
+BOOST_AUTO_TEST_CASE(face_map_and_in_place)
+{
+  Sphere S(3);
+  const Mesh input = S.m;
+  std::vector<face_descriptor> input_face(faces(input).begin(), faces(input).end());
+  Mesh m = S.m;
+  UV uv = uv_map(m);
+  auto origin = m.add_property_map<face_descriptor, std::size_t>("f:origin", 0).first;
+  const Star_report r = QC::parameterize_with_quad_stars(m, S.frames, uv,
+    QC::parameters::combine(QC::parameters::symmetry_order(1), QC::parameters::face_origin_map(origin)));
+  check_resolved(m, r, 2);
+  BOOST_CHECK(CGAL::is_valid_polygon_mesh(m));
+  BOOST_CHECK_EQUAL(num_faces(m), num_faces(input));
+  BOOST_CHECK_EQUAL(num_vertices(m), num_vertices(input) - 2 + 10);
+  auto points = [](const Mesh& g, face_descriptor f) {
+    std::set<std::array<double, 3>> s;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, g), g)) s.insert({g.point(v).x(), g.point(v).y(), g.point(v).z()});
+    return s;
+  };
+  for(auto f : faces(m)) BOOST_CHECK(points(m, f) == points(input, input_face[origin[f]]));
+
+  Mesh out;
+  UV uv2 = uv_map(out);
+  auto origin2 = out.add_property_map<face_descriptor, std::size_t>("f:origin", 0).first;
+  QC::parameterize_with_quad_stars_into(input, S.frames, out, uv2,
+    QC::parameters::combine(QC::parameters::symmetry_order(1), QC::parameters::face_origin_map(origin2)));
+  std::map<std::size_t, face_descriptor> in_place;
+  for(auto f : faces(m)) in_place[origin[f]] = f;
+  for(auto f : faces(out))
+  {
+    BOOST_CHECK_EQUAL(origin2[f], std::size_t(f));
+    std::map<std::array<double, 3>, std::set<std::pair<double, double>>> a, b;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, out), out)) a[{out.point(target(h, out)).x(), out.point(target(h, out)).y(), out.point(target(h, out)).z()}].insert({uv2[h].x(), uv2[h].y()});
+    const face_descriptor g = in_place[origin2[f]];
+    for(auto h : CGAL::halfedges_around_face(halfedge(g, m), m)) b[{m.point(target(h, m)).x(), m.point(target(h, m)).y(), m.point(target(h, m)).z()}].insert({uv[h].x(), uv[h].y()});
+    BOOST_CHECK(a == b);
+  }
+
+  Mesh nonempty = input;
+  BOOST_CHECK_THROW(QC::parameterize_with_quad_stars_into(input, S.frames, nonempty, uv2, QC::parameters::symmetry_order(1)), QC::Invalid_input);
+}
+
+// DESIGN §4.4: linear on triangles, bilinear on quads, continuous across the quads' shared edges.
+BOOST_AUTO_TEST_CASE(evaluation)
+{
+  Sphere S(3);
+  Mesh out;
+  UV uv = uv_map(out);
+  QC::parameterize_with_quad_stars_into(S.m, S.frames, out, uv, QC::parameters::symmetry_order(1));
+  auto same = [](const std::array<double, 2>& a, const K::Point_2& b) { return std::abs(a[0] - b.x()) + std::abs(a[1] - b.y()) < 1e-12; };
+  std::size_t quads = 0, continuous = 0;
+  for(auto f : faces(out))
+  {
+    const auto h = halfedge(f, out);
+    if(is_tri(out, f))
+    {
+      BOOST_CHECK(same(QC::evaluate_uv(out, uv, f, {{1, 0, 0}}), uv[prev(h, out)]));
+      BOOST_CHECK(same(QC::evaluate_uv(out, uv, f, {{0, 0, 1}}), uv[next(h, out)]));
+      continue;
+    }
+    ++quads;
+    halfedge_descriptor inner = h;
+    while(!is_border(opposite(inner, out), out)) inner = next(inner, out);
+    const halfedge_descriptor a0 = next(inner, out), a1 = next(a0, out), q1 = next(a1, out);
+    BOOST_CHECK(same(QC::evaluate_uv(out, uv, f, {{0, 1, 0}}), uv[a0]));
+    BOOST_CHECK(same(QC::evaluate_uv(out, uv, f, {{0, 0, 1}}), uv[a1]));
+    const auto centre = QC::evaluate_uv(out, uv, f, {{1, 0, 0}});
+    BOOST_CHECK(same(centre, K::Point_2((uv[inner].x() + uv[q1].x()) / 2, (uv[inner].y() + uv[q1].y()) / 2)));
+    // the middle of the spoke (p, a_k), from Q_k and from Q_{k-1}
+    const halfedge_descriptor other = opposite(a0, out); // a_k -> q_k in Q_{k-1}
+    if(uv[other] == uv[inner] && uv[prev(other, out)] == uv[a0]) // no seam between the two quads
+    {
+      const auto x = QC::evaluate_uv(out, uv, f, {{0.5, 0.5, 0}});
+      const auto y = QC::evaluate_uv(out, uv, face(other, out), {{0.5, 0, 0.5}});
+      BOOST_CHECK(same(x, K::Point_2(y[0], y[1])));
+      ++continuous;
+    }
+  }
+  BOOST_CHECK_EQUAL(quads, 10u);
+  BOOST_CHECK_GT(continuous, 5u);
+  BOOST_CHECK_THROW(QC::evaluate_uv(out, uv, *faces(out).begin(), {{std::nan(""), 0, 1}}), QC::Invalid_input);
 }

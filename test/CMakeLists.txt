@@ -23,6 +23,10 @@ if(TARGET quad_cover)
   cli_test(default_sphere 0 "2 singularities: 0 fractional, 0 negative integer, 2 positive integer; index sum 2"
            ARGS --report ${rep}/sphere.json REPORT ${rep}/sphere.json
            REPORT_REGEX "\"singularities\": \\[\n    {\"vertex\": 0, \"index\": 1},\n    {\"vertex\": 11, \"index\": 1}\n  \\],\n  \"index_sum\": 2,")
+  cli_test(sphere_quad_stars 0 "2 quad star\\(s\\), 10 quads, exact checks passed.*0 flipped triangles"
+           ARGS --report ${rep}/stars.json REPORT ${rep}/stars.json
+           REPORT_REGEX "\"classic\": false,\n  \"quad_stars\": \\[\n    {\"vertex\": 0, \"index\": 1, \"valence\": 5, \"period\": \\[0, -?[1-9][0-9]*\\]},.*\"failures\": \\[\\]")
+  cli_test(sphere_classic 0 "classic QuadCover: positive-index vertices not resolved.*2544 flipped triangles" ARGS --classic)
   cli_test(demo_torus 0 "0 singularities.*index sum 0" ARGS --demo torus)
   cli_test(demo_graph 0 "4 singularities: 0 fractional, 2 negative integer, 2 positive integer" ARGS --demo graph)
   cli_test(genus_three 0 "index sum -4" ARGS ${data}/3holes.off --field height:y

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // quad_cover: the package's command-line tool. Reads a triangle mesh (or builds a reference
-// surface), builds a frame field, and reports its period jumps, exact singularity indices and
-// cut graph. Exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure.
+// surface), builds a frame field, reports its exact singularity indices, and computes the
+// QuadCover parameterization with the vertices of positive integral index as degenerate quad
+// stars (or, with --classic, without). Exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure.
 #include <CGAL/Quad_cover.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -25,7 +27,7 @@ namespace {
 const char* const usage =
   "usage: quad_cover [MESH] [--demo sphere|torus|graph] [--field SPEC] [--symmetry N] [--report FILE.json]\n"
   "                  [--out FILE.obj] [--density S | --edge-length H] [--rounding none|direct|greedy]\n"
-  "                  [--integer-singularities] [--stiffening ROUNDS]\n"
+  "                  [--integer-singularities] [--stiffening ROUNDS] [--classic]\n"
   "  MESH             OFF, OBJ or PLY triangle mesh; without it the built-in sphere (--demo) is used\n"
   "  --demo NAME      sphere (subdivided icosahedron, a vertex at each pole), torus (of revolution\n"
   "                   about z), graph (z = sin x cos y); default sphere\n"
@@ -34,12 +36,15 @@ const char* const usage =
   "  --symmetry N     symmetry order 1, 2 or 4 (default: the field's own: 1 for height and around,\n"
   "                   4 for file)\n"
   "  --report FILE    write a JSON report\n"
-  "  --out FILE.obj   write the mesh with its texture coordinates (v, vt, f v/vt)\n"
+  "  --out FILE.obj   write the output mesh (triangles and the quads of the stars) with its texture\n"
+  "                   coordinates (v, vt, f v/vt)\n"
   "  --density S      grid density: parameter units per length unit (default 50 / bbox diagonal)\n"
   "  --edge-length H  target quad edge length (the same as --density 1/H)\n"
   "  --rounding MODE  none (first pass only), direct (default), greedy\n"
   "  --integer-singularities  also put every cone on an integer point\n"
   "  --stiffening R   up to R rounds of re-weighting flipped and distorted faces (default 0)\n"
+  "  --classic        classic QuadCover: do not resolve the vertices of positive integral index by\n"
+  "                   degenerate quad stars\n"
   "  --help           this text\n";
 
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
@@ -50,7 +55,7 @@ struct Options
   int symmetry = 0; // 0: the field's own
   double density = 0, edge_length = 0;
   QC::Rounding rounding = QC::Rounding::direct;
-  bool integer_singularities = false;
+  bool integer_singularities = false, classic = false;
   int stiffening = 0;
 };
 
@@ -70,6 +75,7 @@ Options parse(int argc, char** argv)
     else if(a == "--field") o.field = value();
     else if(a == "--report") o.report = value();
     else if(a == "--out") o.out = value();
+    else if(a == "--classic") o.classic = true;
     else if(a == "--integer-singularities") o.integer_singularities = true;
     else if(a == "--stiffening")
     {
@@ -185,36 +191,44 @@ int run(const Options& o)
   const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
   clock.stage("field");
 
-  // Analysis (period jumps, singularities, cut graph) and the QuadCover solve.
-  const auto analysis = QC::parameters::combine(QC::parameters::symmetry_order(symmetry),
-                                                QC::parameters::integer_singularities(o.integer_singularities));
-  QC::Seamless_parameterizer<Mesh> parameterizer(mesh, frames, analysis);
-  const auto& singularities = parameterizer.singularities();
-  const QC::Cut_graph_report& cut = parameterizer.cut_graph_report();
-  clock.stage("analysis_and_factorization");
+  // The QuadCover solve, with the vertices of positive integral index as quad stars.
+  const std::size_t input_vertices = num_vertices(mesh), input_faces = num_faces(mesh);
+  const long chi = long(num_vertices(mesh)) - long(num_edges(mesh)) + long(num_faces(mesh));
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   const double density = o.edge_length > 0 ? 1 / o.edge_length : o.density; // 0: default
-  const auto options = QC::parameters::combine(QC::parameters::rounding(o.rounding),
-                                               QC::parameters::stiffening_rounds(o.stiffening));
-  const auto solved = density > 0 ? parameterizer.solve(uv, QC::parameters::combine(options, QC::parameters::density(density)))
-                                  : parameterizer.solve(uv, options);
-  clock.stage("solve");
+  const auto options = QC::parameters::combine(QC::parameters::symmetry_order(symmetry),
+                                               QC::parameters::integer_singularities(o.integer_singularities),
+                                               QC::parameters::rounding(o.rounding),
+                                               QC::parameters::stiffening_rounds(o.stiffening),
+                                               QC::parameters::positive_index_stars(!o.classic));
+  const auto result = density > 0 ? QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::combine(options, QC::parameters::density(density)))
+                                  : QC::parameterize_with_quad_stars(mesh, frames, uv, options);
+  const auto& solved = result.parameterization;
+  const QC::Cut_graph_report& cut = result.cut_graph;
+  clock.stage("parameterization");
   if(!o.out.empty()) QC::write_obj(o.out, mesh, uv);
   clock.stage("output");
 
+  // The input's singularities: those left in the map and the resolved stars, by input vertex.
+  std::vector<std::pair<std::size_t, int>> singularities; // (vertex, 4·ind)
+  for(const auto& s : solved.singularities) singularities.emplace_back(std::size_t(s.vertex), s.quarter_index);
+  for(const auto& s : result.stars) singularities.emplace_back(s.vertex, 4 * s.index);
+  std::sort(singularities.begin(), singularities.end());
   long index_quarters = 0;
   int count[4] = {0, 0, 0, 0};
   for(const auto& s : singularities)
   {
-    index_quarters += s.quarter_index;
-    ++count[int(s.kind())];
+    index_quarters += s.second;
+    ++count[int(QC::singularity_class(s.second))];
   }
-  const long chi = long(num_vertices(mesh)) - long(num_edges(mesh)) + long(num_faces(mesh));
   std::ostringstream index_sum;
   index_sum << index_quarters / 4.0;
+  std::size_t quads = 0;
+  for(const auto& s : result.stars) quads += s.valence;
+  const std::size_t boundary_loops = cut.boundary_loops - result.stars.size(); // each star's hole is one loop
 
-  std::cout << source << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces, "
-            << cut.components << " component(s), " << cut.boundary_loops << " boundary loop(s), Euler characteristic "
+  std::cout << source << ": " << input_vertices << " vertices, " << input_faces << " faces, "
+            << cut.components << " component(s), " << boundary_loops << " boundary loop(s), Euler characteristic "
             << chi << "\n"
             << "field " << o.field << " (symmetry " << symmetry << ", " << field.filled_faces
             << " faces filled from neighbours)\n"
@@ -222,9 +236,13 @@ int run(const Options& o)
             << " fractional, " << count[int(QC::Singularity_class::negative_integer)] << " negative integer, "
             << count[int(QC::Singularity_class::positive_integer)] << " positive integer; index sum "
             << index_sum.str() << "\n"
+            << (o.classic ? std::string("classic QuadCover: positive-index vertices not resolved")
+                          : std::to_string(result.stars.size()) + " quad star(s), " + std::to_string(quads) + " quads, exact checks " +
+                              (result.check.ok() ? "passed" : std::to_string(result.check.failures.size()) + " failed"))
+            << "\n"
             << "cut graph: " << cut.cut_edges << " edges, " << solved.cut_paths.size() << " cut paths\n"
             << "parameterization: density " << solved.density << ", energy " << solved.energy_first_pass
-            << " (first pass) " << solved.energy << " (returned), " << solved.flipped_faces << " flipped faces";
+            << " (first pass) " << solved.energy << " (returned), " << solved.flipped_faces << " flipped triangles";
   if(solved.stiffening_rounds > 0)
     std::cout << " (" << solved.flipped_faces_before_stiffening << " before " << solved.stiffening_rounds
               << " stiffening rounds)";
@@ -237,13 +255,25 @@ int run(const Options& o)
     if(!out) throw QC::Invalid_input("cannot write the report '" + o.report + "'");
     out << "{\n  \"input\": " << json_string(source) << ",\n  \"field\": " << json_string(o.field)
         << ",\n  \"symmetry_order\": " << symmetry << ",\n  \"filled_faces\": " << field.filled_faces
-        << ",\n  \"vertices\": " << num_vertices(mesh) << ",\n  \"faces\": " << num_faces(mesh)
-        << ",\n  \"components\": " << cut.components << ",\n  \"boundary_loops\": " << cut.boundary_loops
+        << ",\n  \"vertices\": " << input_vertices << ",\n  \"faces\": " << input_faces
+        << ",\n  \"components\": " << cut.components << ",\n  \"boundary_loops\": " << boundary_loops
         << ",\n  \"euler_characteristic\": " << chi << ",\n  \"singularities\": [";
     for(std::size_t i = 0; i < singularities.size(); ++i)
-      out << (i ? ",\n    " : "\n    ") << "{\"vertex\": " << std::size_t(singularities[i].vertex)
-          << ", \"index\": " << singularities[i].index() << "}";
+      out << (i ? ",\n    " : "\n    ") << "{\"vertex\": " << singularities[i].first
+          << ", \"index\": " << singularities[i].second / 4.0 << "}";
     out << (singularities.empty() ? "" : "\n  ") << "],\n  \"index_sum\": " << index_sum.str()
+        << ",\n  \"classic\": " << (o.classic ? "true" : "false") << ",\n  \"quad_stars\": [";
+    for(std::size_t i = 0; i < result.stars.size(); ++i)
+    {
+      const auto& st = result.stars[i];
+      out << (i ? ",\n    " : "\n    ") << "{\"vertex\": " << st.vertex << ", \"index\": " << st.index
+          << ", \"valence\": " << st.valence << ", \"period\": [" << st.period[0] << ", " << st.period[1] << "]}";
+    }
+    out << (result.stars.empty() ? "" : "\n  ") << "],\n  \"quad_star_checks\": {\"stars\": " << result.check.stars
+        << ", \"quads\": " << result.check.quads << ", \"failures\": [";
+    for(std::size_t i = 0; i < result.check.failures.size(); ++i)
+      out << (i ? ", " : "") << json_string(result.check.failures[i].message);
+    out << "]},\n  \"output_vertices\": " << num_vertices(mesh) << ",\n  \"output_faces\": " << num_faces(mesh)
         << ",\n  \"cut_edges\": " << cut.cut_edges << ",\n  \"density\": " << solved.density
         << ",\n  \"energy_first_pass\": " << solved.energy_first_pass << ",\n  \"energy\": " << solved.energy
         << ",\n  \"flipped_faces\": " << solved.flipped_faces

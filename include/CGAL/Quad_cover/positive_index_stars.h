@@ -57,6 +57,8 @@ struct Quad_star_parameterization_report
   /// `flipped_faces_before_stiffening` counts the triangles of the cut-open mesh.
   Parameterization_report<VertexDescriptor, HalfedgeDescriptor> parameterization;
   std::vector<Quad_star> stars; ///< one per resolved vertex, in vertex order
+  /// the cut graph of the cut-open mesh: each star's hole is one more boundary loop
+  Cut_graph_report cut_graph;
   Quad_star_check_report check; ///< the exact checks of every star in the output
 };
 
@@ -307,6 +309,7 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
   R.stiffening_rounds = cm_report.stiffening_rounds;
   R.seam_max_error = cm_report.seam_max_error;
   R.factorizations = cm_report.factorizations;
+  S.report.cut_graph = solver.cut_graph_report();
   R.timings.emplace_back("input_analysis", analysis_time);
   for(const auto& t : cm_report.timings) R.timings.push_back(t);
 

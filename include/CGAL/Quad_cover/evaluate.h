@@ -31,6 +31,10 @@ namespace Quad_cover {
 ///   recognised by its inner edge `(q_{k+1}, q_k)`, the one whose opposite is a border halfedge.
 ///
 /// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point (the corner of `face(h)` at `target(h)`)
+/// \param pm the mesh of triangles and quad stars
+/// \param uv the corner texture coordinates of its faces
+/// \param f the face
+/// \param b the barycentric coordinates of the point in `f`, as above
 /// \returns `(u, v)`
 /// \throws Invalid_input if `b` is not finite, or `f` is neither a triangle nor a quad with
 ///         exactly one border-adjacent edge

@@ -472,6 +472,10 @@ parameterize_with_quad_stars(TriangleMesh& tm, const FaceFrameMap& frames, UVMap
 /// centres, followed by the `q_k` of each star.
 /// \tparam OutputMesh a model of `MutableFaceGraph` with an internal point map
 /// \tparam UVMap a `WritablePropertyMap` from the halfedges of `output` to a 2D point type
+/// \param input the mesh, not changed
+/// \param frames the frame field on the faces of `input`
+/// \param output receives the output mesh; it must be empty
+/// \param uv receives the corner texture coordinates of every face of `output`
 /// \param np as for `parameterize_with_quad_stars()`; `parameters::face_origin_map()` is a map
 ///        on the faces of `output`
 /// \throws Invalid_input also if `output` is not empty

@@ -75,7 +75,9 @@ struct Quad_star_check_report
 /// read as a star too and fails check 1.
 /// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
 /// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point (the corner of `face(h)` at `target(h)`)
-/// \param np `vertex_point_map`
+/// \param pm the mesh with its quad stars
+/// \param uv the corner texture coordinates of its faces
+/// \param np `vertex_point_map`, `halfedge_index_map`
 template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Quad_star_check_report check_quad_stars(const PolygonMesh& pm, const UVMap& uv,
                                         const NamedParameters& np = CGAL::parameters::default_values())

@@ -295,6 +295,34 @@ BOOST_AUTO_TEST_CASE(polyhedron_and_minimal_models_give_the_surface_mesh_results
   }
 }
 
+// The quad-star extension rebuilds a Polyhedron_3 in place as it does a Surface_mesh.
+BOOST_AUTO_TEST_CASE(quad_stars_on_polyhedron)
+{
+  Mesh sm = read_mesh("3holes.off");
+  auto sframes = frame_map(sm);
+  QC::height_frame_field(sm, QC::Axis::y, sframes);
+  auto suv = sm.add_property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+  const auto sr = QC::parameterize_with_quad_stars(sm, sframes, suv, QC::parameters::symmetry_order(1));
+
+  Polyhedron P;
+  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(data_path("3holes.off"), P));
+  Minimal_frame_map frames;
+  QC::height_frame_field(P, QC::Axis::y, frames);
+  std::map<P_halfedge, K::Point_2> uv_store;
+  std::map<P_face, std::size_t> origin_store;
+  const std::size_t faces_before = num_faces(P);
+  const auto pr = QC::parameterize_with_quad_stars(P, frames, boost::make_assoc_property_map(uv_store),
+    QC::parameters::combine(QC::parameters::symmetry_order(1), QC::parameters::face_origin_map(boost::make_assoc_property_map(origin_store))));
+  BOOST_CHECK_EQUAL(pr.stars.size(), sr.stars.size());
+  BOOST_CHECK_GT(pr.stars.size(), 0u);
+  BOOST_CHECK(pr.check.ok());
+  BOOST_CHECK_EQUAL(pr.check.quads, sr.check.quads);
+  BOOST_CHECK_CLOSE(pr.parameterization.energy, sr.parameterization.energy, 1e-6);
+  BOOST_CHECK_EQUAL(num_faces(P), faces_before);
+  BOOST_CHECK(CGAL::is_valid_polygon_mesh(P));
+  BOOST_CHECK_EQUAL(origin_store.size(), faces_before);
+}
+
 BOOST_AUTO_TEST_CASE(named_parameters_combine_with_cgal_ones)
 {
   // a vertex_point_map other than the internal one is honoured: a scaled copy of the points

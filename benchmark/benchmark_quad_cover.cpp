@@ -5,7 +5,8 @@
 // line per run with the ratio total / Laplacian.
 //
 // Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube]
-//                             [--stiffening R] [--subdivide K] [mesh.off ...]
+//                             [--stiffening R] [--subdivide K] [--quad-stars] [mesh.off ...]
+//   --quad-stars: run parameterize_with_quad_stars() instead (the extension, in place).
 //   --stiffening R: also solve with up to R stiffening rounds and report the flipped faces with
 //   and without (default 3; 0 skips it); --subdivide K: Loop-subdivide each mesh file K times.
 //   generated cases: torus (around:z, N = 1, no singularity), sphere (height:z, N = 1, two +1
@@ -116,8 +117,41 @@ void make_cube_sphere(Mesh& m, int n)
     }
 }
 
+bool quad_stars = false;
+
+// The extension: parameterize_with_quad_stars() in place (the Laplacian is timed first, on the
+// input triangles).
+void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh& mesh)
+{
+  auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
+  auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  const double lap = laplacian_seconds(mesh);
+  const std::size_t faces = num_faces(mesh);
+  auto t = std::chrono::steady_clock::now();
+  QC::Frame_field_report field;
+  if(field_kind == "around") field = QC::rotation_frame_field(mesh, QC::Axis::z, frames);
+  else if(field_kind == "height") field = QC::height_frame_field(mesh, QC::Axis::z, frames);
+  else field = QC::cube_projection_frame_field(mesh, frames);
+  const double t_field = seconds_since(t);
+  t = std::chrono::steady_clock::now();
+  const auto r = QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::symmetry_order(field.symmetry_order));
+  const double total = t_field + seconds_since(t);
+  std::ostringstream line;
+  line << "{\"benchmark\": \"quad_stars\", \"mesh\": \"" << name << "\", \"field\": \"" << field_kind
+       << "\", \"faces\": " << faces << ", \"quad_stars\": " << r.stars.size() << ", \"quads\": " << r.check.quads
+       << ", \"checks_passed\": " << (r.check.ok() ? "true" : "false")
+       << ", \"singularities_left\": " << r.parameterization.singularities.size()
+       << ", \"flipped_faces\": " << r.parameterization.flipped_faces << ", \"seam_max_error\": " << r.parameterization.seam_max_error
+       << ", \"field_s\": " << t_field;
+  for(const auto& st : r.parameterization.timings) line << ", \"" << st.first << "_s\": " << st.second;
+  line << ", \"total_s\": " << total << ", \"laplacian_s\": " << lap << ", \"ratio_to_laplacian\": " << total / lap
+       << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";
+  std::cout << line.str() << std::endl;
+}
+
 void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
 {
+  if(quad_stars) return run_quad_stars(name, field_kind, mesh);
   std::ostringstream line;
   auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
@@ -178,6 +212,7 @@ int main(int argc, char** argv)
     else if(!std::strcmp(argv[i], "--case") && i + 1 < argc) kind = argv[++i];
     else if(!std::strcmp(argv[i], "--stiffening") && i + 1 < argc) stiffening = std::atoi(argv[++i]);
     else if(!std::strcmp(argv[i], "--subdivide") && i + 1 < argc) subdivisions = std::atoi(argv[++i]);
+    else if(!std::strcmp(argv[i], "--quad-stars")) quad_stars = true;
     else files.push_back(argv[i]);
   }
   try

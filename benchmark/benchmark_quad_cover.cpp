@@ -75,7 +75,7 @@ double laplacian_seconds(const Mesh& m)
   Eigen::SparseMatrix<double> L(num_vertices(m), num_vertices(m));
   L.setFromTriplets(T.begin(), T.end());
   QC::internal::Spd_solver solver(QC::internal::Spd_solver::cholmod_available()); // the solve's own solver
-  solver.factorize(L);
+  solver.factorize(L, 0, false, {});
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(num_vertices(m));
   const Eigen::VectorXd x = solver.solve(ones);
   if(!x.allFinite()) std::cerr << "benchmark: Laplacian solve failed\n";
@@ -217,6 +217,11 @@ int main(int argc, char** argv)
   }
   try
   {
+    { // warm-up, not reported: the first factorization of a process also starts the BLAS threads
+      Mesh w;
+      QC::make_icosphere(w, 3);
+      laplacian_seconds(w);
+    }
     if(files.empty())
       for(double n : sizes)
       {

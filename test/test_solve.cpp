@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE quad_cover_solve
 #include "test_util.h"
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <map>
@@ -127,8 +128,8 @@ BOOST_AUTO_TEST_CASE(rounding_none_leaves_gaps_that_direct_and_greedy_round)
   auto frames = frame_map(m);
   QC::frames_from_vectors(m, CGAL::Constant_property_map<face_descriptor, K::Vector_3>(K::Vector_3(0.3, 0.8, 0.5)), frames);
   QC::Seamless_parameterizer<Mesh> p(m, frames);
-  const std::size_t factorized = p.factorizations(); // the system, and the system with gaps fixed
-  BOOST_CHECK_EQUAL(factorized, 2u);
+  const std::size_t factorized = p.factorizations(); // one factor serves both passes
+  BOOST_CHECK_EQUAL(factorized, 1u);
   UV uv = uv_map(m);
   const double density = 7.3;
   const Report none = p.solve(uv, QC::parameters::combine(QC::parameters::rounding(QC::Rounding::none), QC::parameters::density(density)));
@@ -145,6 +146,68 @@ BOOST_AUTO_TEST_CASE(rounding_none_leaves_gaps_that_direct_and_greedy_round)
       for(double d : P.gap) BOOST_CHECK_EQUAL(d, std::round(d));
   }
   BOOST_CHECK_EQUAL(p.factorizations(), factorized); // three solves, no new factorization
+}
+
+// The solver orders the integer unknowns last, so that the leading block of one factor solves
+// the system with them fixed: checked against dense solves, for both back ends and both modes.
+BOOST_AUTO_TEST_CASE(leading_block_solves_match_dense_solves)
+{
+  const int n = 60;
+  std::vector<Eigen::Triplet<double>> T;
+  for(int i = 0; i < n; ++i) T.emplace_back(i, i, 4.0 + 0.01 * i);
+  for(int i = 0; i + 1 < n; ++i)
+  {
+    T.emplace_back(i, i + 1, -1.0); T.emplace_back(i + 1, i, -1.0);
+    if(i + 7 < n) { T.emplace_back(i, i + 7, -0.5); T.emplace_back(i + 7, i, -0.5); }
+  }
+  Eigen::SparseMatrix<double> B(n, n);
+  B.setFromTriplets(T.begin(), T.end());
+  const std::vector<int> trailing = {3, 17, 41, 42, 59};
+  Eigen::VectorXd b(n);
+  for(int i = 0; i < n; ++i) b[i] = std::sin(1.0 + i);
+  // dense references: H^-1 b, and the system without the trailing rows and columns
+  std::vector<int> rest;
+  for(int i = 0; i < n; ++i)
+    if(std::find(trailing.begin(), trailing.end(), i) == trailing.end()) rest.push_back(i);
+  const Eigen::MatrixXd D = Eigen::MatrixXd(B);
+  const Eigen::VectorXd full = D.ldlt().solve(b);
+  Eigen::MatrixXd A(rest.size(), rest.size());
+  Eigen::VectorXd br(rest.size());
+  for(std::size_t i = 0; i < rest.size(); ++i)
+  {
+    br[Eigen::Index(i)] = b[rest[i]];
+    for(std::size_t j = 0; j < rest.size(); ++j) A(Eigen::Index(i), Eigen::Index(j)) = D(rest[i], rest[j]);
+  }
+  const Eigen::VectorXd reduced = A.ldlt().solve(br);
+  std::vector<bool> backends = {false};
+  if(QC::internal::Spd_solver::cholmod_available()) backends.push_back(true);
+  for(bool cholmod : backends)
+  {
+    QC::internal::Spd_solver S(cholmod);
+    BOOST_REQUIRE(S.factorize(B, 0, false, trailing));
+    BOOST_CHECK_LT((S.solve(b) - full).norm(), 1e-12 * full.norm());
+    const Eigen::VectorXd x = S.solve_leading(b);
+    for(std::size_t i = 0; i < rest.size(); ++i) BOOST_CHECK_SMALL(x[rest[i]] - reduced[Eigen::Index(i)], 1e-12);
+    for(int k : trailing) BOOST_CHECK_EQUAL(x[k], 0.0);
+    // decoupled: H = diag(B, B), the trailing set given on both halves
+    Eigen::SparseMatrix<double> H(2 * n, 2 * n);
+    std::vector<Eigen::Triplet<double>> T2 = T;
+    for(const auto& t : T) T2.emplace_back(t.row() + n, t.col() + n, t.value());
+    H.setFromTriplets(T2.begin(), T2.end());
+    std::vector<int> both = trailing;
+    for(int k : trailing) both.push_back(k + n);
+    QC::internal::Spd_solver S2(cholmod);
+    BOOST_REQUIRE(S2.factorize(H, n, false, both));
+    Eigen::VectorXd b2(2 * n);
+    b2 << b, 2 * b;
+    const Eigen::VectorXd x2 = S2.solve_leading(b2);
+    BOOST_CHECK_LT((x2.head(n) - x).norm(), 1e-12);
+    BOOST_CHECK_LT((x2.tail(n) - 2 * x).norm(), 1e-12);
+    // same pattern, new values: the symbolic analysis is reused
+    Eigen::SparseMatrix<double> B2 = 2 * B;
+    BOOST_REQUIRE(S.factorize(B2, 0, true, trailing));
+    BOOST_CHECK_LT((S.solve(b) - 0.5 * full).norm(), 1e-12 * full.norm());
+  }
 }
 
 BOOST_AUTO_TEST_CASE(design_cases_and_shared_meshes_are_seamless)

@@ -176,8 +176,6 @@ public:
                          const NamedParameters& np = CGAL::parameters::default_values())
     : tm_(tm),
       solver_(use_cholmod(CGAL::parameters::choose_parameter(
-        CGAL::parameters::get_parameter(np, internal_np::linear_solver), Linear_solver::automatic))),
-      solver_fixed_(use_cholmod(CGAL::parameters::choose_parameter(
         CGAL::parameters::get_parameter(np, internal_np::linear_solver), Linear_solver::automatic)))
   {
     using CGAL::parameters::choose_parameter;
@@ -351,11 +349,10 @@ public:
   const std::vector<Singularity<vertex_descriptor>>& singularities() const { return singularities_; }
   /// What the cut graph computation found (components, boundary loops, cut edges).
   const Cut_graph_report& cut_graph_report() const { return cut_; }
-  /// The number of sparse factorizations done so far: by the constructor, one of the system,
-  /// plus, when there are more than 64 integer unknowns, one of the system with them fixed (for
-  /// the rounded pass); as many again per stiffening round and for the first solve after a
-  /// stiffened one (numerical only: the same sparsity pattern). Solves for other densities or
-  /// rounding modes do not factorize.
+  /// The number of sparse factorizations done so far: one by the constructor (the integer
+  /// unknowns are ordered last, so that the same factor also solves the rounded pass), one per
+  /// stiffening round and one for the first solve after a stiffened one (numerical only: the
+  /// same sparsity pattern). Solves for other densities or rounding modes do not factorize.
   std::size_t factorizations() const { return factorizations_; }
   /// Whether the system splits into equal u and v blocks (only even matchings), so that only
   /// one block is factorized.
@@ -550,40 +547,18 @@ private:
 
   void factorize(bool same_pattern)
   {
-    const bool ok = solver_.factorize(H_, half_, same_pattern);
+    const bool ok = solver_.factorize(H_, half_, same_pattern, fixed_);
     ++factorizations_;
     if(!ok) throw Numerical_failure("the sparse factorization of the QuadCover system failed");
   }
 
-  // Density-independent data of the rounded pass, whichever is cheaper: with few integer
-  // unknowns F, S = (H^-1)_FF (solves for |F| right-hand sides, in blocks); with many, the
-  // factorization of H with F fixed (their rows and columns replaced by the identity: the same
-  // sparsity pattern), which then gives every rounded pass with one solve.
-  static constexpr int max_schur_unknowns = 64;
-
+  // The first pass. The rounded pass needs nothing more: the integer unknowns F are ordered last
+  // in the factorization, so the system with F fixed is solved by its leading block.
   void precompute()
   {
     y1_ = solver_.solve(g1_);
     if(!y1_.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
-    S_.resize(0, 0);
-    has_fixed_factorization_ = false;
-    if(fixed_.empty()) return;
-    if(int(fixed_.size()) <= max_schur_unknowns)
-    {
-      compute_schur_block();
-      return;
-    }
-    std::vector<char> is_fixed(n_, 0);
-    for(int k : fixed_) is_fixed[k] = 1;
-    H_fixed_ = H_;
-    for(int c = 0; c < H_fixed_.outerSize(); ++c)
-      for(Eigen::SparseMatrix<double>::InnerIterator it(H_fixed_, c); it; ++it)
-        if(is_fixed[it.row()] || is_fixed[it.col()]) it.valueRef() = it.row() == it.col() ? 1.0 : 0.0;
-    const bool ok = solver_fixed_.factorize(H_fixed_, half_, fixed_analyzed_);
-    fixed_analyzed_ = true;
-    has_fixed_factorization_ = true;
-    ++factorizations_;
-    if(!ok) throw Numerical_failure("the sparse factorization of the QuadCover system failed");
+    S_.resize(0, 0); // (H^-1)_FF, computed when greedy rounding needs it
   }
 
   // S = (H^-1)_FF, by solves for the unit vectors of F, 16 right-hand sides at a time.
@@ -661,29 +636,14 @@ private:
     return e;
   }
 
-  // The minimizer with y_F = c (one solve): with the fixed-F factorization,
-  // H_fixed y = s g1 − H_{:,F} c off F; else y = y0 + H^-1 E_F λ with S λ = c − y0_F.
-  Eigen::VectorXd solve_fixed(const Eigen::VectorXd& y0, const Eigen::VectorXd& c, double s) const
+  // The minimizer with y_F = c: A y_rest = s g1_rest − H_{rest,F} c, with A = H without the rows
+  // and columns of F, one solve with the leading block of the factor.
+  Eigen::VectorXd solve_fixed(const Eigen::VectorXd& c, double s) const
   {
     const int nF = int(fixed_.size());
-    Eigen::VectorXd y;
-    if(has_fixed_factorization_)
-    {
-      Eigen::VectorXd cf = Eigen::VectorXd::Zero(n_);
-      for(int k = 0; k < nF; ++k) cf[fixed_[k]] = c[k];
-      Eigen::VectorXd rhs = s * g1_ - H_ * cf;
-      for(int k = 0; k < nF; ++k) rhs[fixed_[k]] = c[k];
-      y = solver_fixed_.solve(rhs);
-    }
-    else
-    {
-      Eigen::VectorXd d(nF);
-      for(int k = 0; k < nF; ++k) d[k] = c[k] - y0[fixed_[k]];
-      const Eigen::VectorXd lambda = S_.ldlt().solve(d);
-      Eigen::VectorXd e = Eigen::VectorXd::Zero(n_);
-      for(int k = 0; k < nF; ++k) e[fixed_[k]] = lambda[k];
-      y = y0 + solver_.solve(e);
-    }
+    Eigen::VectorXd cf = Eigen::VectorXd::Zero(n_);
+    for(int k = 0; k < nF; ++k) cf[fixed_[k]] = c[k];
+    Eigen::VectorXd y = solver_.solve_leading(s * g1_ - H_ * cf);
     for(int k = 0; k < nF; ++k) y[fixed_[k]] = c[k]; // exact integers
     return y;
   }
@@ -729,7 +689,7 @@ private:
         for(int a = 0; a <= m; ++a) cur += S_.col(set[a]) * lambda[a];
       }
     }
-    return solve_fixed(y0, c, s);
+    return solve_fixed(c, s);
   }
 
   // Largest violation of uv_R = J^r uv_L + d with one d per path (integral when rounded), over
@@ -796,9 +756,7 @@ private:
   bool stiffened_ = false;
   Eigen::VectorXd g1_, y1_;
   Eigen::MatrixXd S_;
-  Eigen::SparseMatrix<double> H_fixed_;
-  internal::Spd_solver solver_, solver_fixed_;
-  bool fixed_analyzed_ = false, has_fixed_factorization_ = false;
+  internal::Spd_solver solver_;
   std::size_t factorizations_ = 0;
   std::vector<std::pair<std::string, double>> timings_;
 };

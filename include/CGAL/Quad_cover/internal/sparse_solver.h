@@ -5,30 +5,264 @@
 // The sparse symmetric positive definite solver behind the QuadCover solve: Eigen's
 // SimplicialLDLT, or CHOLMOD's supernodal Cholesky when the package is built with
 // CGAL_QUAD_COVER_USE_CHOLMOD (CMake does so when SuiteSparse is found).
+//
+// The integer unknowns of the rounded pass are ordered last ("trailing"): with
+// H = [A B; Bᵀ C] in that order, the factor is L = [L_A 0; X L_S] with L_A L_Aᵀ = A, so the
+// system with the integer unknowns fixed (matrix A) is solved with the leading block of the same
+// factor. One factorization serves both passes.
 
 #include <CGAL/Quad_cover/errors.h>
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #ifdef CGAL_QUAD_COVER_USE_CHOLMOD
-#include <Eigen/CholmodSupport>
+#include <cholmod.h>
 #endif
 
 #include <memory>
+#include <numeric>
+#include <vector>
 
 namespace CGAL {
 namespace Quad_cover {
 namespace internal {
 
+using Sparse_matrix = Eigen::SparseMatrix<double>;
+
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+// CHOLMOD's supernodal LLᵀ of a matrix already in its final order (natural ordering, no
+// postordering), so that "the last k unknowns" stay last in the factor.
+class Cholmod_factor
+{
+public:
+  Cholmod_factor() { cholmod_start(&c_); }
+  ~Cholmod_factor()
+  {
+    if(L_) cholmod_free_factor(&L_, &c_);
+    cholmod_finish(&c_);
+  }
+  Cholmod_factor(const Cholmod_factor&) = delete;
+  Cholmod_factor& operator=(const Cholmod_factor&) = delete;
+
+  // CHOLMOD's own fill-reducing order of the lower triangle `H` (its default methods).
+  std::vector<int> ordering(Sparse_matrix& H)
+  {
+    cholmod_sparse A = view(H);
+    cholmod_factor* F = cholmod_analyze(&A, &c_);
+    if(!F) throw Numerical_failure("the symbolic analysis of the QuadCover system failed");
+    const int* p = static_cast<const int*>(F->Perm);
+    std::vector<int> order(p, p + H.rows());
+    cholmod_free_factor(&F, &c_);
+    return order;
+  }
+
+  // With `natural`, H is factorized in its own order; else in CHOLMOD's fill-reducing one.
+  bool factorize(Sparse_matrix& H, bool same_pattern, bool natural)
+  {
+    cholmod_sparse A = view(H);
+    if((!same_pattern || !L_) && !natural)
+    {
+      if(L_) cholmod_free_factor(&L_, &c_);
+      L_ = cholmod_analyze(&A, &c_);
+      if(!L_) return false;
+    }
+    else if(!same_pattern || !L_)
+    {
+      if(L_) cholmod_free_factor(&L_, &c_);
+      const int nmethods = c_.nmethods, ordering = c_.method[0].ordering, postorder = c_.postorder;
+      c_.nmethods = 1;
+      c_.method[0].ordering = CHOLMOD_NATURAL;
+      c_.postorder = 0;
+      c_.supernodal = CHOLMOD_SUPERNODAL;
+      L_ = cholmod_analyze(&A, &c_);
+      c_.nmethods = nmethods;
+      c_.method[0].ordering = ordering;
+      c_.postorder = postorder;
+      if(!L_) return false;
+    }
+    return cholmod_factorize(&A, L_, &c_) && c_.status == CHOLMOD_OK && L_->minor == L_->n;
+  }
+
+  // sys: CHOLMOD_A (the whole system), CHOLMOD_L or CHOLMOD_Lt (one triangular factor).
+  void solve(int sys, Eigen::MatrixXd& X)
+  {
+    cholmod_dense B;
+    B.nrow = std::size_t(X.rows());
+    B.ncol = std::size_t(X.cols());
+    B.nzmax = B.nrow * B.ncol;
+    B.d = B.nrow;
+    B.x = X.data();
+    B.z = nullptr;
+    B.xtype = CHOLMOD_REAL;
+    B.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* Y = cholmod_solve(sys, L_, &B, &c_);
+    if(!Y) throw Numerical_failure("the sparse triangular solve of the QuadCover system failed");
+    X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(Y->x), X.rows(), X.cols());
+    cholmod_free_dense(&Y, &c_);
+  }
+
+private:
+  static cholmod_sparse view(Sparse_matrix& H) // lower triangle, compressed
+  {
+    cholmod_sparse A;
+    A.nrow = A.ncol = std::size_t(H.rows());
+    A.nzmax = std::size_t(H.nonZeros());
+    A.p = H.outerIndexPtr();
+    A.i = H.innerIndexPtr();
+    A.nz = nullptr;
+    A.x = H.valuePtr();
+    A.z = nullptr;
+    A.stype = -1;
+    A.itype = CHOLMOD_INT;
+    A.xtype = CHOLMOD_REAL;
+    A.dtype = CHOLMOD_DOUBLE;
+    A.sorted = 1;
+    A.packed = 1;
+    return A;
+  }
+
+  cholmod_common c_;
+  cholmod_factor* L_ = nullptr;
+};
+#endif
+
+// The factor of one block (the whole matrix, or the u block of a decoupled system), in the
+// order `order_` (new position -> unknown), the trailing unknowns last.
+class Block_factor
+{
+public:
+  explicit Block_factor(bool cholmod)
+  {
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+    if(cholmod) cholmod_ = std::make_unique<Cholmod_factor>();
+#else
+    (void)cholmod;
+#endif
+  }
+
+  bool factorize(const Sparse_matrix& H, const std::vector<int>& trailing, bool same_pattern)
+  {
+    const int n = int(H.rows());
+    if(!same_pattern || int(order_.size()) != n)
+    {
+      trailing_ = int(trailing.size());
+      own_order_ = trailing_ > 0 || !uses_cholmod(); // CHOLMOD orders by itself when nothing trails
+      std::vector<int> fill(static_cast<std::size_t>(n), 0);
+      if(own_order_) fill = fill_reducing_order(H);
+      else std::iota(fill.begin(), fill.end(), 0);
+      std::vector<char> last(std::size_t(n), 0);
+      for(int k : trailing) last[std::size_t(k)] = 1;
+      order_.clear();
+      for(int k : fill)
+        if(!last[std::size_t(k)]) order_.push_back(k);
+      for(int k : trailing) order_.push_back(k);
+      position_.assign(std::size_t(n), 0);
+      for(int i = 0; i < n; ++i) position_[std::size_t(order_[std::size_t(i)])] = i;
+    }
+    permuted(H);
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+    if(cholmod_) return cholmod_->factorize(P_, same_pattern, own_order_);
+#endif
+    if(!same_pattern) ldlt_.analyzePattern(P_);
+    ldlt_.factorize(P_);
+    return ldlt_.info() == Eigen::Success;
+  }
+
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B, bool leading)
+  {
+    Eigen::MatrixXd Z(B.rows(), B.cols());
+    for(Eigen::Index i = 0; i < B.rows(); ++i) Z.row(i) = B.row(order_[std::size_t(i)]);
+    const Eigen::Index head = B.rows() - trailing_;
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+    if(cholmod_)
+    {
+      if(!leading || trailing_ == 0) cholmod_->solve(CHOLMOD_A, Z);
+      else
+      {
+        Z.bottomRows(trailing_).setZero();
+        cholmod_->solve(CHOLMOD_L, Z);
+        Z.bottomRows(trailing_).setZero();
+        cholmod_->solve(CHOLMOD_Lt, Z);
+      }
+    }
+    else
+#endif
+    if(!leading) Z = ldlt_.solve(Z);
+    else
+    {
+      Z.bottomRows(trailing_).setZero();
+      ldlt_.matrixL().solveInPlace(Z);
+      Z.bottomRows(trailing_).setZero();
+      Z.topRows(head) = ldlt_.vectorD().head(head).asDiagonal().inverse() * Z.topRows(head);
+      ldlt_.matrixU().solveInPlace(Z);
+    }
+    Eigen::MatrixXd X(B.rows(), B.cols());
+    for(Eigen::Index i = 0; i < B.rows(); ++i) X.row(order_[std::size_t(i)]) = Z.row(i);
+    if(leading)
+      for(Eigen::Index i = head; i < B.rows(); ++i) X.row(order_[std::size_t(i)]).setZero();
+    return X;
+  }
+
+private:
+  bool uses_cholmod() const
+  {
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+    return bool(cholmod_);
+#else
+    return false;
+#endif
+  }
+
+  std::vector<int> fill_reducing_order(const Sparse_matrix& H)
+  {
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+    if(cholmod_)
+    {
+      Sparse_matrix lower = H.triangularView<Eigen::Lower>();
+      lower.makeCompressed();
+      return cholmod_->ordering(lower);
+    }
+#endif
+    Eigen::AMDOrdering<int> amd;
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+    amd(H, pinv); // pinv.indices()[new] = old
+    return std::vector<int>(pinv.indices().data(), pinv.indices().data() + pinv.size());
+  }
+
+  // P_ = the lower triangle of H in the new order.
+  void permuted(const Sparse_matrix& H)
+  {
+    std::vector<Eigen::Triplet<double>> T;
+    T.reserve(std::size_t(H.nonZeros()) / 2 + std::size_t(H.rows()));
+    for(int c = 0; c < H.outerSize(); ++c)
+      for(Sparse_matrix::InnerIterator it(H, c); it; ++it)
+      {
+        const int i = position_[std::size_t(it.row())], j = position_[std::size_t(it.col())];
+        if(i >= j) T.emplace_back(i, j, it.value());
+      }
+    P_.resize(H.rows(), H.cols());
+    P_.setFromTriplets(T.begin(), T.end());
+    P_.makeCompressed();
+  }
+
+  std::vector<int> order_, position_;
+  int trailing_ = 0;
+  bool own_order_ = true;
+  Sparse_matrix P_;
+  Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt_;
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+  std::unique_ptr<Cholmod_factor> cholmod_;
+#endif
+};
+
 class Spd_solver
 {
 public:
   /// `cholmod`: use CHOLMOD (Invalid_input if the package was built without it).
-  explicit Spd_solver(bool cholmod)
+  explicit Spd_solver(bool cholmod) : block_(cholmod)
   {
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
-    if(cholmod) cholmod_ = std::make_unique<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>>();
-#else
+#ifndef CGAL_QUAD_COVER_USE_CHOLMOD
     if(cholmod)
       throw Invalid_input("the CHOLMOD solver was asked for, but the package was built without SuiteSparse");
 #endif
@@ -43,73 +277,41 @@ public:
 #endif
   }
 
-  /// Factorizes H; with `half` > 0, H = diag(B, B) with B of size `half`, and only B is
-  /// factorized. With `same_pattern`, H has the sparsity of the previous call: the symbolic
-  /// analysis (ordering, elimination tree) is reused.
-  bool factorize(const Eigen::SparseMatrix<double>& H, int half = 0, bool same_pattern = false)
+  /// Factorizes H, with the unknowns `trailing` ordered last (see `solve_leading()`). With
+  /// `half` > 0, H = diag(B, B) with B of size `half`, and only B is factorized (the trailing
+  /// unknowns of B are those of `trailing` below `half`). With `same_pattern`, H has the
+  /// sparsity of the previous call and the same trailing set: the symbolic analysis is reused.
+  bool factorize(const Sparse_matrix& H, int half, bool same_pattern, const std::vector<int>& trailing)
   {
     half_ = half;
-    if(half > 0)
-    {
-      const Eigen::SparseMatrix<double> B = H.topLeftCorner(half, half);
-      return factorize_block(B, same_pattern);
-    }
-    return factorize_block(H, same_pattern);
+    if(half == 0) return block_.factorize(H, trailing, same_pattern);
+    std::vector<int> t;
+    for(int k : trailing)
+      if(k < half) t.push_back(k);
+    const Sparse_matrix B = H.topLeftCorner(half, half);
+    return block_.factorize(B, t, same_pattern);
   }
 
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const
-  {
-    if(half_ == 0) return solve_block<Eigen::VectorXd>(b);
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
-    for(int c = 0; c < 2; ++c)
-    {
-      const Eigen::VectorXd bc = b.segment(c * half_, half_);
-      if(!bc.isZero(0)) x.segment(c * half_, half_) = solve_block<Eigen::VectorXd>(bc);
-    }
-    return x;
-  }
+  /// H⁻¹ b.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return apply(b, false); }
+  /// H⁻¹ B, several right-hand sides at once.
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const { return apply(B, false); }
+  /// The solution of the system with the trailing unknowns removed (their rows and columns of
+  /// H): the trailing entries of `b` are ignored and those of the result are 0.
+  Eigen::VectorXd solve_leading(const Eigen::VectorXd& b) const { return apply(b, true); }
 
-  /// Solves for several right-hand sides at once (BLAS-3 in CHOLMOD's supernodal solve).
-  Eigen::MatrixXd solve(const Eigen::MatrixXd& B) const
+private:
+  Eigen::MatrixXd apply(const Eigen::MatrixXd& B, bool leading) const
   {
-    if(half_ == 0) return solve_block<Eigen::MatrixXd>(B);
+    if(half_ == 0) return block_.solve(B, leading);
     Eigen::MatrixXd X(B.rows(), B.cols());
-    X.topRows(half_) = solve_block<Eigen::MatrixXd>(B.topRows(half_));
-    X.bottomRows(half_) = solve_block<Eigen::MatrixXd>(B.bottomRows(half_));
+    X.topRows(half_) = block_.solve(B.topRows(half_), leading);
+    X.bottomRows(half_) = block_.solve(B.bottomRows(half_), leading);
     return X;
   }
 
-private:
-  bool factorize_block(const Eigen::SparseMatrix<double>& H, bool same_pattern)
-  {
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
-    if(cholmod_)
-    {
-      if(!same_pattern) cholmod_->analyzePattern(H);
-      cholmod_->factorize(H);
-      return cholmod_->info() == Eigen::Success;
-    }
-#endif
-    if(!same_pattern) ldlt_.analyzePattern(H);
-    ldlt_.factorize(H);
-    return ldlt_.info() == Eigen::Success;
-  }
-
-  template <class Dense>
-  Dense solve_block(const Dense& b) const
-  {
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
-    if(cholmod_) return cholmod_->solve(b);
-#endif
-    return ldlt_.solve(b);
-  }
-
   int half_ = 0;
-
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
-  std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>> cholmod_;
-#endif
+  mutable Block_factor block_; // CHOLMOD's solves update its workspace
 };
 
 } // namespace internal

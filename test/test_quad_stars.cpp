@@ -320,8 +320,8 @@ BOOST_AUTO_TEST_CASE(checker_rejects_broken_stars)
   BOOST_CHECK(has(collinear, QC::Quad_star_defect::collinear_corners));
 }
 
-// DESIGN §4.6: stars that are not disjoint are refused, naming both vertices; the mesh is untouched.
-BOOST_AUTO_TEST_CASE(adjacent_and_border_stars_refused)
+// DESIGN §4.6: stars that share a face are refused, naming both vertices; the mesh is untouched.
+BOOST_AUTO_TEST_CASE(adjacent_stars_refused)
 {
   // the gradient of sharp bumps: +1 at each centre (a maximum at `up`, a minimum at `down`)
   auto field_with_extrema = [](Mesh& m, const K::Point_3& up, const K::Point_3& down) {
@@ -354,19 +354,62 @@ BOOST_AUTO_TEST_CASE(adjacent_and_border_stars_refused)
     BOOST_CHECK_EQUAL(num_faces(m), num_faces(before));
     BOOST_CHECK_EQUAL(num_vertices(m), num_vertices(before));
   }
+}
+
+// A star whose ring touches the border, and two stars that share a ring vertex, are refined:
+// their spokes are split at the midpoints, which become the quads' outer corners.
+BOOST_AUTO_TEST_CASE(stars_touching_border_or_each_other_are_refined)
+{
+  auto field_with_extrema = [](Mesh& m, const K::Point_3& up, const K::Point_3& down) {
+    auto frames = frame_map(m);
+    auto f = m.add_property_map<vertex_descriptor, double>("v:f", 0).first;
+    for(auto v : vertices(m))
+      f[v] = std::exp(-CGAL::squared_distance(m.point(v), up) / 0.0025) - std::exp(-CGAL::squared_distance(m.point(v), down) / 0.0025);
+    QC::frames_from_gradient(m, f, frames);
+    return frames;
+  };
+  // (-0.9, 0) is next to the border; (0, 0) and (0.2, 0) share the ring vertex (0.1, 0)
+  for(const auto& c : {std::array<K::Point_3, 2>{{K::Point_3(-0.9, 0, 0), K::Point_3(0.5, 0, 0)}},
+                       std::array<K::Point_3, 2>{{K::Point_3(0, 0, 0), K::Point_3(0.2, 0, 0)}}})
   {
     Mesh m = make_grid(20);
-    auto frames = field_with_extrema(m, K::Point_3(-0.9, 0, 0), K::Point_3(0.5, 0, 0));
+    auto frames = field_with_extrema(m, c[0], c[1]);
+    const Mesh input = m;
+    std::vector<face_descriptor> input_face(faces(input).begin(), faces(input).end());
     UV uv = uv_map(m);
-    BOOST_CHECK_EXCEPTION(QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::symmetry_order(1)), QC::Invalid_input,
-                          [](const QC::Invalid_input& e) { return std::string(e.what()).find("touches the border") != std::string::npos; });
-  }
-  {
-    Mesh m = make_grid(20);
-    auto frames = field_with_extrema(m, K::Point_3(0, 0, 0), K::Point_3(0.2, 0, 0));
-    UV uv = uv_map(m);
-    BOOST_CHECK_EXCEPTION(QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::symmetry_order(1)), QC::Invalid_input,
-                          [](const QC::Invalid_input& e) { return std::string(e.what()).find("share vertex") != std::string::npos; });
+    auto origin = m.add_property_map<face_descriptor, std::size_t>("f:origin", 0).first;
+    const Star_report r = QC::parameterize_with_quad_stars(m, frames, uv,
+      QC::parameters::combine(QC::parameters::symmetry_order(1), QC::parameters::face_origin_map(origin)));
+    BOOST_REQUIRE_EQUAL(r.stars.size(), 2u);
+    std::size_t refined = 0, valence = 0;
+    for(const auto& st : r.stars)
+    {
+      refined += st.refined;
+      if(st.refined) valence += st.valence;
+    }
+    BOOST_CHECK_GE(refined, 1u);
+    check_resolved(m, r, 2);
+    BOOST_TEST_MESSAGE("refined stars: " << refined << ", flipped triangles " << r.parameterization.flipped_faces);
+    BOOST_CHECK(CGAL::is_valid_polygon_mesh(m));
+    BOOST_CHECK_EQUAL(num_faces(m), num_faces(input) + 2 * valence); // each refined petal: a quad and two triangles
+    // every output face lies in the input face it comes from (midpoints up to rounding)
+    for(auto f : faces(m))
+    {
+      const auto h = halfedge(input_face[origin[f]], input);
+      const K::Point_3 a = input.point(source(h, input)), b = input.point(target(h, input)), cc = input.point(target(next(h, input), input));
+      for(auto v : CGAL::vertices_around_face(halfedge(f, m), m))
+        BOOST_CHECK_MESSAGE(CGAL::squared_distance(m.point(v), K::Triangle_3(a, b, cc)) < 1e-24,
+                            "face " << f << " from " << origin[f] << ": " << m.point(v) << " not in " << a << " | " << b << " | " << cc);
+    }
+    // the copying variant builds the same faces
+    Mesh out;
+    UV uv2 = uv_map(out);
+    const Star_report r2 = QC::parameterize_with_quad_stars_into(input, input.property_map<face_descriptor, Frame>("f:frame").first, out, uv2,
+                                                                 QC::parameters::symmetry_order(1));
+    check_resolved(out, r2, 2);
+    BOOST_CHECK_EQUAL(num_faces(out), num_faces(m));
+    BOOST_CHECK_EQUAL(num_vertices(out), num_vertices(m));
+    BOOST_CHECK_EQUAL(r2.parameterization.energy, r.parameterization.energy);
   }
 }
 

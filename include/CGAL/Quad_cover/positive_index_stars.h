@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -44,6 +45,9 @@ struct Quad_star
   /// (for the height field of a sphere, `(0, 2πk)`), integral once the gaps are rounded.
   int monodromy_rotation = 0;
   std::array<double, 2> period{{0, 0}}; ///< see `monodromy_rotation`
+  /// whether the star was refined first (its ring touched the border or another star's ring):
+  /// its spokes were split at their midpoints, which are the outer corners of its quads
+  bool refined = false;
 };
 
 /// \ingroup PkgQuadCoverRef
@@ -70,7 +74,15 @@ struct Star_layout
   int quarter_index = 0;
   std::vector<std::size_t> ring;  // a_k, input vertex positions, counter-clockwise
   std::vector<std::size_t> petal; // T_k = (p, a_k, a_{k+1}), input face positions
-  std::vector<std::array<Eigen::Vector2d, 4>> quad_uv; // Q_k = (q_k, a_k, a_{k+1}, q_{k+1}) in the chart of T_k
+  // Refined star: m_k, the midpoints of the spokes (numbered after the input vertices), split
+  // T_k into the new petal (p, m_k, m_{k+1}) and the outer triangles (m_k, a_k, a_{k+1}),
+  // (m_k, a_{k+1}, m_{k+1}), whose corner values are outer_uv[k][0], [1] in that order.
+  bool refined = false;
+  std::vector<std::size_t> mid;
+  std::vector<std::array<std::array<Eigen::Vector2d, 3>, 2>> outer_uv;
+  std::vector<std::array<Eigen::Vector2d, 4>> quad_uv; // Q_k = (q_k, b_k, b_{k+1}, q_{k+1}) in the chart of T_k
+  // b_k: the outer corners of the quads (a_k, or m_k when refined)
+  std::size_t b(std::size_t k) const { return refined ? mid[k % mid.size()] : ring[k % ring.size()]; }
 };
 
 template <class TM>
@@ -85,6 +97,7 @@ struct Quad_star_solution
   std::vector<int> star_of_face;                      // -1, or the star whose petal the face is
   std::vector<std::array<Eigen::Vector2d, 3>> corner; // non-petal faces: corners in halfedges_around_face order
   std::vector<Star_layout> stars;
+  std::size_t vertices_with_midpoints = 0;            // input vertices, then the midpoints m_k
   Quad_star_parameterization_report<vertex_descriptor, halfedge_descriptor> report;
 };
 
@@ -168,25 +181,26 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
       }
   std::sort(S.stars.begin(), S.stars.end(), [](const Star_layout& a, const Star_layout& b) { return a.center < b.center; });
 
-  // Stars must be disjoint: a ring vertex that is a centre, on the border or on two rings would
-  // make the cut-open mesh non-manifold (DESIGN §4.6).
+  // Stars must be disjoint interior stars, or the cut-open mesh is not manifold (DESIGN §4.6).
+  // A star whose ring touches the border or another star's ring is refined: its spokes are split
+  // at their midpoints, which become its new ring. Stars that share a face are refused.
   std::vector<int> center_of(nv, -1), ring_of(nv, -1);
   for(std::size_t k = 0; k < S.stars.size(); ++k) center_of[S.stars[k].center] = int(k);
   for(std::size_t k = 0; k < S.stars.size(); ++k)
     for(std::size_t a : S.stars[k].ring)
     {
-      const std::string p = label(S.stars[k].center);
       if(center_of[a] >= 0)
-        throw Invalid_input("the stars of the positive-index vertices " + p + " and " + label(a) +
+        throw Invalid_input("the stars of the positive-index vertices " + label(S.stars[k].center) + " and " + label(a) +
                             " share a face; refine the mesh between them");
-      if(is_border(S.vertex[a], tm))
-        throw Invalid_input("the star of the positive-index " + p + " touches the border at " + label(a) +
-                            "; refine the mesh there");
-      if(ring_of[a] >= 0 && ring_of[a] != int(k))
-        throw Invalid_input("the stars of the positive-index vertices " + label(S.stars[std::size_t(ring_of[a])].center) +
-                            " and " + p + " share " + label(a) + "; refine the mesh there");
+      if(is_border(S.vertex[a], tm)) S.stars[k].refined = true;
+      if(ring_of[a] >= 0 && ring_of[a] != int(k)) S.stars[k].refined = S.stars[std::size_t(ring_of[a])].refined = true;
       ring_of[a] = int(k);
     }
+  std::size_t next_id = nv;
+  for(Star_layout& L : S.stars)
+    if(L.refined)
+      for(std::size_t j = 0; j < L.ring.size(); ++j) L.mid.push_back(next_id++);
+  S.vertices_with_midpoints = next_id;
   S.star_of_face.assign(nf, -1);
   std::vector<std::size_t> petal_k(nf, 0);
   for(std::size_t k = 0; k < S.stars.size(); ++k)
@@ -196,10 +210,14 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
       petal_k[S.stars[k].petal[j]] = j;
     }
 
-  // 3. The cut-open mesh (DESIGN §4.1): every centre gets one copy p_k per petal. Faces keep the
-  // input order; vertices keep it too, the copies come last.
+  // 3. The cut-open mesh (DESIGN §4.1): every centre gets one copy p_k per petal. Vertices: the
+  // input's in order (without the centres), the midpoints, the copies. Faces: the input's in
+  // order, a refined petal followed by its two outer triangles.
   std::vector<Point_3> points;
-  std::vector<std::size_t> cm_vertex(nv, none), input_vertex, copy_base(S.stars.size());
+  const std::size_t nx = S.vertices_with_midpoints;
+  std::vector<std::size_t> cm_vertex(nx, none), input_vertex, copy_base(S.stars.size());
+  std::vector<std::array<std::size_t, 2>> spoke_of(nx - nv); // midpoint -> (p, a_k)
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> mid_of; // spoke (smaller, larger) -> midpoint
   for(std::size_t i = 0; i < nv; ++i)
     if(center_of[i] < 0)
     {
@@ -207,32 +225,58 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
       input_vertex.push_back(i);
       points.push_back(get(vpm, S.vertex[i]));
     }
+  for(const Star_layout& L : S.stars)
+    for(std::size_t j = 0; j < L.mid.size(); ++j)
+    {
+      cm_vertex[L.mid[j]] = points.size();
+      input_vertex.push_back(none);
+      points.push_back(CGAL::midpoint(get(vpm, S.vertex[L.center]), get(vpm, S.vertex[L.ring[j]])));
+      spoke_of[L.mid[j] - nv] = {{L.center, L.ring[j]}};
+      mid_of[std::minmax(L.center, L.ring[j])] = L.mid[j];
+    }
   for(std::size_t k = 0; k < S.stars.size(); ++k)
   {
     copy_base[k] = points.size();
     for(std::size_t j = 0; j < S.stars[k].ring.size(); ++j) points.push_back(get(vpm, S.vertex[S.stars[k].center]));
   }
-  std::vector<std::array<std::size_t, 3>> triangles(nf);
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<std::size_t> parent, first_cm_face(nf); // per cm face: its input face; per input face: its first cm face
   for(std::size_t i = 0; i < nf; ++i)
   {
+    first_cm_face[i] = triangles.size();
     if(S.star_of_face[i] >= 0)
     {
       const Star_layout& L = S.stars[std::size_t(S.star_of_face[i])];
-      const std::size_t j = petal_k[i], n = L.ring.size();
-      triangles[i] = {{copy_base[std::size_t(S.star_of_face[i])] + j, cm_vertex[L.ring[j]], cm_vertex[L.ring[(j + 1) % n]]}};
-      continue;
+      const std::size_t j = petal_k[i], p = copy_base[std::size_t(S.star_of_face[i])] + j;
+      triangles.push_back({{p, cm_vertex[L.b(j)], cm_vertex[L.b(j + 1)]}});
+      if(L.refined)
+      {
+        triangles.push_back({{cm_vertex[L.mid[j]], cm_vertex[L.ring[j]], cm_vertex[L.ring[(j + 1) % L.ring.size()]]}});
+        triangles.push_back({{cm_vertex[L.mid[j]], cm_vertex[L.ring[(j + 1) % L.ring.size()]], cm_vertex[L.b(j + 1)]}});
+      }
     }
-    int c = 0;
-    for(auto h : CGAL::halfedges_around_face(halfedge(S.face[i], tm), tm))
-      triangles[i][std::size_t(c++)] = cm_vertex[get(vim, target(h, tm))];
+    else
+    {
+      std::array<std::size_t, 3> t;
+      int c = 0;
+      for(auto h : CGAL::halfedges_around_face(halfedge(S.face[i], tm), tm)) t[std::size_t(c++)] = cm_vertex[get(vim, target(h, tm))];
+      triangles.push_back(t);
+    }
+    parent.resize(triangles.size(), i);
   }
   Cut_mesh cm;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, cm);
-  if(num_faces(cm) != nf) throw Numerical_failure("the cut-open mesh could not be built");
+  if(num_faces(cm) != triangles.size()) throw Numerical_failure("the cut-open mesh could not be built");
+  const std::size_t ncf = triangles.size();
 
-  // The field and the input's matchings, carried over (the spokes are border edges now).
-  std::vector<Frame<Vector_3>> cm_frames(nf);
-  for(std::size_t i = 0; i < nf; ++i) cm_frames[i] = get(frames, S.face[i]);
+  // The field and the input's matchings, carried over: a cut-open edge lies on the input edge
+  // of its parent face whose points (ends, and midpoint if the edge was split) contain both of
+  // its ends; an edge inside a parent face has matching 0; the spokes are border edges now.
+  std::vector<Frame<Vector_3>> cm_frames(ncf);
+  for(std::size_t i = 0; i < ncf; ++i) cm_frames[i] = get(frames, S.face[parent[i]]);
+  std::vector<std::size_t> cm_to_x(points.size(), none); // cut-open vertex -> input vertex or midpoint
+  for(std::size_t x = 0; x < nx; ++x)
+    if(cm_vertex[x] != none) cm_to_x[cm_vertex[x]] = x;
   std::vector<int> cm_matching(num_halfedges(cm), 0);
   std::vector<halfedge_descriptor> input_halfedge(num_halfedges(cm), boost::graph_traits<TM>::null_halfedge());
   auto cm_corner = [&](std::size_t i, std::size_t cm_target) {
@@ -240,14 +284,23 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
       if(std::size_t(cm.target(h)) == cm_target) return h;
     return cm_halfedge();
   };
-  for(std::size_t i = 0; i < nf; ++i)
-    for(auto h : CGAL::halfedges_around_face(halfedge(S.face[i], tm), tm))
+  for(std::size_t i = 0; i < ncf; ++i)
+    for(cm_halfedge g : CGAL::halfedges_around_face(cm.halfedge(typename Cut_mesh::Face_index(i)), cm))
     {
-      const std::size_t t = cm_vertex[get(vim, target(h, tm))], s = cm_vertex[get(vim, source(h, tm))];
-      if(t == none || s == none) continue; // a spoke
-      const cm_halfedge g = cm_corner(i, t);
-      input_halfedge[std::size_t(g)] = h;
-      cm_matching[std::size_t(g)] = ((jump[get(him, h)] % 4) + 4) % 4;
+      const std::size_t x = cm_to_x[std::size_t(cm.source(g))], y = cm_to_x[std::size_t(cm.target(g))];
+      if(x == none || y == none) continue; // at a copy p_k: a spoke, now border
+      for(auto h : CGAL::halfedges_around_face(halfedge(S.face[parent[i]], tm), tm))
+      {
+        const std::size_t s0 = get(vim, source(h, tm)), t0 = get(vim, target(h, tm));
+        const auto m = mid_of.find(std::minmax(s0, t0));
+        auto on = [&](std::size_t z) { return z == s0 || z == t0 || (m != mid_of.end() && z == m->second); };
+        if(on(x) && on(y))
+        {
+          input_halfedge[std::size_t(g)] = h;
+          cm_matching[std::size_t(g)] = ((jump[get(him, h)] % 4) + 4) % 4;
+          break;
+        }
+      }
     }
 
   // 4. The QuadCover solve of the cut-open mesh (line 8).
@@ -269,11 +322,11 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
   // The petals only place the copies p_k: their energy is scaled down so that the ring is
   // free, as it is in the output, where the quads replace them (DESIGN §4: v = k·φ with k
   // from the faces outside the stars). Each p_k still minimizes its petal's energy.
-  std::vector<double> cm_weight(nf, 1.0);
+  std::vector<double> cm_weight(ncf, 1.0);
   if constexpr(!CGAL::parameters::is_default_parameter<NP, internal_np::face_weight_map_t>::value)
-    for(std::size_t i = 0; i < nf; ++i) cm_weight[i] = double(get(get_parameter(np, internal_np::face_weight_map), S.face[i]));
+    for(std::size_t i = 0; i < ncf; ++i) cm_weight[i] = double(get(get_parameter(np, internal_np::face_weight_map), S.face[parent[i]]));
   for(std::size_t i = 0; i < nf; ++i)
-    if(S.star_of_face[i] >= 0) cm_weight[i] *= petal_weight;
+    if(S.star_of_face[i] >= 0) cm_weight[first_cm_face[i]] *= petal_weight;
   const auto cm_fim = get(CGAL::face_index, cm);
   const auto cm_him = get(CGAL::halfedge_index, cm);
   Seamless_parameterizer<Cut_mesh> solver(
@@ -295,7 +348,8 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
   R.energy_first_pass = cm_report.energy_first_pass;
   R.energy = cm_report.energy;
   for(const auto& x : cm_report.singularities)
-    R.singularities.push_back({S.vertex[input_vertex[std::size_t(x.vertex)]], x.quarter_index, x.type});
+    if(input_vertex[std::size_t(x.vertex)] != none) // (a midpoint has index 0)
+      R.singularities.push_back({S.vertex[input_vertex[std::size_t(x.vertex)]], x.quarter_index, x.type});
   for(const auto& P : cm_report.cut_paths)
   {
     Cut_path_transition<halfedge_descriptor> t;
@@ -315,6 +369,10 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
 
   // 5. Texture coordinates of the output (lines 9-12).
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+  auto flipped = [](const std::array<Eigen::Vector2d, 3>& w) {
+    return CGAL::orientation(EK::Point_2(w[0].x(), w[0].y()), EK::Point_2(w[1].x(), w[1].y()),
+                             EK::Point_2(w[2].x(), w[2].y())) != CGAL::LEFT_TURN;
+  };
   S.corner.resize(nf);
   R.flipped_faces = 0;
   for(std::size_t i = 0; i < nf; ++i)
@@ -322,11 +380,8 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
     if(S.star_of_face[i] >= 0) continue;
     int c = 0;
     for(auto h : CGAL::halfedges_around_face(halfedge(S.face[i], tm), tm))
-      S.corner[i][std::size_t(c++)] = cm_uv[std::size_t(cm_corner(i, cm_vertex[get(vim, target(h, tm))]))];
-    const auto& w = S.corner[i];
-    if(CGAL::orientation(EK::Point_2(w[0].x(), w[0].y()), EK::Point_2(w[1].x(), w[1].y()),
-                         EK::Point_2(w[2].x(), w[2].y())) != CGAL::LEFT_TURN)
-      ++R.flipped_faces;
+      S.corner[i][std::size_t(c++)] = cm_uv[std::size_t(cm_corner(first_cm_face[i], cm_vertex[get(vim, target(h, tm))]))];
+    R.flipped_faces += flipped(S.corner[i]);
   }
   for(std::size_t k = 0; k < S.stars.size(); ++k)
   {
@@ -336,9 +391,22 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
     // to that of T_{k+1} through their shared vertex a_{k+1} (corner_rotation() gives its rotation).
     std::vector<std::array<cm_halfedge, 3>> h(n);
     for(std::size_t j = 0; j < n; ++j)
-      h[j] = {{cm_corner(L.petal[j], copy_base[k] + j), cm_corner(L.petal[j], cm_vertex[L.ring[j]]),
-               cm_corner(L.petal[j], cm_vertex[L.ring[(j + 1) % n]])}};
+    {
+      const std::size_t f = first_cm_face[L.petal[j]];
+      h[j] = {{cm_corner(f, copy_base[k] + j), cm_corner(f, cm_vertex[L.b(j)]), cm_corner(f, cm_vertex[L.b(j + 1)])}};
+    }
     auto uv = [&](cm_halfedge g) { return cm_uv[std::size_t(g)]; };
+    if(L.refined) // the outer triangles (m_k, a_k, a_{k+1}), (m_k, a_{k+1}, m_{k+1})
+    {
+      L.outer_uv.resize(n);
+      for(std::size_t j = 0; j < n; ++j)
+      {
+        const std::size_t f = first_cm_face[L.petal[j]], a0 = cm_vertex[L.ring[j]], a1 = cm_vertex[L.ring[(j + 1) % n]];
+        L.outer_uv[j][0] = {{uv(cm_corner(f + 1, cm_vertex[L.mid[j]])), uv(cm_corner(f + 1, a0)), uv(cm_corner(f + 1, a1))}};
+        L.outer_uv[j][1] = {{uv(cm_corner(f + 2, cm_vertex[L.mid[j]])), uv(cm_corner(f + 2, a1)), uv(cm_corner(f + 2, cm_vertex[L.b(j + 1)]))}};
+        R.flipped_faces += flipped(L.outer_uv[j][0]) + flipped(L.outer_uv[j][1]);
+      }
+    }
     std::vector<Grid_map> xi(n);
     Grid_map monodromy;
     for(std::size_t j = 0; j < n; ++j)
@@ -364,6 +432,7 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
     q.valence = n;
     q.monodromy_rotation = monodromy.r;
     q.period = {{monodromy.t.x(), monodromy.t.y()}};
+    q.refined = L.refined;
     S.report.stars.push_back(q);
   }
   R.timings.emplace_back("quad_stars", clock.lap());
@@ -393,9 +462,12 @@ void put_uv(UVMap& uv, typename boost::graph_traits<OutMesh>::halfedge_descripto
 /// every other vertex, halfedge and face keeps its descriptor. The map is linear on the
 /// triangles and bilinear on the quads (see `evaluate_uv()`).
 ///
-/// Vertices of positive index on the border carry no index and are left alone. Two stars must
-/// be disjoint: stars that share a face or a vertex, or a star that touches the border, are
-/// refused with an error naming the vertices, and `tm` is left as it was.
+/// Vertices of positive index on the border carry no index and are left alone. A star whose ring
+/// touches the border or the ring of another star is refined first (`Quad_star::refined`): each
+/// spoke `(p, a_k)` is split at its midpoint `m_k` and `T_k` into `(p, m_k, m_{k+1})`,
+/// `(m_k, a_k, a_{k+1})` and `(m_k, a_{k+1}, m_{k+1})`, with `T_k`'s frame; the `m_k` then take
+/// the place of the `a_k` in the quads. Stars that share a face (adjacent centres) are refused
+/// with an error naming both vertices, and `tm` is left as it was.
 ///
 /// With `parameters::positive_index_stars(false)` nothing is cut: this is the classic
 /// QuadCover map, written on the unchanged mesh.
@@ -439,26 +511,51 @@ parameterize_with_quad_stars(TriangleMesh& tm, const FaceFrameMap& frames, UVMap
       internal::put_uv<TriangleMesh>(uv, h, S.corner[i][std::size_t(c++)]);
     put(origin, S.face[i], i);
   }
+  auto put_face = [&](face_descriptor f, const auto& corners, const auto& values, std::size_t from) {
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+      for(std::size_t c = 0; c < corners.size(); ++c)
+        if(target(h, tm) == corners[c]) internal::put_uv<TriangleMesh>(uv, h, values[c]);
+    put(origin, f, from);
+  };
   for(const internal::Star_layout& L : S.stars)
   {
     const std::size_t n = L.ring.size();
-    const auto p = get(vpm, S.vertex[L.center]);
-    for(std::size_t j : L.petal) CGAL::Euler::remove_face(halfedge(S.face[j], tm), tm); // p goes too
+    const vertex_descriptor p = S.vertex[L.center];
+    const auto point = get(vpm, p);
+    std::vector<vertex_descriptor> a(n), b(n);
+    for(std::size_t j = 0; j < n; ++j) a[j] = b[j] = S.vertex[L.ring[j]];
+    if(L.refined) // split the spokes at their midpoints m_j, then each T_j into three triangles
+    {
+      for(std::size_t j = 0; j < n; ++j)
+      {
+        const auto hn = CGAL::Euler::split_edge(halfedge(a[j], p, tm).first, tm); // a_j -> m_j, then m_j -> p
+        b[j] = target(hn, tm);
+        put(vpm, b[j], CGAL::midpoint(point, get(vpm, a[j])));
+      }
+      for(std::size_t j = 0; j < n; ++j)
+      {
+        const std::size_t jp = (j + 1) % n;
+        const auto h3 = CGAL::Euler::split_face(halfedge(p, b[j], tm).first, halfedge(a[jp], b[jp], tm).first, tm); // m_j -> m_{j+1}
+        CGAL::Euler::split_face(opposite(h3, tm), halfedge(a[j], a[jp], tm).first, tm); // m_j - a_{j+1}
+        put_face(face(halfedge(b[j], a[j], tm).first, tm), std::array<vertex_descriptor, 3>{{b[j], a[j], a[jp]}}, L.outer_uv[j][0], L.petal[j]);
+        put_face(face(halfedge(a[jp], b[jp], tm).first, tm), std::array<vertex_descriptor, 3>{{b[j], a[jp], b[jp]}}, L.outer_uv[j][1], L.petal[j]);
+      }
+    }
+    std::vector<face_descriptor> petals(n);
+    for(std::size_t j = 0; j < n; ++j) petals[j] = face(halfedge(p, b[j], tm).first, tm);
+    for(face_descriptor f : petals) CGAL::Euler::remove_face(halfedge(f, tm), tm); // p goes too
     std::vector<vertex_descriptor> q(n);
     for(auto& v : q)
     {
       v = add_vertex(tm);
-      put(vpm, v, p);
+      put(vpm, v, point);
     }
     for(std::size_t j = 0; j < n; ++j)
     {
-      const std::array<vertex_descriptor, 4> Q = {{q[j], S.vertex[L.ring[j]], S.vertex[L.ring[(j + 1) % n]], q[(j + 1) % n]}};
+      const std::array<vertex_descriptor, 4> Q = {{q[j], b[j], b[(j + 1) % n], q[(j + 1) % n]}};
       const face_descriptor f = CGAL::Euler::add_face(Q, tm);
       CGAL_assertion(f != boost::graph_traits<TriangleMesh>::null_face());
-      for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-        for(int c = 0; c < 4; ++c)
-          if(target(h, tm) == Q[std::size_t(c)]) internal::put_uv<TriangleMesh>(uv, h, L.quad_uv[j][std::size_t(c)]);
-      put(origin, f, L.petal[j]);
+      put_face(f, Q, L.quad_uv[j], L.petal[j]);
     }
   }
   S.report.check = check_quad_stars(tm, uv, CGAL::parameters::vertex_point_map(vpm));
@@ -468,8 +565,9 @@ parameterize_with_quad_stars(TriangleMesh& tm, const FaceFrameMap& frames, UVMap
 /// \ingroup PkgQuadCoverRef
 /// The same as `parameterize_with_quad_stars()`, leaving `input` untouched: the output mesh is
 /// built in `output`, which must be empty. Its faces are in the input's face order (each petal
-/// `T_k` replaced by its quad `Q_k`), its vertices in the input's vertex order without the
-/// centres, followed by the `q_k` of each star.
+/// `T_k` replaced by its quad `Q_k`, followed by its two outer triangles if the star was
+/// refined), its vertices in the input's vertex order without the centres, followed by the
+/// midpoints `m_k` of the refined stars, then the `q_k` of each star.
 /// \tparam OutputMesh a model of `MutableFaceGraph` with an internal point map
 /// \tparam UVMap a `WritablePropertyMap` from the halfedges of `output` to a 2D point type
 /// \param input the mesh, not changed
@@ -503,38 +601,57 @@ parameterize_with_quad_stars_into(const TriangleMesh& input, const FaceFrameMap&
   // The output as a polygon soup, in the documented order.
   constexpr std::size_t none = std::size_t(-1);
   std::vector<Point> points;
-  std::vector<std::size_t> out_of(S.vertex.size(), none);
+  std::vector<std::size_t> out_of(S.vertices_with_midpoints, none);
   std::vector<char> is_center(S.vertex.size(), 0);
   for(const auto& L : S.stars) is_center[L.center] = 1;
+  auto add_point = [&](const auto& p) { points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())); };
   for(std::size_t i = 0; i < S.vertex.size(); ++i)
     if(!is_center[i])
     {
       out_of[i] = points.size();
-      const auto p = get(vpm, S.vertex[i]);
-      points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+      add_point(get(vpm, S.vertex[i]));
     }
-  std::vector<std::vector<std::size_t>> polygons(S.face.size());
-  std::vector<std::vector<Eigen::Vector2d>> values(S.face.size());
+  for(const auto& L : S.stars)
+    for(std::size_t j = 0; j < L.mid.size(); ++j)
+    {
+      out_of[L.mid[j]] = points.size();
+      add_point(CGAL::midpoint(get(vpm, S.vertex[L.center]), get(vpm, S.vertex[L.ring[j]])));
+    }
+  std::vector<std::size_t> q_base(S.stars.size());
+  for(std::size_t k = 0; k < S.stars.size(); ++k)
+  {
+    q_base[k] = points.size();
+    for(std::size_t j = 0; j < S.stars[k].ring.size(); ++j) add_point(get(vpm, S.vertex[S.stars[k].center]));
+  }
+  std::vector<std::vector<std::size_t>> polygons;
+  std::vector<std::vector<Eigen::Vector2d>> values;
+  std::vector<std::size_t> from;
+  std::vector<std::size_t> petal_k(S.face.size(), 0);
+  for(const auto& L : S.stars)
+    for(std::size_t j = 0; j < L.petal.size(); ++j) petal_k[L.petal[j]] = j;
   for(std::size_t i = 0; i < S.face.size(); ++i)
   {
-    if(S.star_of_face[i] >= 0) continue;
-    int c = 0;
-    for(auto h : CGAL::halfedges_around_face(halfedge(S.face[i], input), input))
+    if(S.star_of_face[i] < 0)
     {
-      polygons[i].push_back(out_of[get(vim, target(h, input))]);
-      values[i].push_back(S.corner[i][std::size_t(c++)]);
+      polygons.emplace_back();
+      values.emplace_back(S.corner[i].begin(), S.corner[i].end());
+      for(auto h : CGAL::halfedges_around_face(halfedge(S.face[i], input), input))
+        polygons.back().push_back(out_of[get(vim, target(h, input))]);
+      from.push_back(i);
+      continue;
     }
-  }
-  for(const auto& L : S.stars)
-  {
-    const std::size_t n = L.ring.size(), base = points.size();
-    const auto p = get(vpm, S.vertex[L.center]);
-    for(std::size_t j = 0; j < n; ++j) points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    for(std::size_t j = 0; j < n; ++j)
-    {
-      polygons[L.petal[j]] = {base + j, out_of[L.ring[j]], out_of[L.ring[(j + 1) % n]], base + (j + 1) % n};
-      values[L.petal[j]].assign(L.quad_uv[j].begin(), L.quad_uv[j].end());
-    }
+    const std::size_t k = std::size_t(S.star_of_face[i]), j = petal_k[i];
+    const auto& L = S.stars[k];
+    const std::size_t n = L.ring.size(), jp = (j + 1) % n;
+    polygons.push_back({q_base[k] + j, out_of[L.b(j)], out_of[L.b(jp)], q_base[k] + jp});
+    values.emplace_back(L.quad_uv[j].begin(), L.quad_uv[j].end());
+    from.push_back(i);
+    if(!L.refined) continue;
+    polygons.push_back({out_of[L.mid[j]], out_of[L.ring[j]], out_of[L.ring[jp]]});
+    values.emplace_back(L.outer_uv[j][0].begin(), L.outer_uv[j][0].end());
+    polygons.push_back({out_of[L.mid[j]], out_of[L.ring[jp]], out_of[L.mid[jp]]});
+    values.emplace_back(L.outer_uv[j][1].begin(), L.outer_uv[j][1].end());
+    from.insert(from.end(), 2, i);
   }
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, output);
   std::vector<out_vertex> ov;
@@ -546,7 +663,7 @@ parameterize_with_quad_stars_into(const TriangleMesh& input, const FaceFrameMap&
     for(auto h : CGAL::halfedges_around_face(halfedge(f, output), output))
       for(std::size_t c = 0; c < polygons[i].size(); ++c)
         if(target(h, output) == ov[polygons[i][c]]) internal::put_uv<OutputMesh>(uv, h, values[i][c]);
-    put(origin, f, i);
+    put(origin, f, from[i]);
     ++i;
   }
   S.report.check = check_quad_stars(output, uv);

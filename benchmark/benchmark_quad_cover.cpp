@@ -217,10 +217,15 @@ int main(int argc, char** argv)
   }
   try
   {
-    { // warm-up, not reported: the first factorization of a process also starts the BLAS threads
+    { // warm-up, not reported: the first factorizations of a process also start the BLAS
+      // threads and grow the allocator's pools (0.2 s on a 20k-face mesh otherwise)
       Mesh w;
-      QC::make_icosphere(w, 3);
+      QC::make_icosphere(w, 5);
       laplacian_seconds(w);
+      auto frames = w.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
+      auto uv = w.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+      QC::cube_projection_frame_field(w, frames);
+      QC::parameterize(w, frames, uv);
     }
     if(files.empty())
       for(double n : sizes)

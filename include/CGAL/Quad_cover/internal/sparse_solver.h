@@ -45,10 +45,19 @@ public:
   Cholmod_factor(const Cholmod_factor&) = delete;
   Cholmod_factor& operator=(const Cholmod_factor&) = delete;
 
-  // CHOLMOD's own fill-reducing order of the lower triangle `H` (its default methods).
+  // A fill-reducing order of the lower triangle `H`: AMD for small systems, where a symbolic
+  // analysis would cost as much as the factorization; CHOLMOD's own choice (AMD or METIS, with
+  // a symbolic analysis of each) for large ones.
   std::vector<int> ordering(Sparse_matrix& H)
   {
     cholmod_sparse A = view(H);
+    if(H.rows() < 200000)
+    {
+      std::vector<int> order(std::size_t(H.rows()));
+      if(!cholmod_amd(&A, nullptr, 0, order.data(), &c_))
+        throw Numerical_failure("the ordering of the QuadCover system failed");
+      return order;
+    }
     cholmod_factor* F = cholmod_analyze(&A, &c_);
     if(!F) throw Numerical_failure("the symbolic analysis of the QuadCover system failed");
     const int* p = static_cast<const int*>(F->Perm);

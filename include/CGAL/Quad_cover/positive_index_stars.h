@@ -216,7 +216,6 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
   std::vector<Point_3> points;
   const std::size_t nx = S.vertices_with_midpoints;
   std::vector<std::size_t> cm_vertex(nx, none), input_vertex, copy_base(S.stars.size());
-  std::vector<std::array<std::size_t, 2>> spoke_of(nx - nv); // midpoint -> (p, a_k)
   std::map<std::pair<std::size_t, std::size_t>, std::size_t> mid_of; // spoke (smaller, larger) -> midpoint
   for(std::size_t i = 0; i < nv; ++i)
     if(center_of[i] < 0)
@@ -231,7 +230,6 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
       cm_vertex[L.mid[j]] = points.size();
       input_vertex.push_back(none);
       points.push_back(CGAL::midpoint(get(vpm, S.vertex[L.center]), get(vpm, S.vertex[L.ring[j]])));
-      spoke_of[L.mid[j] - nv] = {{L.center, L.ring[j]}};
       mid_of[std::minmax(L.center, L.ring[j])] = L.mid[j];
     }
   for(std::size_t k = 0; k < S.stars.size(); ++k)

@@ -497,3 +497,40 @@ BOOST_AUTO_TEST_CASE(evaluation)
   BOOST_CHECK_GT(continuous, 5u);
   BOOST_CHECK_THROW(QC::evaluate_uv(out, uv, *faces(out).begin(), {{std::nan(""), 0, 1}}), QC::Invalid_input);
 }
+
+// DESIGN §5: the geodesic polar field has index +1 at its source and, on a sphere, at the
+// antipode; the quad stars turn it into a polar map around the source.
+BOOST_AUTO_TEST_CASE(geodesic_polar_field)
+{
+  Mesh m;
+  QC::make_icosphere(m, 4);
+  auto frames = frame_map(m);
+  for(std::size_t src : {std::size_t(0), std::size_t(700)})
+  {
+    const vertex_descriptor s(static_cast<Mesh::size_type>(src));
+    const QC::Frame_field_report rep = QC::geodesic_polar_frame_field(m, s, frames);
+    BOOST_CHECK_EQUAL(rep.symmetry_order, 1);
+    const Analysis a = analyze(m, 1);
+    BOOST_CHECK_EQUAL(a.index_sum_quarters, 8);
+    bool at_source = false, at_antipode = false;
+    for(const auto& x : a.singularities)
+    {
+      if(x.vertex == s) at_source = x.quarter_index == 4;
+      const K::Vector_3 d = m.point(x.vertex) - CGAL::ORIGIN + (m.point(s) - CGAL::ORIGIN);
+      if(x.quarter_index == 4 && d.squared_length() < 0.04) at_antipode = true;
+    }
+    BOOST_CHECK_MESSAGE(at_source, "source " << src);
+    BOOST_CHECK_MESSAGE(at_antipode, "source " << src);
+    if(src == 0) BOOST_CHECK_EQUAL(a.singularities.size(), 2u);
+    Mesh out;
+    UV uv = uv_map(out);
+    const Star_report r = QC::parameterize_with_quad_stars_into(m, frames, out, uv, QC::parameters::symmetry_order(1));
+    BOOST_CHECK(r.check.ok());
+    BOOST_CHECK_EQUAL(count_positive(r.parameterization.singularities), 0u);
+    BOOST_CHECK_LT(r.parameterization.seam_max_error, 1e-9);
+  }
+  // several components are refused, before the heat method runs
+  Mesh two = m;
+  QC::make_icosphere(two, 1);
+  BOOST_CHECK_THROW(QC::geodesic_polar_frame_field(two, *vertices(two).begin(), frame_map(two)), QC::Invalid_input);
+}

@@ -4,16 +4,14 @@
 // sparse Cholesky factorization + solve of the same mesh's cotangent Laplacian; prints one JSON
 // line per run with the ratio total / Laplacian.
 //
-// Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube|cubesphere|geodesic]
+// Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube]
 //                             [--stiffening R] [--subdivide K] [--quad-stars] [mesh.off ...]
 //   --quad-stars: run parameterize_with_quad_stars() instead (the extension, in place).
 //   --stiffening R: also solve with up to R stiffening rounds and report the flipped faces with
 //   and without (default 3; 0 skips it); --subdivide K: Loop-subdivide each mesh file K times.
 //   generated cases: torus (around:z, N = 1, no singularity), sphere (height:z, N = 1, two +1
 //   poles), cube (icosphere with the cube-projection cross field, N = 4, eight cones),
-//   cubesphere (a cube grid projected to the sphere, 12 n² faces, with the same cross field),
-//   geodesic (icosphere, geodesic polar field from vertex 0, N = 1: the field_s figure times
-//   the heat method);
+//   cubesphere (a cube grid projected to the sphere, 12 n² faces, with the same cross field);
 //   face counts are approximate (a grid, or the icosphere level nearest in log scale).
 #include <CGAL/Quad_cover.h>
 
@@ -133,7 +131,6 @@ void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh
   QC::Frame_field_report field;
   if(field_kind == "around") field = QC::rotation_frame_field(mesh, QC::Axis::z, frames);
   else if(field_kind == "height") field = QC::height_frame_field(mesh, QC::Axis::z, frames);
-  else if(field_kind == "geodesic") field = QC::geodesic_polar_frame_field(mesh, *vertices(mesh).begin(), frames);
   else field = QC::cube_projection_frame_field(mesh, frames);
   const double t_field = seconds_since(t);
   t = std::chrono::steady_clock::now();
@@ -162,7 +159,6 @@ void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
   QC::Frame_field_report field;
   if(field_kind == "around") field = QC::rotation_frame_field(mesh, QC::Axis::z, frames);
   else if(field_kind == "height") field = QC::height_frame_field(mesh, QC::Axis::z, frames);
-  else if(field_kind == "geodesic") field = QC::geodesic_polar_frame_field(mesh, *vertices(mesh).begin(), frames);
   else field = QC::cube_projection_frame_field(mesh, frames);
   const double t_field = seconds_since(t);
   t = std::chrono::steady_clock::now();
@@ -250,7 +246,7 @@ int main(int argc, char** argv)
         {
           const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
           QC::make_icosphere(m, level);
-          run("icosphere", kind == "sphere" ? "height" : kind == "geodesic" ? "geodesic" : "cube", m);
+          run("icosphere", kind == "sphere" ? "height" : "cube", m);
         }
       }
     for(const auto& f : files)

@@ -117,6 +117,15 @@ void make_cube_sphere(Mesh& m, int n)
     }
 }
 
+// The field of a run: "around" (about z), "height" (z) or the cube-projection cross field.
+template <class FrameMap>
+QC::Frame_field_report make_field(const std::string& kind, const Mesh& mesh, FrameMap frames)
+{
+  if(kind == "around") return QC::rotation_frame_field(mesh, QC::Axis::z, frames);
+  if(kind == "height") return QC::height_frame_field(mesh, QC::Axis::z, frames);
+  return QC::cube_projection_frame_field(mesh, frames);
+}
+
 bool quad_stars = false;
 
 // The extension: parameterize_with_quad_stars() in place (the Laplacian is timed first, on the
@@ -128,10 +137,7 @@ void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh
   const double lap = laplacian_seconds(mesh);
   const std::size_t faces = num_faces(mesh);
   auto t = std::chrono::steady_clock::now();
-  QC::Frame_field_report field;
-  if(field_kind == "around") field = QC::rotation_frame_field(mesh, QC::Axis::z, frames);
-  else if(field_kind == "height") field = QC::height_frame_field(mesh, QC::Axis::z, frames);
-  else field = QC::cube_projection_frame_field(mesh, frames);
+  const QC::Frame_field_report field = make_field(field_kind, mesh, frames);
   const double t_field = seconds_since(t);
   t = std::chrono::steady_clock::now();
   const auto r = QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::symmetry_order(field.symmetry_order));
@@ -156,10 +162,7 @@ void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
   auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   auto t = std::chrono::steady_clock::now();
-  QC::Frame_field_report field;
-  if(field_kind == "around") field = QC::rotation_frame_field(mesh, QC::Axis::z, frames);
-  else if(field_kind == "height") field = QC::height_frame_field(mesh, QC::Axis::z, frames);
-  else field = QC::cube_projection_frame_field(mesh, frames);
+  const QC::Frame_field_report field = make_field(field_kind, mesh, frames);
   const double t_field = seconds_since(t);
   t = std::chrono::steady_clock::now();
   QC::Seamless_parameterizer<Mesh> p(mesh, frames, QC::parameters::symmetry_order(field.symmetry_order));

@@ -275,6 +275,17 @@ QC::Quad_star_check_report broken(const Mesh& m, const UV& uv, Breaker breaker)
   return QC::check_quad_stars(b, buv);
 }
 
+// The gradient of two sharp bumps on `m`: +1 at each centre (a maximum at `up`, a minimum at `down`).
+Mesh::Property_map<face_descriptor, Frame> field_with_extrema(Mesh& m, const K::Point_3& up, const K::Point_3& down)
+{
+  auto frames = frame_map(m);
+  auto f = m.add_property_map<vertex_descriptor, double>("v:f", 0).first;
+  for(auto v : vertices(m))
+    f[v] = std::exp(-CGAL::squared_distance(m.point(v), up) / 0.0025) - std::exp(-CGAL::squared_distance(m.point(v), down) / 0.0025);
+  QC::frames_from_gradient(m, f, frames);
+  return frames;
+}
+
 bool has(const QC::Quad_star_check_report& r, QC::Quad_star_defect d)
 {
   for(const auto& f : r.failures)
@@ -323,15 +334,6 @@ BOOST_AUTO_TEST_CASE(checker_rejects_broken_stars)
 // DESIGN §4.6: stars that share a face are refused, naming both vertices; the mesh is untouched.
 BOOST_AUTO_TEST_CASE(adjacent_stars_refused)
 {
-  // the gradient of sharp bumps: +1 at each centre (a maximum at `up`, a minimum at `down`)
-  auto field_with_extrema = [](Mesh& m, const K::Point_3& up, const K::Point_3& down) {
-    auto frames = frame_map(m);
-    auto f = m.add_property_map<vertex_descriptor, double>("v:f", 0).first;
-    for(auto v : vertices(m))
-      f[v] = std::exp(-CGAL::squared_distance(m.point(v), up) / 0.0025) - std::exp(-CGAL::squared_distance(m.point(v), down) / 0.0025);
-    QC::frames_from_gradient(m, f, frames);
-    return frames;
-  };
   {
     Mesh m = make_grid(20);
     auto frames = field_with_extrema(m, K::Point_3(0, 0, 0), K::Point_3(0.1, 0, 0));
@@ -360,14 +362,6 @@ BOOST_AUTO_TEST_CASE(adjacent_stars_refused)
 // their spokes are split at the midpoints, which become the quads' outer corners.
 BOOST_AUTO_TEST_CASE(stars_touching_border_or_each_other_are_refined)
 {
-  auto field_with_extrema = [](Mesh& m, const K::Point_3& up, const K::Point_3& down) {
-    auto frames = frame_map(m);
-    auto f = m.add_property_map<vertex_descriptor, double>("v:f", 0).first;
-    for(auto v : vertices(m))
-      f[v] = std::exp(-CGAL::squared_distance(m.point(v), up) / 0.0025) - std::exp(-CGAL::squared_distance(m.point(v), down) / 0.0025);
-    QC::frames_from_gradient(m, f, frames);
-    return frames;
-  };
   // (-0.9, 0) is next to the border; (0, 0) and (0.2, 0) share the ring vertex (0.1, 0)
   for(const auto& c : {std::array<K::Point_3, 2>{{K::Point_3(-0.9, 0, 0), K::Point_3(0.5, 0, 0)}},
                        std::array<K::Point_3, 2>{{K::Point_3(0, 0, 0), K::Point_3(0.2, 0, 0)}}})

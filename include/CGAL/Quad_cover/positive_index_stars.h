@@ -95,6 +95,7 @@ struct Quad_star_solution
   std::vector<vertex_descriptor> vertex;              // by input position
   std::vector<face_descriptor> face;                  // by input position
   std::vector<int> star_of_face;                      // -1, or the star whose petal the face is
+  std::vector<std::size_t> petal_k;                   // for a petal T_k: k
   std::vector<std::array<Eigen::Vector2d, 3>> corner; // non-petal faces: corners in halfedges_around_face order
   std::vector<Star_layout> stars;
   std::size_t vertices_with_midpoints = 0;            // input vertices, then the midpoints m_k
@@ -202,12 +203,12 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
       for(std::size_t j = 0; j < L.ring.size(); ++j) L.mid.push_back(next_id++);
   S.vertices_with_midpoints = next_id;
   S.star_of_face.assign(nf, -1);
-  std::vector<std::size_t> petal_k(nf, 0);
+  S.petal_k.assign(nf, 0);
   for(std::size_t k = 0; k < S.stars.size(); ++k)
     for(std::size_t j = 0; j < S.stars[k].petal.size(); ++j)
     {
       S.star_of_face[S.stars[k].petal[j]] = int(k);
-      petal_k[S.stars[k].petal[j]] = j;
+      S.petal_k[S.stars[k].petal[j]] = j;
     }
 
   // 3. The cut-open mesh (DESIGN §4.1): every centre gets one copy p_k per petal. Vertices: the
@@ -245,7 +246,7 @@ Quad_star_solution<TM> solve_with_quad_stars(const TM& tm, const FrameMap& frame
     if(S.star_of_face[i] >= 0)
     {
       const Star_layout& L = S.stars[std::size_t(S.star_of_face[i])];
-      const std::size_t j = petal_k[i], p = copy_base[std::size_t(S.star_of_face[i])] + j;
+      const std::size_t j = S.petal_k[i], p = copy_base[std::size_t(S.star_of_face[i])] + j;
       triangles.push_back({{p, cm_vertex[L.b(j)], cm_vertex[L.b(j + 1)]}});
       if(L.refined)
       {
@@ -624,9 +625,6 @@ parameterize_with_quad_stars_into(const TriangleMesh& input, const FaceFrameMap&
   std::vector<std::vector<std::size_t>> polygons;
   std::vector<std::vector<Eigen::Vector2d>> values;
   std::vector<std::size_t> from;
-  std::vector<std::size_t> petal_k(S.face.size(), 0);
-  for(const auto& L : S.stars)
-    for(std::size_t j = 0; j < L.petal.size(); ++j) petal_k[L.petal[j]] = j;
   for(std::size_t i = 0; i < S.face.size(); ++i)
   {
     if(S.star_of_face[i] < 0)
@@ -638,7 +636,7 @@ parameterize_with_quad_stars_into(const TriangleMesh& input, const FaceFrameMap&
       from.push_back(i);
       continue;
     }
-    const std::size_t k = std::size_t(S.star_of_face[i]), j = petal_k[i];
+    const std::size_t k = std::size_t(S.star_of_face[i]), j = S.petal_k[i];
     const auto& L = S.stars[k];
     const std::size_t n = L.ring.size(), jp = (j + 1) % n;
     polygons.push_back({q_base[k] + j, out_of[L.b(j)], out_of[L.b(jp)], q_base[k] + jp});

@@ -9,6 +9,9 @@
 #include <CGAL/Quad_cover/parameters.h>
 #include <CGAL/Quad_cover/frame_field.h>
 #include <CGAL/Quad_cover/gradient_frame_field.h>
+#include <CGAL/Quad_cover/curvature_frame_field.h>
+#include <CGAL/Quad_cover/smooth_frame_field.h>
+#include <CGAL/Quad_cover/geodesic_frame_field.h>
 #include <CGAL/Quad_cover/period_jumps.h>
 #include <CGAL/Quad_cover/singularities.h>
 #include <CGAL/Quad_cover/cut_graph.h>

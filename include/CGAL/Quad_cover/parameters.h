@@ -24,6 +24,11 @@ enum stiffening_rounds_t { stiffening_rounds };
 enum face_weight_map_t { face_weight_map };
 enum positive_index_stars_t { positive_index_stars };
 enum face_origin_map_t { face_origin_map };
+enum confidence_map_t { confidence_map };
+enum alignment_weight_t { alignment_weight };
+enum boundary_alignment_t { boundary_alignment };
+enum face_constraint_map_t { face_constraint_map };
+enum curvature_coupling_t { curvature_coupling };
 enum mesh_checked_t { mesh_checked }; // package-internal: the mesh was validated by the caller stage
 } // namespace internal_np
 
@@ -122,6 +127,49 @@ inline Option<bool, internal_np::positive_index_stars_t> positive_index_stars(bo
 template <class PMap>
 Option<PMap, internal_np::face_origin_map_t> face_origin_map(const PMap& m)
 { return Option<PMap, internal_np::face_origin_map_t>(m); }
+
+/// A writable face property map (value `double`) that receives, from
+/// `curvature_frame_field()`, the confidence `c_f` in [0, 1) of each face's direction: the
+/// length of the mean of its corners' `N`-th power principal directions, each weighted by the
+/// corner's anisotropy `|κ1 − κ2| / (|κ1| + |κ2| + 1/L)` (`L` the bounding-box diagonal). It is
+/// 0 at umbilics and on flat parts, near 1 where the curvature is clearly anisotropic and
+/// consistent. Use it as an alignment weight.
+template <class PMap>
+Option<PMap, internal_np::confidence_map_t> confidence_map(const PMap& m)
+{ return Option<PMap, internal_np::confidence_map_t>(m); }
+
+/// The weight `w ≥ 0` of the soft alignment of `smoothest_frame_field()` to the principal
+/// curvature directions (default 0: no alignment). The field minimizes
+/// `E_smooth(z) + (w / A) Σ_f c_f A_f |z_f − q_f|²`, `q_f` the unit `N`-th power curvature
+/// direction of `f`, `c_f` its confidence (see `confidence_map()`), `A` the total area: `w` is
+/// scale free; 1 aligns weakly, 100 to 1000 strongly.
+inline Option<double, internal_np::alignment_weight_t> alignment_weight(double w)
+{ return Option<double, internal_np::alignment_weight_t>(w); }
+
+/// Whether `smoothest_frame_field()` fixes `K0` along the boundary on every face with a
+/// boundary edge (default `false`): along the edge, in the direction of its halfedge in the
+/// face (counter-clockwise around the face); on a face with two boundary edges, along the longer.
+inline Option<bool, internal_np::boundary_alignment_t> boundary_alignment(bool b)
+{ return Option<bool, internal_np::boundary_alignment_t>(b); }
+
+/// A readable face property map (value `Kernel::Vector_3`) of hard constraints for
+/// `smoothest_frame_field()`: a face whose vector is not zero gets `K0` along it (projected to
+/// the face); a zero vector leaves the face free. It overrides `boundary_alignment()`.
+template <class PMap>
+Option<PMap, internal_np::face_constraint_map_t> face_constraint_map(const PMap& m)
+{ return Option<PMap, internal_np::face_constraint_map_t>(m); }
+
+/// The parameter `s` ∈ [−1, 1] of Knöppel et al.'s energy family for `smoothest_frame_field()`
+/// (default: 1 on every closed component of genus 1, 0 (the smoothest field) on the others): `E_s(z) = E_smooth(z) − s Σ_f D_f |z_f|²`, with
+/// `D_f = N Σ_{v ∈ f} Ω_v A_f / A_v` the face's share of the angle defects `Ω_v` of its
+/// interior vertices (`A_v` the area of the faces around `v`), the discrete `∫ N K |z|²`.
+/// `s = 1` is the holomorphic energy, whose minimizers have singularities of positive index
+/// only where the topology allows it: none on a torus, only +1/N cones on a sphere; `s = −1`
+/// the anti-holomorphic one (negative indices). On a torus the holomorphic field is the
+/// singularity-free one; on a fat enough torus of revolution the smoothest field instead pairs
+/// +1/N and −1/N cones, which is why it is not the default there.
+inline Option<double, internal_np::curvature_coupling_t> curvature_coupling(double s)
+{ return Option<double, internal_np::curvature_coupling_t>(s); }
 
 /// Returns its only argument.
 template <class T, class Tag, class Base>

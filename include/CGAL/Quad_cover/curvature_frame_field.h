@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_CURVATURE_FRAME_FIELD_H
+#define CGAL_QUAD_COVER_CURVATURE_FRAME_FIELD_H
+
+/// \file curvature_frame_field.h
+/// The principal curvature cross field (DESIGN §5): per-vertex principal directions by jet
+/// fitting, averaged per face with `N`-fold symmetry.
+
+#include <CGAL/Quad_cover/frame_field.h>
+#include <CGAL/Quad_cover/gradient_frame_field.h>
+#include <CGAL/Quad_cover/internal/face_connection.h>
+#include <CGAL/Quad_cover/internal/fill_directions.h>
+
+#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+namespace internal {
+
+/// Per face, `c_f e^{iNθ_f}`: the mean over its corners of the corner vertex's principal
+/// direction of larger |κ| (N-th power, in the face basis) weighted by the vertex's anisotropy
+/// `|κ1 − κ2| / (|κ1| + |κ2| + 1/L)`. The principal directions come from
+/// `CGAL::Monge_via_jet_fitting` (degree 2) on the vertex's rings, grown until they hold at
+/// least 16 points (at most 4 rings), oriented by the area-weighted vertex normal.
+template <class TM, class VPM, class VIM, class FIM>
+std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& vim, const FIM& fim,
+                                      const std::vector<Face_basis>& basis, int N)
+{
+  using SC = CGAL::Simple_cartesian<double>;
+  using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
+  constexpr std::size_t min_points = 16, min_fit = 6; // a degree-2 jet has 6 coefficients
+  constexpr int max_rings = 4;
+  const std::size_t nv = num_vertices(tm);
+
+  std::vector<Vec3> normal(nv, Vec3::Zero());
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for(auto f : faces(tm))
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+    {
+      const Face_basis& B = basis[get(fim, f)];
+      normal[get(vim, v)] += B.area * B.n;
+      const Vec3 p = to_vec3(get(vpm, v));
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  const double inv_scale = 1 / (hi - lo).norm();
+
+  std::vector<Vec3> d1(nv, Vec3::Zero());
+  std::vector<double> anisotropy(nv, 0.0);
+  std::vector<std::size_t> stamp(nv, std::size_t(-1));
+  std::vector<vertex_descriptor> ring, next;
+  std::vector<SC::Point_3> pts;
+  CGAL::Monge_via_jet_fitting<SC> fit;
+  auto point = [&](vertex_descriptor v) { const Vec3 p = to_vec3(get(vpm, v)); return SC::Point_3(p.x(), p.y(), p.z()); };
+  for(vertex_descriptor v : vertices(tm))
+  {
+    const std::size_t iv = get(vim, v);
+    if(normal[iv].norm() == 0) continue; // isolated (rejected by the mesh check anyway)
+    pts.assign(1, point(v));
+    ring.assign(1, v);
+    stamp[iv] = iv;
+    for(int r = 0; r < max_rings && pts.size() < min_points && !ring.empty(); ++r)
+    {
+      next.clear();
+      for(vertex_descriptor u : ring)
+        for(auto h : CGAL::halfedges_around_target(u, tm))
+        {
+          const vertex_descriptor w = source(h, tm);
+          if(stamp[get(vim, w)] == iv) continue;
+          stamp[get(vim, w)] = iv;
+          next.push_back(w);
+          pts.push_back(point(w));
+        }
+      ring.swap(next);
+    }
+    if(pts.size() < min_fit) continue;
+    auto monge = fit(pts.begin(), pts.end(), 2, 2);
+    const Vec3 n = normal[iv].normalized();
+    monge.comply_wrt_given_normal(SC::Vector_3(n.x(), n.y(), n.z()));
+    const double k1 = monge.principal_curvatures(0), k2 = monge.principal_curvatures(1);
+    // The direction of the larger |κ| (the most curved one), whatever the normal's orientation.
+    const SC::Vector_3 d = std::abs(k1) >= std::abs(k2) ? monge.maximal_principal_direction()
+                                                        : monge.minimal_principal_direction();
+    const Vec3 dir(d.x(), d.y(), d.z());
+    if(!std::isfinite(k1) || !std::isfinite(k2) || !is_finite(dir)) continue;
+    d1[iv] = dir;
+    anisotropy[iv] = std::abs(k1 - k2) / (std::abs(k1) + std::abs(k2) + inv_scale);
+  }
+
+  std::vector<Complex> out(num_faces(tm), 0.0);
+  for(auto f : faces(tm))
+  {
+    const Face_basis& B = basis[get(fim, f)];
+    Complex sum = 0;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+    {
+      const std::size_t iv = get(vim, v);
+      const Vec3 d = B.project(d1[iv]);
+      if(anisotropy[iv] > 0 && d.norm() > 1e-6) sum += anisotropy[iv] * power_of(B, d, N);
+    }
+    out[get(fim, f)] = sum / 3.0;
+  }
+  return out;
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadCoverRef
+/// The principal curvature field (`--field curvature` of the command-line tool), symmetry
+/// order 4 (or 2): `K0` along the principal direction of larger absolute curvature (around a
+/// cylinder, not along it), `K1 = n × K0`.
+/// The principal directions are estimated per vertex by `CGAL::Monge_via_jet_fitting`
+/// (degree 2 jet, on the vertex's rings grown until they hold at least 16 points, at most 4
+/// rings), and averaged per face through their `N`-th powers in the face plane, each vertex
+/// weighted by its anisotropy (see `parameters::confidence_map()`). Faces without a reliable
+/// direction (every corner umbilic or flat) are filled from their neighbours with the same
+/// symmetry. On a surface that is umbilic almost everywhere (a sphere) the field is noise: use
+/// `smoothest_frame_field()` there, with this field as soft alignment where it is reliable.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph`
+/// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param frames receives the frame of each face
+/// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`,
+///        `parameters::symmetry_order()` (4, the default, or 2), `parameters::confidence_map()`
+/// \returns the symmetry order and the number of faces filled from their neighbours
+/// \throws Invalid_input if the mesh is invalid, the symmetry order is not 2 or 4, or no face
+///         of a connected component has a reliable direction (a plane)
+/// The cost is linear: about 10–20 µs of fitting per vertex.
+template <class TriangleMesh, class FaceFrameMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Frame_field_report curvature_frame_field(const TriangleMesh& tm, FaceFrameMap frames,
+                                         const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
+  using Vector_3 = typename decltype(S)::Vector_3;
+  const int N = choose_parameter(get_parameter(np, internal_np::symmetry_order), 4);
+  if(N != 2 && N != 4)
+    throw Invalid_input("principal curvature directions have no orientation: the curvature field needs "
+                        "symmetry order 2 or 4, not " + std::to_string(N));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const std::vector<internal::Complex> q = internal::curvature_powers(tm, S.vpm, vim, S.fim, S.basis, N);
+
+  std::vector<internal::Vec3> dir(q.size(), internal::Vec3::Zero());
+  for(std::size_t i = 0; i < q.size(); ++i)
+    if(std::abs(q[i]) > 1e-9) dir[i] = internal::direction_of(S.basis[i], q[i], N);
+  Frame_field_report report;
+  report.symmetry_order = N;
+  report.filled_faces = internal::fill_missing_directions(tm, S.fim, S.basis, dir, N);
+  for(face_descriptor f : faces(tm))
+  {
+    const std::size_t i = get(S.fim, f);
+    put(frames, f, Frame<Vector_3>{internal::to_vector<Vector_3>(dir[i]),
+                                   internal::to_vector<Vector_3>(S.basis[i].rotate(dir[i]))});
+  }
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::confidence_map_t>::value)
+  {
+    auto confidence = get_parameter(np, internal_np::confidence_map);
+    for(face_descriptor f : faces(tm)) put(confidence, f, std::abs(q[get(S.fim, f)]));
+  }
+  return report;
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_CURVATURE_FRAME_FIELD_H

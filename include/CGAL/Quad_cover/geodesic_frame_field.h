@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_GEODESIC_FRAME_FIELD_H
+#define CGAL_QUAD_COVER_GEODESIC_FRAME_FIELD_H
+
+/// \file geodesic_frame_field.h
+/// The geodesic polar field around a vertex (DESIGN §5): the gradient of the geodesic distance
+/// from it, by the heat method.
+
+#include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/frame_field.h>
+#include <CGAL/Quad_cover/gradient_frame_field.h>
+#include <CGAL/Quad_cover/internal/sparse_solver.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+namespace internal {
+
+/// The heat method (Crane, Weischedel, Wardetzky 2013) with the cotangent Laplacian `L`
+/// (positive semi-definite) and the lumped mass `M`, for a connected mesh:
+/// 1. heat flow for the time `t = h²` (`h` the mean edge length): `(M + t L) u = δ_s`;
+/// 2. the unit field `X = −∇u / |∇u|` per face (0 where the heat underflowed);
+/// 3. the distance `φ` with `∇φ` closest to `X` in L²: `L φ = b`, `b_i = Σ_f A_f X_f · ∇ψ_i`,
+///    with `φ(s) = 0`.
+/// Returns `φ` per vertex index; two sparse factorizations of the vertex Laplacian's size.
+template <class TM, class VPM, class VIM, class FIM>
+std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM& vim, const FIM& fim,
+                                         const std::vector<Face_basis>& basis, std::size_t s)
+{
+  const int nv = int(num_vertices(tm));
+  std::vector<Eigen::Triplet<double>> L, Lpinned;
+  L.reserve(9 * basis.size());
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
+  std::vector<std::array<int, 3>> corner(basis.size());
+  double edge_sum = 0;
+  for(auto f : faces(tm))
+  {
+    const std::size_t fi = get(fim, f);
+    const auto h = halfedge(f, tm);
+    corner[fi] = {int(get(vim, source(h, tm))), int(get(vim, target(h, tm))), int(get(vim, target(next(h, tm), tm)))};
+    const Face_basis& B = basis[fi];
+    for(int k = 0; k < 3; ++k)
+    {
+      const Vec3 a = B.p[(k + 1) % 3] - B.p[k], b = B.p[(k + 2) % 3] - B.p[k];
+      const double w = 0.5 * a.dot(b) / a.cross(b).norm(); // ½ cot of the corner k
+      const int i = corner[fi][(k + 1) % 3], j = corner[fi][(k + 2) % 3];
+      for(auto* T : {&L, &Lpinned})
+      {
+        const bool pin = T == &Lpinned;
+        if(!pin || (i != int(s) && j != int(s)))
+        {
+          T->emplace_back(i, j, -w);
+          T->emplace_back(j, i, -w);
+        }
+        if(!pin || i != int(s)) T->emplace_back(i, i, w);
+        if(!pin || j != int(s)) T->emplace_back(j, j, w);
+      }
+      mass[corner[fi][k]] += B.area / 3;
+      edge_sum += (B.p[(k + 1) % 3] - B.p[k]).norm();
+    }
+  }
+  Lpinned.emplace_back(int(s), int(s), 1.0);
+  const double h = edge_sum / (3.0 * double(basis.size()));
+  const double t = h * h;
+
+  Sparse_matrix A(nv, nv), P(nv, nv);
+  A.setFromTriplets(L.begin(), L.end());
+  P.setFromTriplets(Lpinned.begin(), Lpinned.end());
+  Sparse_matrix D(nv, nv);
+  D.setIdentity();
+  D.diagonal() = mass;
+  A = D + t * A;
+
+  const bool cholmod = Spd_solver::cholmod_available();
+  Spd_solver heat(cholmod);
+  if(!heat.factorize(A, 0, false, {}))
+    throw Numerical_failure("the sparse factorization of the heat-flow system failed");
+  Eigen::VectorXd delta = Eigen::VectorXd::Zero(nv);
+  delta[int(s)] = 1;
+  const Eigen::VectorXd u = heat.solve(delta);
+
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(nv);
+  for(std::size_t fi = 0; fi < basis.size(); ++fi)
+  {
+    const Face_basis& B = basis[fi];
+    const Vec3 g = gradient(B, {u[corner[fi][0]], u[corner[fi][1]], u[corner[fi][2]]});
+    if(!is_finite(g) || g.norm() == 0) continue;
+    const Vec3 X = -g.normalized();
+    for(int k = 0; k < 3; ++k) // A_f ∇ψ_k = ½ n × (p_{k+2} − p_{k+1})
+      b[corner[fi][k]] += 0.5 * X.dot(B.n.cross(B.p[(k + 2) % 3] - B.p[(k + 1) % 3]));
+  }
+  b[int(s)] = 0;
+  Spd_solver poisson(cholmod);
+  if(!poisson.factorize(P, 0, false, {}))
+    throw Numerical_failure("the sparse factorization of the distance (Poisson) system failed");
+  const Eigen::VectorXd phi = poisson.solve(b);
+  std::vector<double> out(static_cast<std::size_t>(nv));
+  for(int i = 0; i < nv; ++i)
+  {
+    if(!std::isfinite(phi[i])) throw Numerical_failure("the geodesic distance from the source is not finite");
+    out[std::size_t(i)] = phi[i];
+  }
+  return out;
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadCoverRef
+/// The geodesic polar field around the vertex `origin` (`--field geodesic:VERTEX` of the
+/// command-line tool), symmetry order 1: `K0` = the normalized gradient of the geodesic
+/// distance from `origin`, `K1 = n × K0`. The distance is estimated by the heat method
+/// (Crane, Weischedel, Wardetzky 2013; one heat step of time `h²`, `h` the mean edge length,
+/// and one Poisson solve, both with the cotangent Laplacian and the package's sparse solver).
+/// `origin` is the minimum of the distance, so the field has index +1 there, and +1 again at
+/// the maxima of the distance (on a sphere, the antipode): with
+/// `parameterize_with_quad_stars()` this gives a polar parameterization around `origin`, `u`
+/// the distance and `v` the angle (decals, domes).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph`
+/// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \param tm the mesh, connected (the distance is not defined on the other components)
+/// \param origin the source vertex, from which the distance is measured
+/// \param frames receives the frame of each face
+/// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
+/// \returns symmetry order 1 and the faces filled from their neighbours (see `frames_from_gradient()`)
+/// \throws Invalid_input if the mesh is invalid or has several connected components
+/// \throws Numerical_failure if a factorization fails or the distance is not finite
+template <class TriangleMesh, class FaceFrameMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Frame_field_report geodesic_polar_frame_field(const TriangleMesh& tm,
+                                              typename boost::graph_traits<TriangleMesh>::vertex_descriptor origin,
+                                              FaceFrameMap frames,
+                                              const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np); // checks the mesh
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  { // one connected component: every vertex reachable from the source
+    std::vector<char> seen(num_vertices(tm), 0);
+    std::vector<vertex_descriptor> stack{origin};
+    seen[get(vim, origin)] = 1;
+    std::size_t reached = 1;
+    while(!stack.empty())
+    {
+      const vertex_descriptor v = stack.back();
+      stack.pop_back();
+      for(auto h : CGAL::halfedges_around_target(v, tm))
+        if(!seen[get(vim, source(h, tm))])
+        {
+          seen[get(vim, source(h, tm))] = 1;
+          ++reached;
+          stack.push_back(source(h, tm));
+        }
+    }
+    if(reached != num_vertices(tm))
+      throw Invalid_input("the geodesic polar field needs a connected mesh; this one has several components");
+  }
+  const std::vector<double> distance =
+    internal::heat_method_distance(tm, S.vpm, vim, S.fim, S.basis, std::size_t(get(vim, origin)));
+  auto dm = boost::make_iterator_property_map(distance.begin(), vim);
+  return frames_from_gradient(tm, dm, frames, np);
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_GEODESIC_FRAME_FIELD_H

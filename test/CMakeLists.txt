@@ -27,6 +27,16 @@ if(TARGET quad_cover)
            ARGS --report ${rep}/stars.json REPORT ${rep}/stars.json
            REPORT_REGEX "\"classic\": false,\n  \"quad_stars\": \\[\n    {\"vertex\": 0, \"index\": 1, \"valence\": 5, \"period\": \\[0, -?[1-9][0-9]*\\]},.*\"failures\": \\[\\]")
   cli_test(sphere_classic 0 "classic QuadCover: positive-index vertices not resolved.*2544 flipped triangles" ARGS --classic)
+  cli_test(geodesic_field 0 "2 singularities: 0 fractional, 0 negative integer, 2 positive integer.*2 quad star\\(s\\).*exact checks passed"
+           ARGS --field geodesic:0)
+  cli_test(geodesic_bad_vertex 3 "vertex 99999 does not exist" ARGS --field geodesic:99999)
+  cli_test(geodesic_bad_value 2 "--field geodesic: takes a vertex index" ARGS --field geodesic:pole)
+  cli_test(smooth_sphere 0 "8 singularities: 8 fractional, 0 negative integer, 0 positive integer; index sum 2" ARGS --field smooth)
+  cli_test(smooth_torus 0 "0 singularities.*index sum 0" ARGS ${data}/torus.off --field smooth)
+  cli_test(smooth_aligned 0 "field smooth:100 \\(symmetry 4.*index sum 2" ARGS ${data}/fandisk.off --field smooth:100)
+  cli_test(smooth_bad_weight 2 "alignment weight must be a number >= 0" ARGS --field smooth:-3)
+  cli_test(curvature_field 0 "field curvature \\(symmetry 4.*index sum 2" ARGS ${data}/fandisk.off --field curvature)
+  cli_test(curvature_symmetry_one 2 "needs symmetry order 2 or 4" ARGS --field curvature --symmetry 1)
   cli_test(demo_torus 0 "0 singularities.*index sum 0" ARGS --demo torus)
   cli_test(demo_graph 0 "4 singularities: 0 fractional, 2 negative integer, 2 positive integer" ARGS --demo graph)
   cli_test(genus_three 0 "index sum -4" ARGS ${data}/3holes.off --field height:y

@@ -31,10 +31,13 @@ const char* const usage =
   "  MESH             OFF, OBJ or PLY triangle mesh; without it the built-in sphere (--demo) is used\n"
   "  --demo NAME      sphere (subdivided icosahedron, a vertex at each pole), torus (of revolution\n"
   "                   about z), graph (z = sin x cos y); default sphere\n"
-  "  --field SPEC     height:x|y|z, around:x|y|z, file:PATH (one line per face: K0, or K0 K1;\n"
+  "  --field SPEC     height:x|y|z, around:x|y|z, geodesic:VERTEX (gradient of the geodesic\n"
+  "                   distance from a vertex), curvature (principal directions), smooth[:W]\n"
+  "                   (smoothest field, aligned with the boundary, and with weight W >= 0 with\n"
+  "                   the principal directions), file:PATH (one line per face: K0, or K0 K1;\n"
   "                   '#' comments); default height:z, and around:z on the demo torus\n"
-  "  --symmetry N     symmetry order 1, 2 or 4 (default: the field's own: 1 for height and around,\n"
-  "                   4 for file)\n"
+  "  --symmetry N     symmetry order 1, 2 or 4 (default: the field's own: 1 for height, around\n"
+  "                   and geodesic, 4 for curvature, smooth and file)\n"
   "  --report FILE    write a JSON report\n"
   "  --out FILE.obj   write the output mesh (triangles and the quads of the stars) with its texture\n"
   "                   coordinates (v, vt, f v/vt)\n"
@@ -126,8 +129,31 @@ Options parse(int argc, char** argv)
   {
     if(arg.empty()) throw Usage_error("--field file: needs a path");
   }
+  else if(kind == "geodesic")
+  {
+    if(arg.empty() || arg.find_first_not_of("0123456789") != std::string::npos || arg.size() > 12)
+      throw Usage_error("--field geodesic: takes a vertex index, not '" + arg + "'");
+  }
+  else if(kind == "curvature")
+  {
+    if(colon != std::string::npos) throw Usage_error("--field curvature takes no value");
+    if(o.symmetry == 1) throw Usage_error("--field curvature needs symmetry order 2 or 4 (principal directions have no orientation)");
+  }
+  else if(kind == "smooth")
+  {
+    if(colon != std::string::npos)
+    {
+      std::istringstream in(arg);
+      double w = -1;
+      if(!(in >> w) || !in.eof() || !std::isfinite(w) || w < 0)
+        throw Usage_error("--field smooth: the alignment weight must be a number >= 0, not '" + arg + "'");
+      if(o.symmetry == 1 && w > 0)
+        throw Usage_error("--field smooth:W aligns with principal directions, which needs symmetry order 2 or 4");
+    }
+  }
   else
-    throw Usage_error("unknown field '" + o.field + "' (height:AXIS, around:AXIS, file:PATH)");
+    throw Usage_error("unknown field '" + o.field +
+                      "' (height:AXIS, around:AXIS, geodesic:VERTEX, curvature, smooth[:W], file:PATH)");
   return o;
 }
 
@@ -177,6 +203,23 @@ int run(const Options& o)
   const std::string kind = o.field.substr(0, o.field.find(':'));
   if(kind == "height") field = QC::height_frame_field(mesh, axis_of(o.field), frames);
   else if(kind == "around") field = QC::rotation_frame_field(mesh, axis_of(o.field), frames);
+  else if(kind == "geodesic")
+  {
+    const std::size_t v = std::stoull(o.field.substr(9));
+    if(v >= num_vertices(mesh))
+      throw QC::Invalid_input("--field geodesic: vertex " + std::to_string(v) + " does not exist (the mesh has " +
+                              std::to_string(num_vertices(mesh)) + " vertices)");
+    field = QC::geodesic_polar_frame_field(mesh, Mesh::Vertex_index(static_cast<Mesh::size_type>(v)), frames);
+  }
+  else if(kind == "curvature")
+    field = QC::curvature_frame_field(mesh, frames, QC::parameters::symmetry_order(o.symmetry != 0 ? o.symmetry : 4));
+  else if(kind == "smooth")
+  {
+    const double w = o.field.size() > 7 ? std::stod(o.field.substr(7)) : 0.0;
+    field = QC::smoothest_frame_field(mesh, frames, QC::parameters::combine(
+      QC::parameters::symmetry_order(o.symmetry != 0 ? o.symmetry : 4), QC::parameters::alignment_weight(w),
+      QC::parameters::boundary_alignment(true)));
+  }
   else
   {
     const auto file = QC::read_frame_field<K::Vector_3>(o.field.substr(5));

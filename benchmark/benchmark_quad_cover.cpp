@@ -5,8 +5,10 @@
 // line per run with the ratio total / Laplacian.
 //
 // Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube]
-//                             [--stiffening R] [--subdivide K] [--quad-stars] [mesh.off ...]
+//                             [--stiffening R] [--subdivide K] [--quad-stars] [--fields] [mesh.off ...]
 //   --quad-stars: run parameterize_with_quad_stars() instead (the extension, in place).
+//   --fields: time the frame-field builders instead (curvature, smoothest, smoothest aligned
+//   with weight 100, geodesic polar field from the first vertex), each with its singularity count.
 //   --stiffening R: also solve with up to R stiffening rounds and report the flipped faces with
 //   and without (default 3; 0 skips it); --subdivide K: Loop-subdivide each mesh file K times.
 //   generated cases: torus (around:z, N = 1, no singularity), sphere (height:z, N = 1, two +1
@@ -197,8 +199,36 @@ void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
 
 } // namespace
 
+// The frame-field builders on one mesh: one JSON line with the seconds and cones of each.
+void run_fields(const std::string& name, Mesh& mesh)
+{
+  auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
+  auto jumps = mesh.add_property_map<Mesh::Halfedge_index, int>("h:period_jump", 0).first;
+  std::ostringstream out;
+  out << "{\"mesh\": \"" << name << "\", \"faces\": " << num_faces(mesh) << ", \"fields\": {";
+  double slowest = 0;
+  auto time = [&](const char* field, int N, auto&& build) {
+    const auto t = std::chrono::steady_clock::now();
+    build();
+    const double s = seconds_since(t);
+    slowest = (std::max)(slowest, s);
+    QC::compute_period_jumps(mesh, frames, jumps, QC::parameters::symmetry_order(N));
+    out << (field[0] == 'c' ? "" : ", ") << "\"" << field << "\": {\"seconds\": " << s
+        << ", \"singularities\": " << QC::compute_singularities(mesh, jumps).size() << "}";
+  };
+  time("curvature", 4, [&] { QC::curvature_frame_field(mesh, frames); });
+  time("smooth", 4, [&] { QC::smoothest_frame_field(mesh, frames); });
+  time("smooth_aligned", 4, [&] { QC::smoothest_frame_field(mesh, frames, QC::parameters::alignment_weight(100.0)); });
+  time("geodesic", 1, [&] { QC::geodesic_polar_frame_field(mesh, *vertices(mesh).begin(), frames); });
+  const double lap = laplacian_seconds(mesh);
+  out << "}, \"laplacian_seconds\": " << lap << ", \"ratio_slowest\": " << slowest / lap
+      << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";
+  std::cout << out.str() << std::endl;
+}
+
 int main(int argc, char** argv)
 {
+  bool fields = false;
   std::vector<double> sizes = {1e4, 1e5, 1e6};
   std::string kind = "torus";
   int subdivisions = 0;
@@ -216,6 +246,7 @@ int main(int argc, char** argv)
     else if(!std::strcmp(argv[i], "--stiffening") && i + 1 < argc) stiffening = std::atoi(argv[++i]);
     else if(!std::strcmp(argv[i], "--subdivide") && i + 1 < argc) subdivisions = std::atoi(argv[++i]);
     else if(!std::strcmp(argv[i], "--quad-stars")) quad_stars = true;
+    else if(!std::strcmp(argv[i], "--fields")) fields = true;
     else files.push_back(argv[i]);
   }
   try
@@ -245,6 +276,12 @@ int main(int argc, char** argv)
           make_cube_sphere(m, int(std::round(std::sqrt(n / 12))));
           run("cubesphere", "cube", m);
         }
+        else if(fields)
+        {
+          const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
+          QC::make_icosphere(m, level);
+          run_fields("icosphere", m);
+        }
         else
         {
           const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
@@ -258,7 +295,9 @@ int main(int argc, char** argv)
       QC::read_triangle_mesh(f, m);
       if(subdivisions > 0)
         CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(subdivisions));
-      run(f + (subdivisions > 0 ? " loop" + std::to_string(subdivisions) : std::string()), kind == "cube" ? "cube" : "height", m);
+      const std::string name = f + (subdivisions > 0 ? " loop" + std::to_string(subdivisions) : std::string());
+      if(fields) run_fields(name, m);
+      else run(name, kind == "cube" ? "cube" : "height", m);
     }
   }
   catch(const std::exception& e)

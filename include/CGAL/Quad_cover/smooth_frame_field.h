@@ -14,6 +14,8 @@
 #include <CGAL/Quad_cover/internal/face_connection.h>
 #include <CGAL/Quad_cover/internal/sparse_solver.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -38,7 +40,8 @@ inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
 /// `E_smooth(z) = Σ_e w_e |z_j − e^{iNκ_ij} z_i|²` (see `smoothness_energy()`):
 /// - without alignment or constraints, `z` is the eigenvector of the smallest eigenvalue of
 ///   `E_smooth` relative to the face areas (paper §4: the globally smoothest field), computed by
-///   inverse iteration on one sparse factorization, per connected component;
+///   subspace iteration (8 vectors, Rayleigh-Ritz) on one sparse factorization, per connected
+///   component;
 /// - with `parameters::alignment_weight()` `w > 0`, `z` solves the linear system of
 ///   `E_smooth(z) + (w / A) Σ_f c_f A_f |z_f − q_f|²`, `q_f` the unit `N`-th power principal
 ///   curvature direction and `c_f` its confidence (paper §5, soft alignment; `N` = 2 or 4);
@@ -50,7 +53,7 @@ inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
 ///   torus pairs +1/4 and −1/4 cones; by default `s = 1` on closed components of genus 1 and
 ///   `s = 0` elsewhere. The system is shifted by `c M`, `c` the largest
 ///   `s D_f / A_f`, to stay positive definite; on meshes with sharp cone vertices `c` is large and
-///   the inverse iteration slow (at most 500 solves).
+///   the eigenvector iteration slow (at most 200 steps).
 ///
 /// `K0 = (cos θ_f, sin θ_f)` with `θ_f = arg(z_f) / N`, unit length, `K1 = n × K0`. Its
 /// singularities come out of `compute_singularities()` like those of any field; on a round
@@ -162,7 +165,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   }
 
   // Components of the dual graph. A component with a fixed face or some alignment is "driven"
-  // (one linear solve); the others take the smallest eigenvector (inverse iteration).
+  // (one linear solve); the others take the smallest eigenvector (subspace iteration).
   std::vector<std::size_t> parent(nf);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   for(const auto& e : E) parent[internal::find_root(parent, e.i)] = internal::find_root(parent, e.j);
@@ -285,54 +288,79 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
       throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
     Eigen::VectorXd x = solver.solve(drive); // the driven components; 0 on the others
 
-    // Inverse iteration on the undriven components, each normalized on its own (M-norm).
-    std::vector<std::size_t> free_faces;
+    // The smallest eigenvector of (K, M) on each undriven component: subspace iteration with
+    // Rayleigh-Ritz on k vectors (one multi-right-hand-side solve per step), which converges
+    // like (λ1 / λ_{k+1})^step instead of (λ1 / λ2)^step. Tiny components are solved densely.
+    std::vector<std::vector<int>> rows_of(nf);
+    std::vector<std::size_t> components;
     for(std::size_t i = 0; i < nf; ++i)
-      if(unknown[i] >= 0 && !driven[comp[i]]) free_faces.push_back(i);
-    if(!free_faces.empty())
+      if(unknown[i] >= 0 && !driven[comp[i]])
+      {
+        if(rows_of[comp[i]].empty()) components.push_back(comp[i]);
+        rows_of[comp[i]].push_back(unknown[i]);
+        rows_of[comp[i]].push_back(unknown[i] + 1);
+      }
+    Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
+    for(std::size_t i = 0; i < nf; ++i)
+      if(unknown[i] >= 0) mass[unknown[i]] = mass[unknown[i] + 1] = S.basis[i].area;
+    constexpr int k = 8; // 4 complex modes: each complex eigenvalue is a double real one
+    std::vector<std::size_t> large;
+    for(std::size_t c : components)
     {
-      Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
-      for(std::size_t k = 0; k < free_faces.size(); ++k) // a fixed, face-order independent start
+      const std::vector<int>& R = rows_of[c];
+      if(R.size() > std::size_t(2 * k)) { large.push_back(c); continue; }
+      const int r = int(R.size());
+      Eigen::MatrixXd Kc(r, r), Mc = Eigen::MatrixXd::Zero(r, r);
+      for(int a = 0; a < r; ++a)
       {
-        const Vec3 c = S.basis[free_faces[k]].p[0] + S.basis[free_faces[k]].p[1] + S.basis[free_faces[k]].p[2];
-        const Complex s = std::polar(1.0, 7.0 * c.x() + 11.0 * c.y() + 13.0 * c.z());
-        y[unknown[free_faces[k]]] = s.real();
-        y[unknown[free_faces[k]] + 1] = s.imag();
+        Mc(a, a) = mass[R[std::size_t(a)]];
+        for(int b = 0; b < r; ++b) Kc(a, b) = K.coeff(R[std::size_t(a)], R[std::size_t(b)]);
       }
-      std::vector<double> norm(nf, 0.0);
-      auto normalize = [&](Eigen::VectorXd& v) {
-        for(std::size_t i : free_faces) norm[comp[i]] = 0;
-        for(std::size_t i : free_faces)
-          norm[comp[i]] += S.basis[i].area * (v[unknown[i]] * v[unknown[i]] + v[unknown[i] + 1] * v[unknown[i] + 1]);
-        for(std::size_t i : free_faces)
+      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Kc, Mc);
+      for(int a = 0; a < r; ++a) x[R[std::size_t(a)]] = es.eigenvectors()(a, 0);
+    }
+    if(!large.empty())
+    {
+      Eigen::MatrixXd X = Eigen::MatrixXd::Zero(n, k);
+      for(std::size_t i = 0; i < nf; ++i) // a fixed start, independent of the face order
+        if(unknown[i] >= 0 && !driven[comp[i]])
         {
-          const double s = norm[comp[i]] > 0 ? 1 / std::sqrt(norm[comp[i]]) : 0;
-          v[unknown[i]] *= s;
-          v[unknown[i] + 1] *= s;
+          const Vec3 c = S.basis[i].p[0] + S.basis[i].p[1] + S.basis[i].p[2];
+          for(int j = 0; j < k; ++j)
+          {
+            const Complex w = std::polar(1.0, (7.0 + j) * c.x() + (11.0 - j) * c.y() + (13.0 + 2 * j) * c.z());
+            X(unknown[i], j) = w.real();
+            X(unknown[i] + 1, j) = w.imag();
+          }
         }
-      };
-      normalize(y);
-      double rayleigh_previous = -1;
-      for(int it = 0; it < 500; ++it)
+      std::vector<double> ritz(nf, 0.0);
+      for(int it = 0; it < 200; ++it)
       {
-        Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-        for(std::size_t i : free_faces)
-          for(int c = 0; c < 2; ++c) rhs[unknown[i] + c] = S.basis[i].area * y[unknown[i] + c];
-        Eigen::VectorXd next = solver.solve(rhs);
-        for(int k = 0; k < n; ++k)
-          if(!std::isfinite(next[k])) throw Numerical_failure("the smoothest-field eigenvector iteration diverged");
-        normalize(next);
-        y.swap(next);
-        // The Rayleigh quotient yᵀ K y over the free faces (‖y‖_M = 1 per component).
-        const Eigen::VectorXd Ky = K * y;
-        double rayleigh = 0;
-        for(std::size_t i : free_faces)
-          rayleigh += y[unknown[i]] * Ky[unknown[i]] + y[unknown[i] + 1] * Ky[unknown[i] + 1];
-        if(std::abs(rayleigh - rayleigh_previous) <= 1e-10 * std::abs(rayleigh)) break;
-        rayleigh_previous = rayleigh;
+        const Eigen::MatrixXd Y = solver.solve(Eigen::MatrixXd(mass.asDiagonal() * X));
+        if(!Y.allFinite()) throw Numerical_failure("the smoothest-field eigenvector iteration diverged");
+        const Eigen::MatrixXd KY = K * Y;
+        bool converged = true;
+        for(std::size_t c : large)
+        {
+          const std::vector<int>& R = rows_of[c];
+          Eigen::MatrixXd G = Eigen::MatrixXd::Zero(k, k), H = Eigen::MatrixXd::Zero(k, k);
+          for(int row : R)
+          {
+            G.noalias() += mass[row] * Y.row(row).transpose() * Y.row(row);
+            H.noalias() += Y.row(row).transpose() * KY.row(row);
+          }
+          H = 0.5 * (H + H.transpose());
+          Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(H, G);
+          if(es.info() != Eigen::Success) throw Numerical_failure("the smoothest-field Rayleigh-Ritz step failed");
+          for(int row : R) X.row(row) = Y.row(row) * es.eigenvectors();
+          const double lambda = es.eigenvalues()[0];
+          if(!(std::abs(lambda - ritz[c]) <= 1e-8 * std::abs(lambda))) converged = false;
+          ritz[c] = lambda;
+        }
+        if(converged) break;
       }
-      for(std::size_t i : free_faces)
-        for(int c = 0; c < 2; ++c) x[unknown[i] + c] = y[unknown[i] + c];
+      for(std::size_t c : large)
+        for(int row : rows_of[c]) x[row] = X(row, 0);
     }
     for(std::size_t i = 0; i < nf; ++i)
       if(unknown[i] >= 0)

@@ -323,6 +323,34 @@ BOOST_AUTO_TEST_CASE(quad_stars_on_polyhedron)
   BOOST_CHECK_EQUAL(origin_store.size(), faces_before);
 }
 
+// The field builders of the surface alone give the Surface_mesh results on a Polyhedron_3.
+BOOST_AUTO_TEST_CASE(field_builders_on_polyhedron)
+{
+  Mesh sm = read_mesh("3holes.off");
+  auto sframes = frame_map(sm);
+  Polyhedron P;
+  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(data_path("3holes.off"), P));
+  Minimal_frame_map frames;
+  auto compare = [&](int N, const char* what) {
+    Minimal_jump_map jumps;
+    QC::compute_period_jumps(P, frames, jumps, QC::parameters::symmetry_order(N));
+    BOOST_CHECK_MESSAGE(QC::compute_singularities(P, jumps).size() == analyze(sm, N).singularities.size(), what);
+    BOOST_CHECK_CLOSE(QC::smoothness_energy(P, frames, QC::parameters::symmetry_order(N)),
+                      QC::smoothness_energy(sm, sframes, QC::parameters::symmetry_order(N)), 1e-6);
+  };
+  std::map<P_face, double> confidence;
+  QC::curvature_frame_field(P, frames, QC::parameters::confidence_map(boost::make_assoc_property_map(confidence)));
+  QC::curvature_frame_field(sm, sframes);
+  compare(4, "curvature");
+  BOOST_CHECK_EQUAL(confidence.size(), num_faces(P));
+  QC::smoothest_frame_field(P, frames, QC::parameters::alignment_weight(10.0));
+  QC::smoothest_frame_field(sm, sframes, QC::parameters::alignment_weight(10.0));
+  compare(4, "smoothest, aligned");
+  QC::geodesic_polar_frame_field(P, *vertices(P).begin(), frames);
+  QC::geodesic_polar_frame_field(sm, *vertices(sm).begin(), sframes);
+  compare(1, "geodesic");
+}
+
 BOOST_AUTO_TEST_CASE(named_parameters_combine_with_cgal_ones)
 {
   // a vertex_point_map other than the internal one is honoured: a scaled copy of the points

@@ -265,7 +265,13 @@ int main(int argc, char** argv)
       for(double n : sizes)
       {
         Mesh m;
-        if(kind == "torus")
+        if(fields)
+        {
+          const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
+          QC::make_icosphere(m, level);
+          run_fields("icosphere", m);
+        }
+        else if(kind == "torus")
         {
           const std::size_t nv = std::size_t(std::round(std::sqrt(n / 4))), nu = 2 * nv; // 2·nu·nv faces
           QC::make_torus(m, 2.0, 0.7, nu, nv);
@@ -275,12 +281,6 @@ int main(int argc, char** argv)
         {
           make_cube_sphere(m, int(std::round(std::sqrt(n / 12))));
           run("cubesphere", "cube", m);
-        }
-        else if(fields)
-        {
-          const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
-          QC::make_icosphere(m, level);
-          run_fields("icosphere", m);
         }
         else
         {

@@ -40,7 +40,8 @@ inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
 /// `E_smooth(z) = Σ_e w_e |z_j − e^{iNκ_ij} z_i|²` (see `smoothness_energy()`):
 /// - without alignment or constraints, `z` is the eigenvector of the smallest eigenvalue of
 ///   `E_smooth` relative to the face areas (paper §4: the globally smoothest field), computed by
-///   subspace iteration (8 vectors, Rayleigh-Ritz) on one sparse factorization, per connected
+///   subspace iteration (8 vectors, Rayleigh-Ritz, until the smallest Ritz value changes by
+///   less than 1e-6 relative, at most 50 steps) on one sparse factorization, per connected
 ///   component;
 /// - with `parameters::alignment_weight()` `w > 0`, `z` solves the linear system of
 ///   `E_smooth(z) + (w / A) Σ_f c_f A_f |z_f − q_f|²`, `q_f` the unit `N`-th power principal
@@ -53,7 +54,7 @@ inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
 ///   torus pairs +1/4 and −1/4 cones; by default `s = 1` on closed components of genus 1 and
 ///   `s = 0` elsewhere. The system is shifted by `c M`, `c` the largest
 ///   `s D_f / A_f`, to stay positive definite; on meshes with sharp cone vertices `c` is large and
-///   the eigenvector iteration slow (at most 200 steps).
+///   the eigenvector iteration slow (at most 50 steps).
 ///
 /// `K0 = (cos θ_f, sin θ_f)` with `θ_f = arg(z_f) / N`, unit length, `K1 = n × K0`. Its
 /// singularities come out of `compute_singularities()` like those of any field; on a round
@@ -284,7 +285,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
     internal::Sparse_matrix K(n, n);
     K.setFromTriplets(T.begin(), T.end());
     internal::Spd_solver solver(internal::Spd_solver::cholmod_available());
-    if(!solver.factorize(K, 0, false, {}))
+    if(!solver.factorize(K, 0, false, {}, 2)) // (Re z, Im z) pairs
       throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
     Eigen::VectorXd x = solver.solve(drive); // the driven components; 0 on the others
 
@@ -334,7 +335,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
           }
         }
       std::vector<double> ritz(nf, 0.0);
-      for(int it = 0; it < 200; ++it)
+      for(int it = 0; it < 50; ++it)
       {
         const Eigen::MatrixXd Y = solver.solve(Eigen::MatrixXd(mass.asDiagonal() * X));
         if(!Y.allFinite()) throw Numerical_failure("the smoothest-field eigenvector iteration diverged");
@@ -354,7 +355,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
           if(es.info() != Eigen::Success) throw Numerical_failure("the smoothest-field Rayleigh-Ritz step failed");
           for(int row : R) X.row(row) = Y.row(row) * es.eigenvectors();
           const double lambda = es.eigenvalues()[0];
-          if(!(std::abs(lambda - ritz[c]) <= 1e-8 * std::abs(lambda))) converged = false;
+          if(!(std::abs(lambda - ritz[c]) <= 1e-6 * std::abs(lambda))) converged = false;
           ritz[c] = lambda;
         }
         if(converged) break;

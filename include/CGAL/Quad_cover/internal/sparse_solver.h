@@ -150,15 +150,19 @@ public:
 #endif
   }
 
-  bool factorize(const Sparse_matrix& H, const std::vector<int>& trailing, bool same_pattern)
+  /// With `block` = 2, the unknowns come in pairs (2k, 2k + 1) coupled to the same neighbours
+  /// (a complex unknown as two real ones): the order is computed on the graph of the pairs and
+  /// keeps each pair together, which orders a graph of half the size.
+  bool factorize(const Sparse_matrix& H, const std::vector<int>& trailing, bool same_pattern, int block = 1)
   {
     const int n = int(H.rows());
     if(!same_pattern || int(order_.size()) != n)
     {
       trailing_ = int(trailing.size());
-      own_order_ = trailing_ > 0 || !uses_cholmod(); // CHOLMOD orders by itself when nothing trails
+      own_order_ = trailing_ > 0 || !uses_cholmod() || block > 1; // CHOLMOD orders by itself when nothing trails
       std::vector<int> fill(static_cast<std::size_t>(n), 0);
-      if(own_order_) fill = fill_reducing_order(H);
+      if(block > 1) fill = block_order(H, block);
+      else if(own_order_) fill = fill_reducing_order(H);
       else std::iota(fill.begin(), fill.end(), 0);
       std::vector<char> last(std::size_t(n), 0);
       for(int k : trailing) last[std::size_t(k)] = 1;
@@ -239,6 +243,23 @@ private:
     return std::vector<int>(pinv.indices().data(), pinv.indices().data() + pinv.size());
   }
 
+  // The fill-reducing order of the graph of the blocks of H, each block expanded in place.
+  std::vector<int> block_order(const Sparse_matrix& H, int block)
+  {
+    std::vector<Eigen::Triplet<double>> T;
+    T.reserve(std::size_t(H.nonZeros()) / std::size_t(block * block) + std::size_t(H.rows()));
+    for(int c = 0; c < H.outerSize(); ++c)
+      for(Sparse_matrix::InnerIterator it(H, c); it; ++it)
+        if(it.row() % block == 0 && it.col() % block == 0) T.emplace_back(it.row() / block, it.col() / block, 1.0);
+    Sparse_matrix Q(H.rows() / block, H.cols() / block);
+    Q.setFromTriplets(T.begin(), T.end());
+    std::vector<int> out;
+    out.reserve(std::size_t(H.rows()));
+    for(int k : fill_reducing_order(Q))
+      for(int r = 0; r < block; ++r) out.push_back(block * k + r);
+    return out;
+  }
+
   // P_ = the lower triangle of H in the new order.
   void permuted(const Sparse_matrix& H)
   {
@@ -290,10 +311,11 @@ public:
   /// `half` > 0, H = diag(B, B) with B of size `half`, and only B is factorized (the trailing
   /// unknowns of B are those of `trailing` below `half`). With `same_pattern`, H has the
   /// sparsity of the previous call and the same trailing set: the symbolic analysis is reused.
-  bool factorize(const Sparse_matrix& H, int half, bool same_pattern, const std::vector<int>& trailing)
+  /// With `block` = 2 (and `half` = 0), the unknowns are pairs (see Block_factor::factorize()).
+  bool factorize(const Sparse_matrix& H, int half, bool same_pattern, const std::vector<int>& trailing, int block = 1)
   {
     half_ = half;
-    if(half == 0) return block_.factorize(H, trailing, same_pattern);
+    if(half == 0) return block_.factorize(H, trailing, same_pattern, block);
     std::vector<int> t;
     for(int k : trailing)
       if(k < half) t.push_back(k);

@@ -357,6 +357,28 @@ BOOST_AUTO_TEST_CASE(geodesic_polar_field)
   BOOST_CHECK(at_source);
 }
 
+// Both sparse back ends give the same fields (Eigen's LDLT is what users without SuiteSparse get).
+BOOST_AUTO_TEST_CASE(both_linear_solvers_agree)
+{
+  if(!QC::internal::Spd_solver::cholmod_available()) return;
+  Mesh m = read_mesh("fandisk.off");
+  auto frames = frame_map(m);
+  auto run = [&](QC::Linear_solver solver, int what) {
+    const auto ls = QC::parameters::linear_solver(solver);
+    if(what == 0) QC::smoothest_frame_field(m, frames, ls);
+    else if(what == 1) QC::smoothest_frame_field(m, frames, QC::parameters::combine(ls, QC::parameters::alignment_weight(10.0)));
+    else QC::geodesic_polar_frame_field(m, vertex_descriptor(0), frames, ls);
+    const int N = what == 2 ? 1 : 4;
+    return std::make_pair(analyze(m, N).singularities.size(), QC::smoothness_energy(m, frames, QC::parameters::symmetry_order(N)));
+  };
+  for(int what : {0, 1, 2})
+  {
+    const auto a = run(QC::Linear_solver::cholmod, what), b = run(QC::Linear_solver::eigen_ldlt, what);
+    BOOST_CHECK_EQUAL(a.first, b.first);
+    BOOST_CHECK_CLOSE(a.second, b.second, 1e-3);
+  }
+}
+
 // Bad input: a clear error, and the caller's frames are not touched.
 BOOST_AUTO_TEST_CASE(field_builders_reject_bad_input)
 {

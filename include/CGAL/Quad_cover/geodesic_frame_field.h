@@ -29,7 +29,7 @@ namespace internal {
 /// Returns `φ` per vertex index; two sparse factorizations of the vertex Laplacian's size.
 template <class TM, class VPM, class VIM, class FIM>
 std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM& vim, const FIM& fim,
-                                         const std::vector<Face_basis>& basis, std::size_t s)
+                                         const std::vector<Face_basis>& basis, std::size_t s, bool cholmod)
 {
   const int nv = int(num_vertices(tm));
   std::vector<Eigen::Triplet<double>> L, Lpinned;
@@ -75,7 +75,6 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
   D.diagonal() = mass;
   A = D + t * A;
 
-  const bool cholmod = Spd_solver::cholmod_available();
   Spd_solver heat(cholmod);
   if(!heat.factorize(A, 0, false, {}))
     throw Numerical_failure("the sparse factorization of the heat-flow system failed");
@@ -125,9 +124,11 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
 /// \param tm the mesh, connected (the distance is not defined on the other components)
 /// \param origin the source vertex, from which the distance is measured
 /// \param frames receives the frame of each face
-/// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`
+/// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`,
+///        `parameters::linear_solver()`
 /// \returns symmetry order 1 and the faces filled from their neighbours (see `frames_from_gradient()`)
-/// \throws Invalid_input if the mesh is invalid or has several connected components
+/// \throws Invalid_input if the mesh is invalid or has several connected components, or
+///         `Linear_solver::cholmod` is asked for without SuiteSparse
 /// \throws Numerical_failure if a factorization fails or the distance is not finite
 template <class TriangleMesh, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -160,7 +161,8 @@ Frame_field_report geodesic_polar_frame_field(const TriangleMesh& tm,
       throw Invalid_input("the geodesic polar field needs a connected mesh; this one has several components");
   }
   const std::vector<double> distance =
-    internal::heat_method_distance(tm, S.vpm, vim, S.fim, S.basis, std::size_t(get(vim, origin)));
+    internal::heat_method_distance(tm, S.vpm, vim, S.fim, S.basis, std::size_t(get(vim, origin)),
+                                   internal::use_cholmod(np));
   auto dm = boost::make_iterator_property_map(distance.begin(), vim);
   return frames_from_gradient(tm, dm, frames, np);
 }

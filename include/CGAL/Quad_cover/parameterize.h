@@ -42,15 +42,6 @@ enum class Rounding
 };
 
 /// \ingroup PkgQuadCoverRef
-/// The sparse solver of the QuadCover system (named parameter `parameters::linear_solver()`).
-enum class Linear_solver
-{
-  automatic,  ///< CHOLMOD if the package was built with SuiteSparse, else Eigen
-  eigen_ldlt, ///< `Eigen::SimplicialLDLT`
-  cholmod     ///< CHOLMOD's supernodal Cholesky (`Eigen::CholmodSupernodalLLT`); needs SuiteSparse
-};
-
-/// \ingroup PkgQuadCoverRef
 /// One cut path of the parameterization and its transition `(J^r, d)`: across it, from its
 /// left faces to its right faces, `(u, v)_right = J^r (u, v)_left + d` (paper eq. 1).
 template <class HalfedgeDescriptor>
@@ -361,10 +352,7 @@ public:
   std::size_t number_of_unknowns() const { return std::size_t(n_); }
 
 private:
-  static bool use_cholmod(Linear_solver s)
-  {
-    return s == Linear_solver::cholmod || (s == Linear_solver::automatic && internal::Spd_solver::cholmod_available());
-  }
+  static bool use_cholmod(Linear_solver s) { return internal::use_cholmod(s); }
 
   double bbox_diagonal() const
   {

@@ -33,6 +33,16 @@ enum mesh_checked_t { mesh_checked }; // package-internal: the mesh was validate
 } // namespace internal_np
 
 /// \ingroup PkgQuadCoverRef
+/// The sparse solver of the QuadCover system and of the field builders that solve one (named
+/// parameter `parameters::linear_solver()`).
+enum class Linear_solver
+{
+  automatic,  ///< CHOLMOD if the package was built with SuiteSparse, else Eigen
+  eigen_ldlt, ///< `Eigen::SimplicialLDLT`
+  cholmod     ///< CHOLMOD's supernodal Cholesky (`Eigen::CholmodSupernodalLLT`); needs SuiteSparse
+};
+
+/// \ingroup PkgQuadCoverRef
 /// Named parameters of the package. They are combined with each other and with CGAL's own
 /// named parameters (`CGAL::parameters::vertex_point_map()`, `geom_traits()`, ...) by
 /// `CGAL::Quad_cover::parameters::combine()`, for example
@@ -97,7 +107,8 @@ Option<R, internal_np::rounding_t> rounding(R r)
 inline Option<bool, internal_np::integer_singularities_t> integer_singularities(bool b)
 { return Option<bool, internal_np::integer_singularities_t>(b); }
 
-/// The sparse solver of the QuadCover system, a `Linear_solver` value (default
+/// The sparse solver of the QuadCover system and of `smoothest_frame_field()` and
+/// `geodesic_polar_frame_field()`, a `Linear_solver` value (default
 /// `Linear_solver::automatic`: CHOLMOD when the package was built with it, else Eigen's LDLT).
 template <class S>
 Option<S, internal_np::linear_solver_t> linear_solver(S s)

@@ -66,7 +66,7 @@ inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
 /// \param frames receives the frame of each face
 /// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`,
 ///        `halfedge_index_map`, `parameters::symmetry_order()` (default 4),
-///        `parameters::alignment_weight()` (default 0), `parameters::boundary_alignment()`
+///        `parameters::linear_solver()`, `parameters::alignment_weight()` (default 0), `parameters::boundary_alignment()`
 ///        (default `false`), `parameters::face_constraint_map()`, `parameters::curvature_coupling()`
 ///        (default: 1 on closed components of genus 1, else 0)
 /// \returns the symmetry order (no face is filled)
@@ -284,7 +284,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   {
     internal::Sparse_matrix K(n, n);
     K.setFromTriplets(T.begin(), T.end());
-    internal::Spd_solver solver(internal::Spd_solver::cholmod_available());
+    internal::Spd_solver solver(internal::use_cholmod(np));
     if(!solver.factorize(K, 0, false, {}, 2)) // (Re z, Im z) pairs
       throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
     Eigen::VectorXd x = solver.solve(drive); // the driven components; 0 on the others

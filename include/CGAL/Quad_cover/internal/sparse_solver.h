@@ -12,6 +12,7 @@
 // factor. One factorization serves both passes.
 
 #include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/parameters.h>
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/Sparse>
@@ -344,6 +345,20 @@ private:
   int half_ = 0;
   mutable Block_factor block_; // CHOLMOD's solves update its workspace
 };
+
+/// Whether the choice `s` means CHOLMOD.
+inline bool use_cholmod(Linear_solver s)
+{
+  return s == Linear_solver::cholmod || (s == Linear_solver::automatic && Spd_solver::cholmod_available());
+}
+
+/// The solver of the named parameter `parameters::linear_solver()` of `np` (default automatic).
+template <class NP>
+bool use_cholmod(const NP& np)
+{
+  return use_cholmod(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::linear_solver),
+                                                        Linear_solver::automatic));
+}
 
 } // namespace internal
 } // namespace Quad_cover

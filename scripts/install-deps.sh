@@ -3,7 +3,7 @@
 # Run as root (or through sudo). Safe to run again: apt-get skips what is installed.
 set -euo pipefail
 pkgs=(build-essential cmake libcgal-dev libeigen3-dev libboost-graph-dev libboost-test-dev
-      libgmp-dev libmpfr-dev libsuitesparse-dev libopenblas-dev doxygen)
+      libgmp-dev libmpfr-dev libsuitesparse-dev libopenblas-dev libpng-dev libboost-dev doxygen)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,5 +1,5 @@
 # Boost.Test suites, grouped into few executables (template-heavy code compiles slowly).
-set(QUAD_COVER_TESTS test_analysis test_input_and_genericity test_solve test_quad_stars)
+set(QUAD_COVER_TESTS test_analysis test_input_and_genericity test_solve test_quad_stars test_output)
 foreach(t ${QUAD_COVER_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE CGAL::Quad_cover Boost::unit_test_framework)

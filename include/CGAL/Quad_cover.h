@@ -3,7 +3,8 @@
 #define CGAL_QUAD_COVER_H
 
 /// \file Quad_cover.h
-/// Umbrella header: includes every public header of the package.
+/// Umbrella header: includes every public header of the package (the PNG writers need libpng:
+/// the CMake target `CGAL::Quad_cover` links `PNG::PNG`).
 
 #include <CGAL/Quad_cover/errors.h>
 #include <CGAL/Quad_cover/parameters.h>
@@ -20,5 +21,8 @@
 #include <CGAL/Quad_cover/IO/frame_field_file.h>
 #include <CGAL/Quad_cover/IO/read_triangle_mesh.h>
 #include <CGAL/Quad_cover/IO/write_obj.h>
+#include <CGAL/Quad_cover/IO/write_tessellated_obj.h>
+#include <CGAL/Quad_cover/IO/write_texture_svg.h>
+#include <CGAL/Quad_cover/IO/render_png.h>
 
 #endif // CGAL_QUAD_COVER_H

@@ -5,6 +5,8 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <array>
+
 namespace CGAL {
 namespace Quad_cover {
 
@@ -24,6 +26,12 @@ enum stiffening_rounds_t { stiffening_rounds };
 enum face_weight_map_t { face_weight_map };
 enum positive_index_stars_t { positive_index_stars };
 enum face_origin_map_t { face_origin_map };
+enum tessellation_level_t { tessellation_level };
+enum image_size_t { image_size };
+enum view_direction_t { view_direction };
+enum texture_pattern_t { texture_pattern };
+enum mark_singularities_t { mark_singularities };
+enum supersampling_t { supersampling };
 enum mesh_checked_t { mesh_checked }; // package-internal: the mesh was validated by the caller stage
 } // namespace internal_np
 
@@ -122,6 +130,39 @@ inline Option<bool, internal_np::positive_index_stars_t> positive_index_stars(bo
 template <class PMap>
 Option<PMap, internal_np::face_origin_map_t> face_origin_map(const PMap& m)
 { return Option<PMap, internal_np::face_origin_map_t>(m); }
+
+/// The number `k` of rows and columns into which `write_tessellated_obj()` divides each
+/// degenerate quad (default 8, at least 1): `2k²` triangles whose corners carry the exact
+/// bilinear values of `evaluate_uv()`.
+inline Option<int, internal_np::tessellation_level_t> tessellation_level(int k)
+{ return Option<int, internal_np::tessellation_level_t>(k); }
+
+/// The size of the image in pixels, width and height (each 1 to 16384). `render_png()`:
+/// default 800 × 600; `write_texture_svg()`: the width of the drawing (default 1000; the height
+/// follows from the aspect ratio of the texture domain) and a maximal height (default 1000).
+inline Option<std::array<int, 2>, internal_np::image_size_t> image_size(int width, int height)
+{ return Option<std::array<int, 2>, internal_np::image_size_t>(std::array<int, 2>{{width, height}}); }
+
+/// The direction from the surface towards the viewer of `render_png()` (any non-zero, finite
+/// vector; the projection is orthographic). Default: chosen from the bounding box, see
+/// `render_png()`.
+inline Option<std::array<double, 3>, internal_np::view_direction_t> view_direction(double x, double y, double z)
+{ return Option<std::array<double, 3>, internal_np::view_direction_t>(std::array<double, 3>{{x, y, z}}); }
+
+/// The texture of `render_png()`, a `Texture_pattern` value (default `Texture_pattern::checker_grid`).
+template <class T>
+Option<T, internal_np::texture_pattern_t> texture_pattern(T t)
+{ return Option<T, internal_np::texture_pattern_t>(t); }
+
+/// Whether the singularities of the map are marked: by `render_png()` as coloured dots (default
+/// `false`), by `write_texture_svg()` as dots labelled with their index (default `true`).
+inline Option<bool, internal_np::mark_singularities_t> mark_singularities(bool b)
+{ return Option<bool, internal_np::mark_singularities_t>(b); }
+
+/// The samples per pixel and direction of `render_png()` (1 to 4, default 2: 2 × 2 samples
+/// averaged per pixel, which smooths the grid lines).
+inline Option<int, internal_np::supersampling_t> supersampling(int n)
+{ return Option<int, internal_np::supersampling_t>(n); }
 
 /// Returns its only argument.
 template <class T, class Tag, class Base>

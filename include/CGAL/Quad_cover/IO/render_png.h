@@ -1,0 +1,294 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_IO_RENDER_PNG_H
+#define CGAL_QUAD_COVER_IO_RENDER_PNG_H
+
+/// \file IO/render_png.h
+/// A PNG picture of the surface with a texture in (u, v): linear on triangles, bilinear on the
+/// degenerate quads (paper figs. 1, 7 and 10). Needs libpng (link `PNG::PNG`).
+
+#include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/evaluate.h>
+#include <CGAL/Quad_cover/parameters.h>
+#include <CGAL/Quad_cover/internal/output_faces.h>
+#include <CGAL/Quad_cover/internal/png_image.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// The texture of `render_png()` (named parameter `parameters::texture_pattern()`), a function
+/// of `(u, v)` with period 1 or 2 in each.
+enum class Texture_pattern
+{
+  checker_grid, ///< checker of the unit cells `[i, i+1] × [j, j+1]` (two tones) with the integer grid lines drawn over it
+  checker,      ///< the checker alone
+  grid          ///< the integer grid lines `u ∈ Z`, `v ∈ Z` on white
+};
+
+/// \ingroup PkgQuadCoverRef
+/// What `render_png()` did.
+struct Render_report
+{
+  int width = 0, height = 0;            ///< the image size in pixels
+  std::array<double, 3> view{{0, 0, 0}}; ///< the unit direction from the surface towards the viewer
+  std::size_t covered_pixels = 0;       ///< pixels showing the surface
+  std::size_t marks = 0;                ///< singularities marked (drawn or hidden behind the surface)
+  double seconds = 0;                   ///< time of the rasterization, shading and encoding
+};
+
+namespace internal {
+
+inline std::array<double, 3> normalized(const std::array<double, 3>& a)
+{
+  const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  return {{a[0] / n, a[1] / n, a[2] / n}};
+}
+inline std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{ return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}}; }
+inline double dot(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{ return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// The texture value at (u, v): 0 = grid line, 1 = dark cell, 2 = light cell.
+inline int texture_class(Texture_pattern pattern, double u, double v)
+{
+  const double line = 0.045; // half width of a grid line, in parameter units
+  const double fu = u - std::floor(u), fv = v - std::floor(v);
+  if(pattern != Texture_pattern::checker && (std::min(fu, 1 - fu) < line || std::min(fv, 1 - fv) < line)) return 0;
+  if(pattern == Texture_pattern::grid) return 2;
+  return ((long long)std::floor(u) + (long long)std::floor(v)) % 2 == 0 ? 2 : 1;
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadCoverRef
+/// Renders `pm` with a texture in its map `(u, v)` into the PNG file `path`: an orthographic,
+/// z-buffered view with flat two-sided Lambert shading. The texture coordinate of every pixel
+/// is `evaluate_uv()` at the pixel's barycentric coordinates, so the map is linear on the
+/// triangles and bilinear on the degenerate quads of the stars (each quad is rasterized as the
+/// triangle `(p, a_k, a_{k+1})` it covers); a viewer that splits a quad into two triangles would
+/// instead lose the vortex of index +1 (paper fig. 7). The cost is O(faces + pixels): one pass
+/// over the faces into a depth buffer of face and barycentric coordinates, then one evaluation
+/// per pixel sample. The image is written through Boost.GIL's PNG writer (libpng).
+///
+/// Without `parameters::view_direction()` the view is chosen from the bounding box: from the
+/// side of its shortest extent (z on ties), tilted by about 35° towards the other two axes, so
+/// that the pole of a sphere and the top of a height graph are seen obliquely.
+///
+/// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph` (triangles and the
+///         degenerate quads of `parameterize_with_quad_stars()`)
+/// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point, as for `evaluate_uv()`
+/// \param path the PNG file; written completely or not at all
+/// \param pm the mesh
+/// \param uv the corner texture coordinates of every face
+/// \param np `vertex_point_map`, `vertex_index_map`, `face_index_map`,
+///        `parameters::image_size()` (default 800 × 600), `parameters::view_direction()`,
+///        `parameters::texture_pattern()` (default `Texture_pattern::checker_grid`),
+///        `parameters::supersampling()` (default 2), `parameters::mark_singularities()`
+///        (default `false`: when `true`, every singularity of the map, read off its texture
+///        angles as in `write_texture_svg()`, is a dot: red for a positive integral index,
+///        orange for a positive fractional one, blue for a negative one)
+/// \returns the report
+/// \throws Invalid_input for an image size outside 1..16384, a supersampling factor outside
+///         1..4, a zero or non-finite view direction, an empty mesh, a face that is neither a
+///         triangle nor a degenerate quad of a star, a texture coordinate that is not finite, or
+///         a file that cannot be written
+template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Render_report render_png(const std::string& path, const PolygonMesh& pm, const UVMap& uv,
+                         const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
+  using internal::Point3d;
+  const auto start = std::chrono::steady_clock::now();
+  const char* who = "render_png()";
+
+  const std::array<int, 2> size = choose_parameter(get_parameter(np, internal_np::image_size), std::array<int, 2>{{800, 600}});
+  const int ss = choose_parameter(get_parameter(np, internal_np::supersampling), 2);
+  const Texture_pattern pattern = choose_parameter(get_parameter(np, internal_np::texture_pattern), Texture_pattern::checker_grid);
+  const bool marks = choose_parameter(get_parameter(np, internal_np::mark_singularities), false);
+  if(size[0] < 1 || size[1] < 1 || size[0] > 16384 || size[1] > 16384)
+    throw Invalid_input(std::string(who) + ": the image size must be 1 to 16384 pixels in each direction, not " +
+                        std::to_string(size[0]) + " x " + std::to_string(size[1]));
+  if(ss < 1 || ss > 4) throw Invalid_input(std::string(who) + ": the supersampling factor must be 1 to 4, not " + std::to_string(ss));
+  if(num_faces(pm) == 0) throw Invalid_input(std::string(who) + ": the mesh has no faces");
+  internal::check_faces_and_uv(pm, uv, who);
+
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pm));
+
+  // Bounding box, and the view.
+  Point3d lo{{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
+  Point3d hi{{-lo[0], -lo[1], -lo[2]}};
+  for(auto v : vertices(pm))
+  {
+    const Point3d p = internal::point_at(vpm, v);
+    for(int c = 0; c < 3; ++c) { lo[c] = std::min(lo[c], p[c]); hi[c] = std::max(hi[c], p[c]); }
+  }
+  // Without a view direction: from the side of the shortest extent `a` (z on ties), tilted.
+  const bool automatic_view = CGAL::parameters::is_default_parameter<NamedParameters, internal_np::view_direction_t>::value;
+  int a = 2;
+  for(int c : {0, 1}) if(hi[c] - lo[c] < hi[a] - lo[a] - 1e-9 * (hi[a] - lo[a])) a = c;
+  std::array<double, 3> eye{{0, 0, 0}}, up_hint{{0, 0, 0}};
+  if(automatic_view)
+  {
+    eye[a] = 1.0; eye[(a + 2) % 3] = 0.5; eye[(a + 1) % 3] = -0.45;
+    up_hint[a] = 1; // the axis seen from appears vertical
+  }
+  else
+  {
+    eye = choose_parameter(get_parameter(np, internal_np::view_direction), std::array<double, 3>{{0, 0, 1}});
+    up_hint = {{0, 0, 1}};
+  }
+  const double eye_norm = std::sqrt(internal::dot(eye, eye));
+  if(!std::isfinite(eye_norm) || !(eye_norm > 0)) throw Invalid_input(std::string(who) + ": the view direction must be a non-zero finite vector");
+  eye = internal::normalized(eye);
+  // Screen basis: `right` horizontal, `up` the projection of `up_hint` (y when looking along z).
+  if(!automatic_view && std::abs(eye[2]) > 0.9) up_hint = {{0, 1, 0}};
+  const std::array<double, 3> right = internal::normalized(internal::cross(up_hint, eye));
+  const std::array<double, 3> up = internal::cross(eye, right);
+
+  // Fit the projected surface into the image with a margin.
+  const int W = size[0] * ss, H = size[1] * ss;
+  double xmin = std::numeric_limits<double>::max(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  for(auto v : vertices(pm))
+  {
+    const Point3d p = internal::point_at(vpm, v);
+    const double x = internal::dot(p, right), y = internal::dot(p, up);
+    xmin = std::min(xmin, x); xmax = std::max(xmax, x); ymin = std::min(ymin, y); ymax = std::max(ymax, y);
+  }
+  const double extent = std::max({xmax - xmin, ymax - ymin, 1e-300});
+  const double scale = 0.92 * std::min(W / std::max(xmax - xmin, extent * 1e-6), H / std::max(ymax - ymin, extent * 1e-6));
+  const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
+  auto project = [&](const Point3d& p) -> Point3d {
+    return {{0.5 * W + scale * (internal::dot(p, right) - cx), 0.5 * H - scale * (internal::dot(p, up) - cy), -internal::dot(p, eye)}};
+  };
+
+  // Pass 1, over the faces: depth buffer of (depth, face, two barycentric coordinates).
+  const std::size_t npix = std::size_t(W) * std::size_t(H);
+  std::vector<float> depth(npix, std::numeric_limits<float>::infinity());
+  std::vector<std::uint32_t> face_of(npix, std::uint32_t(-1));
+  std::vector<std::array<float, 2>> bary(npix);
+  std::vector<face_descriptor> face_list;
+  std::vector<float> shade;
+  face_list.reserve(num_faces(pm));
+  shade.reserve(num_faces(pm));
+  std::size_t number = 0;
+  for(face_descriptor f : faces(pm))
+  {
+    const auto t = internal::face_triangle(pm, f, number++, who);
+    Point3d P[3], S[3];
+    for(int i = 0; i < 3; ++i) { P[i] = internal::point_at(vpm, target(t.corner[i], pm)); S[i] = project(P[i]); }
+    const std::array<double, 3> n = internal::cross({{P[1][0] - P[0][0], P[1][1] - P[0][1], P[1][2] - P[0][2]}},
+                                                   {{P[2][0] - P[0][0], P[2][1] - P[0][1], P[2][2] - P[0][2]}});
+    const double nn = std::sqrt(internal::dot(n, n));
+    const std::uint32_t id = std::uint32_t(face_list.size());
+    face_list.push_back(f);
+    shade.push_back(nn > 0 ? float(0.22 + 0.78 * std::abs(internal::dot(n, eye)) / nn) : 0.22f);
+    const double area = (S[1][0] - S[0][0]) * (S[2][1] - S[0][1]) - (S[2][0] - S[0][0]) * (S[1][1] - S[0][1]);
+    if(!(std::abs(area) > 1e-12)) continue; // seen edge-on
+    const int x0 = std::max(0, int(std::floor(std::min({S[0][0], S[1][0], S[2][0]}))));
+    const int x1 = std::min(W - 1, int(std::ceil(std::max({S[0][0], S[1][0], S[2][0]}))));
+    const int y0 = std::max(0, int(std::floor(std::min({S[0][1], S[1][1], S[2][1]}))));
+    const int y1 = std::min(H - 1, int(std::ceil(std::max({S[0][1], S[1][1], S[2][1]}))));
+    const double inv = 1 / area;
+    for(int y = y0; y <= y1; ++y)
+      for(int x = x0; x <= x1; ++x)
+      {
+        const double px = x + 0.5, py = y + 0.5;
+        // barycentric coordinates from the edge functions
+        const double b0 = ((S[1][0] - px) * (S[2][1] - py) - (S[2][0] - px) * (S[1][1] - py)) * inv;
+        const double b1 = ((S[2][0] - px) * (S[0][1] - py) - (S[0][0] - px) * (S[2][1] - py)) * inv;
+        const double b2 = 1 - b0 - b1;
+        const double eps = -1e-9;
+        if(b0 < eps || b1 < eps || b2 < eps) continue;
+        const float z = float(b0 * S[0][2] + b1 * S[1][2] + b2 * S[2][2]);
+        const std::size_t k = std::size_t(y) * std::size_t(W) + std::size_t(x);
+        if(z < depth[k])
+        {
+          depth[k] = z;
+          face_of[k] = id;
+          bary[k] = {{float(b0), float(b1)}};
+        }
+      }
+  }
+
+  // Pass 2, over the samples: texture (eq. of evaluate_uv(): linear or bilinear) and shading.
+  const double tone[3][3] = {{40, 60, 140}, {230, 120, 60}, {250, 245, 235}}; // line, dark cell, light cell
+  std::vector<float> big(npix * 3, 255.f);
+  Render_report report;
+  for(std::size_t k = 0; k < npix; ++k)
+  {
+    if(face_of[k] == std::uint32_t(-1)) continue;
+    const double b0 = std::clamp(double(bary[k][0]), 0.0, 1.0), b1 = std::clamp(double(bary[k][1]), 0.0, 1.0);
+    const std::array<double, 2> t = evaluate_uv(pm, uv, face_list[face_of[k]], {{b0, b1, std::max(0.0, 1 - b0 - b1)}});
+    const int c = internal::texture_class(pattern, t[0], t[1]);
+    for(int i = 0; i < 3; ++i) big[3 * k + i] = float(tone[c][i] * shade[face_of[k]]);
+  }
+
+  // Singularities as dots, where not hidden (the depth test with a tolerance of 1 % of the size).
+  if(marks)
+  {
+    const double tolerance = 0.01 * extent * scale;
+    const int radius = std::max(2, std::min(W, H) / 110);
+    for(const internal::Map_singularity& s : internal::map_singularities(pm, uv, np))
+    {
+      ++report.marks;
+      const Point3d q = project(s.point);
+      const int qx = int(std::floor(q[0])), qy = int(std::floor(q[1]));
+      if(qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
+      // visible if nothing in a small window is clearly in front of it
+      const float front = depth[std::size_t(qy) * std::size_t(W) + std::size_t(qx)];
+      if(std::isfinite(front) && front < q[2] - tolerance) continue;
+      const double colour[3] = {s.quarter_index < 0 ? 30.0 : 220.0, s.quarter_index < 0 ? 90.0 : (s.quarter_index % 4 == 0 ? 20.0 : 150.0),
+                                s.quarter_index < 0 ? 230.0 : 20.0};
+      for(int y = std::max(0, qy - radius); y <= std::min(H - 1, qy + radius); ++y)
+        for(int x = std::max(0, qx - radius); x <= std::min(W - 1, qx + radius); ++x)
+        {
+          const int d2 = (x - qx) * (x - qx) + (y - qy) * (y - qy);
+          if(d2 > radius * radius) continue;
+          const bool rim = d2 > (radius - std::max(1, radius / 4)) * (radius - std::max(1, radius / 4));
+          for(int i = 0; i < 3; ++i) big[3 * (std::size_t(y) * std::size_t(W) + std::size_t(x)) + i] = rim ? 0.f : float(colour[i]);
+        }
+    }
+  }
+
+  // Box filter down to the image size, then PNG.
+  internal::Rgb_image image(size[0], size[1]);
+  for(int y = 0; y < size[1]; ++y)
+    for(int x = 0; x < size[0]; ++x)
+    {
+      double sum[3] = {0, 0, 0};
+      for(int j = 0; j < ss; ++j)
+        for(int i = 0; i < ss; ++i)
+        {
+          const std::size_t k = std::size_t(y * ss + j) * std::size_t(W) + std::size_t(x * ss + i);
+          report.covered_pixels += face_of[k] != std::uint32_t(-1) && i == 0 && j == 0;
+          for(int c = 0; c < 3; ++c) sum[c] += big[3 * k + c];
+        }
+      std::uint8_t* p = image.at(x, y);
+      for(int c = 0; c < 3; ++c) p[c] = std::uint8_t(std::lround(std::clamp(sum[c] / (ss * ss), 0.0, 255.0)));
+    }
+  internal::write_png(path, image, who);
+  report.width = size[0];
+  report.height = size[1];
+  report.view = eye;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_IO_RENDER_PNG_H

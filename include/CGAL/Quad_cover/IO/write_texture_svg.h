@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_IO_WRITE_TEXTURE_SVG_H
+#define CGAL_QUAD_COVER_IO_WRITE_TEXTURE_SVG_H
+
+/// \file IO/write_texture_svg.h
+/// An SVG drawing of the texture domain: every face at its corner values `(u, v)` (paper fig. 9).
+
+#include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/parameters.h>
+#include <CGAL/Quad_cover/internal/output_faces.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverRef
+/// What `write_texture_svg()` drew.
+struct Texture_svg_report
+{
+  double width = 0, height = 0;   ///< the drawing's size in SVG user units (pixels)
+  std::size_t polygons = 0;       ///< one per face
+  std::size_t quads = 0;          ///< of which degenerate quads (shaded)
+  std::size_t cut_edges = 0;      ///< halfedges drawn as cut (each side of a seam once)
+  std::size_t singularities = 0;  ///< singularities marked
+  std::size_t grid_lines = 0;     ///< integer grid lines drawn (every `grid_step`-th)
+  long grid_step = 1;             ///< 1, or larger when the domain spans more than 400 units
+};
+
+/// \ingroup PkgQuadCoverRef
+/// Draws the texture domain of the map into the SVG file `path` (paper fig. 9): every face as
+/// one `<polygon>` at its corner values `(u, v)`, as the solve laid it out (each chart in its
+/// own place, `v` upwards); the degenerate quads of the stars shaded grey; the cut edges in red,
+/// both images of each (a halfedge is a cut edge when the faces on its two sides do not share
+/// their corner values, i.e. its transition `J^r x + d` of eq. (1) is not the identity); border
+/// edges in black; the integer grid lines `u ∈ Z`, `v ∈ Z` in blue; and, unless
+/// `parameters::mark_singularities(false)`, each singularity of the map as a dot labelled with
+/// its index, at each of its images.
+///
+/// The singularities are read off the texture coordinates alone: an interior vertex has index
+/// `1 − Σθ / 2π` over the texture angles `θ` of its corners (a cone of index 1/4 has angle 3π/2,
+/// a saddle 4π); a quad star has index `1 + Σ_k (π − θ(q_k) − θ(q_{k+1})) / 2π` over the texture
+/// angles of its quads at their inner corners, the turning of the inner loop of the `q`'s
+/// (index 1 when they lie on one straight segment, the image of the vortex's centre: paper
+/// fig. 6). Both are rounded to quarters.
+///
+/// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point, as for `evaluate_uv()`
+/// \param path the SVG file; written completely or not at all
+/// \param pm the mesh: triangles and the degenerate quads of `parameterize_with_quad_stars()`
+/// \param uv the corner texture coordinates of every face
+/// \param np `vertex_point_map`, `vertex_index_map`, `face_index_map`,
+///        `parameters::image_size()` (width and maximal height of the drawing, default
+///        1000 × 1000), `parameters::mark_singularities()` (default `true`)
+/// \returns what was drawn
+/// \throws Invalid_input for an empty mesh, a size outside 1..16384, a face that is neither a
+///         triangle nor a degenerate quad of a star, a texture coordinate that is not finite, or
+///         a file that cannot be written
+template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Texture_svg_report write_texture_svg(const std::string& path, const PolygonMesh& pm, const UVMap& uv,
+                                     const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using internal::Point2d;
+  const char* who = "write_texture_svg()";
+  const std::array<int, 2> size = choose_parameter(get_parameter(np, internal_np::image_size), std::array<int, 2>{{1000, 1000}});
+  const bool marks = choose_parameter(get_parameter(np, internal_np::mark_singularities), true);
+  if(size[0] < 1 || size[1] < 1 || size[0] > 16384 || size[1] > 16384)
+    throw Invalid_input(std::string(who) + ": the drawing size must be 1 to 16384 in each direction, not " +
+                        std::to_string(size[0]) + " x " + std::to_string(size[1]));
+  if(num_faces(pm) == 0) throw Invalid_input(std::string(who) + ": the mesh has no faces");
+  internal::check_faces_and_uv(pm, uv, who);
+
+  double umin = std::numeric_limits<double>::max(), umax = -umin, vmin = umin, vmax = -umin;
+  for(auto f : faces(pm))
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+    {
+      const Point2d t = internal::uv_at(uv, h);
+      umin = std::min(umin, t[0]); umax = std::max(umax, t[0]); vmin = std::min(vmin, t[1]); vmax = std::max(vmax, t[1]);
+    }
+  const double span = std::max({umax - umin, vmax - vmin, 1e-12});
+  umin -= 0.02 * span; umax += 0.02 * span; vmin -= 0.02 * span; vmax += 0.02 * span;
+  const double du = std::max(umax - umin, 1e-12), dv = std::max(vmax - vmin, 1e-12);
+  const double scale = std::min(size[0] / du, size[1] / dv);
+  Texture_svg_report report;
+  report.width = du * scale;
+  report.height = dv * scale;
+  const double line = std::max(0.3, std::min(1.0, 2000.0 / std::sqrt(double(num_faces(pm)) + 1) / 40)); // stroke width
+
+  internal::Atomic_file file(path, who);
+  std::ostream& out = file.stream();
+  out.setf(std::ios::fixed);
+  out.precision(3);
+  auto X = [&](double u) { return (u - umin) * scale; };
+  auto Y = [&](double v) { return (vmax - v) * scale; };
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << report.width << "\" height=\"" << report.height
+      << "\" viewBox=\"0 0 " << report.width << ' ' << report.height << "\">\n"
+      << "<title>QuadCover texture domain</title>\n"
+      << "<style>polygon{stroke:#777;stroke-width:" << line << ";stroke-linejoin:round}"
+      << " .t{fill:#fff} .q{fill:#aaa} .cut{stroke:#d01010;stroke-width:" << 2.5 * line << "}"
+      << " .border{stroke:#000;stroke-width:" << 2 * line << "} .grid{stroke:#1f4fbf;stroke-width:" << line
+      << ";stroke-opacity:0.7} .sing{stroke:#000;stroke-width:" << line << "} text{font-family:sans-serif;font-size:"
+      << std::max(8.0, std::min(size[0], size[1]) / 60.0) << "px}</style>\n";
+  out << "<rect width=\"" << report.width << "\" height=\"" << report.height << "\" fill=\"#f4f4f4\"/>\n<g id=\"faces\">\n";
+  for(auto f : faces(pm))
+  {
+    std::size_t degree = 0;
+    out << "<polygon points=\"";
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+    {
+      const Point2d t = internal::uv_at(uv, h);
+      out << (degree++ ? " " : "") << X(t[0]) << ',' << Y(t[1]);
+    }
+    const bool quad = degree == 4;
+    report.quads += quad;
+    ++report.polygons;
+    out << "\" class=\"" << (quad ? 'q' : 't') << "\"/>\n";
+  }
+  out << "</g>\n<g id=\"grid\" class=\"grid\">\n";
+  const double range = std::max(umax - umin, vmax - vmin);
+  report.grid_step = std::max(1L, long(std::ceil(range / 400)));
+  const long s = report.grid_step;
+  for(long i = long(std::ceil(umin / s)) * s; i <= umax; i += s, ++report.grid_lines)
+    out << "<line x1=\"" << X(double(i)) << "\" y1=\"0\" x2=\"" << X(double(i)) << "\" y2=\"" << report.height << "\"/>\n";
+  for(long j = long(std::ceil(vmin / s)) * s; j <= vmax; j += s, ++report.grid_lines)
+    out << "<line x1=\"0\" y1=\"" << Y(double(j)) << "\" x2=\"" << report.width << "\" y2=\"" << Y(double(j)) << "\"/>\n";
+  out << "</g>\n<g id=\"cut\">\n";
+  for(auto h : halfedges(pm))
+  {
+    if(is_border(h, pm)) continue;
+    const bool border = is_border(opposite(h, pm), pm);
+    if(!border && !internal::is_seam(pm, uv, h)) continue;
+    report.cut_edges += !border;
+    const Point2d a = internal::uv_at(uv, prev(h, pm)), b = internal::uv_at(uv, h);
+    out << "<line x1=\"" << X(a[0]) << "\" y1=\"" << Y(a[1]) << "\" x2=\"" << X(b[0]) << "\" y2=\"" << Y(b[1])
+        << "\" class=\"" << (border ? "border" : "cut") << "\"/>\n";
+  }
+  out << "</g>\n";
+  if(marks)
+  {
+    out << "<g id=\"singularities\">\n";
+    const double r = std::max(3.0, std::min(size[0], size[1]) / 150.0);
+    for(const internal::Map_singularity& m : internal::map_singularities(pm, uv, np))
+    {
+      ++report.singularities;
+      const char* fill = m.quarter_index < 0 ? "#2050e0" : (m.quarter_index % 4 == 0 ? "#e01010" : "#f0a000");
+      const std::string label = internal::index_label(m.quarter_index);
+      for(std::size_t i = 0; i < m.uv.size(); ++i)
+      {
+        out << "<circle cx=\"" << X(m.uv[i][0]) << "\" cy=\"" << Y(m.uv[i][1]) << "\" r=\"" << r << "\" fill=\"" << fill
+            << "\" class=\"sing\"/>\n";
+        if(i == 0 || !m.star)
+          out << "<text x=\"" << X(m.uv[i][0]) + 1.3 * r << "\" y=\"" << Y(m.uv[i][1]) - 1.3 * r << "\">" << label << "</text>\n";
+      }
+    }
+    out << "</g>\n";
+  }
+  out << "</svg>\n";
+  file.commit();
+  return report;
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_IO_WRITE_TEXTURE_SVG_H

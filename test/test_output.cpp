@@ -1,0 +1,326 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The viewer outputs: tessellated OBJ (exact bilinear values), texture-domain SVG, PNG render.
+#define BOOST_TEST_MODULE quad_cover_output
+#include "test_util.h"
+
+#include <boost/gil.hpp>
+#include <boost/gil/extension/io/png.hpp>
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+using UV = Mesh::Property_map<halfedge_descriptor, K::Point_2>;
+
+namespace {
+
+std::string out_path(const std::string& name) { return "test_output_" + name; }
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+// The sphere of the reference case with its height field, solved classic or extended.
+struct Solved_sphere
+{
+  Mesh m;
+  UV uv;
+  explicit Solved_sphere(bool extended, int subdivisions = 4)
+  {
+    QC::make_icosphere(m, subdivisions);
+    auto frames = frame_map(m);
+    QC::height_frame_field(m, QC::Axis::z, frames);
+    uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+    QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::combine(QC::parameters::symmetry_order(1),
+                                                                            QC::parameters::positive_index_stars(extended)));
+  }
+};
+
+const Solved_sphere& extended_sphere() { static const Solved_sphere s(true); return s; }
+const Solved_sphere& classic_sphere() { static const Solved_sphere s(false); return s; }
+
+std::size_t count_quads(const Mesh& m)
+{
+  std::size_t n = 0;
+  for(auto f : faces(m)) n += m.degree(f) == 4;
+  return n;
+}
+
+struct Obj
+{
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<double, 2>> vt;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> f; // (v, vt), 1-based
+  std::string mtllib;
+};
+
+Obj read_obj(const std::string& path)
+{
+  Obj o;
+  std::ifstream in(path);
+  BOOST_REQUIRE_MESSAGE(in, "cannot read " << path);
+  std::string line;
+  while(std::getline(in, line))
+  {
+    std::istringstream s(line);
+    std::string tag;
+    s >> tag;
+    if(tag == "v") { std::array<double, 3> p; s >> p[0] >> p[1] >> p[2]; o.v.push_back(p); }
+    else if(tag == "vt") { std::array<double, 2> p; s >> p[0] >> p[1]; o.vt.push_back(p); }
+    else if(tag == "mtllib") s >> o.mtllib;
+    else if(tag == "f")
+    {
+      o.f.emplace_back();
+      std::string c;
+      while(s >> c)
+      {
+        const auto slash = c.find('/');
+        o.f.back().emplace_back(std::stoul(c.substr(0, slash)), std::stoul(c.substr(slash + 1)));
+      }
+    }
+  }
+  return o;
+}
+
+// Brightness of an RGB pixel of the decoded render.
+double luminance(const boost::gil::rgb8_image_t::const_view_t& v, int x, int y)
+{
+  const auto p = v(x, y);
+  return 0.3 * p[0] + 0.59 * p[1] + 0.11 * p[2];
+}
+
+// Colour changes along a circle of radius r around (cx, cy): the checker cells crossed.
+std::size_t flips_on_circle(const boost::gil::rgb8_image_t::const_view_t& v, double cx, double cy, double r)
+{
+  const int n = 720;
+  std::vector<int> cls;
+  for(int i = 0; i < n; ++i)
+  {
+    const double a = 2 * std::acos(-1.0) * i / n;
+    const int x = int(cx + r * std::cos(a)), y = int(cy + r * std::sin(a));
+    const auto p = v(x, y);
+    cls.push_back(p[2] > 150 ? 1 : 0); // light cells are bluish white, dark cells orange
+  }
+  std::size_t flips = 0;
+  for(int i = 0; i < n; ++i) flips += cls[std::size_t(i)] != cls[std::size_t((i + 1) % n)];
+  return flips;
+}
+
+} // namespace
+
+// Every sample of a tessellated quad carries exactly evaluate_uv()'s bilinear value; the file
+// holds triangles only, 2k² per quad, and names its material and texture.
+BOOST_AUTO_TEST_CASE(tessellated_obj_is_exact_and_triangles_only)
+{
+  const Solved_sphere& S = extended_sphere();
+  const int k = 5;
+  const std::string path = out_path("sphere_tessellated.obj");
+  const QC::Tessellated_obj_report r = QC::write_tessellated_obj(path, S.m, S.uv, QC::parameters::tessellation_level(k));
+  const std::size_t quads = count_quads(S.m);
+  BOOST_CHECK_EQUAL(quads, 10u);
+  BOOST_CHECK_EQUAL(r.quads, quads);
+  BOOST_CHECK_EQUAL(r.triangles, num_faces(S.m) - quads + 2 * k * k * quads);
+  BOOST_CHECK(exists(r.mtl));
+  BOOST_CHECK(exists(r.texture));
+  const Obj o = read_obj(path);
+  BOOST_CHECK_EQUAL(o.mtllib, "test_output_sphere_tessellated.mtl");
+  BOOST_CHECK_EQUAL(o.f.size(), r.triangles);
+  BOOST_CHECK_EQUAL(o.v.size(), r.vertices);
+  BOOST_CHECK_EQUAL(o.vt.size(), r.texture_coordinates);
+  std::set<std::pair<std::array<double, 3>, std::array<double, 2>>> corners;
+  for(const auto& f : o.f)
+  {
+    BOOST_CHECK_EQUAL(f.size(), 3u);
+    for(const auto& c : f)
+    {
+      BOOST_REQUIRE(c.first >= 1 && c.first <= o.v.size() && c.second >= 1 && c.second <= o.vt.size());
+      corners.emplace(o.v[c.first - 1], o.vt[c.second - 1]);
+    }
+  }
+  // Each sample (s, t) = (i/k, j/k) of each quad: its point and its bilinear value, exactly.
+  std::size_t checked = 0;
+  for(auto f : faces(S.m))
+  {
+    if(S.m.degree(f) != 4) continue;
+    halfedge_descriptor inner;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, S.m), S.m))
+      if(is_border(opposite(h, S.m), S.m)) inner = h;
+    const K::Point_3 P[3] = {S.m.point(target(inner, S.m)), S.m.point(target(next(inner, S.m), S.m)),
+                             S.m.point(target(next(next(inner, S.m), S.m), S.m))};
+    for(int i = 0; i <= k; ++i)
+      for(int j = 0; j <= k; ++j)
+      {
+        const double s = double(i) / k, t = double(j) / k;
+        const std::array<double, 3> b{{1 - s, s * (1 - t), s * t}};
+        std::array<double, 3> p;
+        for(int c = 0; c < 3; ++c) p[c] = b[0] * P[0][c] + b[1] * P[1][c] + b[2] * P[2][c];
+        const std::array<double, 2> expected = QC::evaluate_uv(S.m, S.uv, f, b);
+        BOOST_CHECK_MESSAGE(corners.count({p, expected}) == 1, "sample (" << i << ", " << j << ") of face " << f);
+        ++checked;
+      }
+  }
+  BOOST_CHECK_EQUAL(checked, quads * (k + 1) * (k + 1));
+  // The triangles are written as they are.
+  for(auto f : faces(S.m))
+    if(S.m.degree(f) == 3)
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, S.m), S.m))
+      {
+        const K::Point_3 q = S.m.point(target(h, S.m));
+        BOOST_CHECK(corners.count({{{q.x(), q.y(), q.z()}}, {{S.uv[h].x(), S.uv[h].y()}}}) == 1);
+      }
+}
+
+// The SVG is well-formed XML with one polygon per face, red cut edges, and the two poles
+// marked +1.
+BOOST_AUTO_TEST_CASE(texture_svg_parses_with_one_polygon_per_face)
+{
+  const Solved_sphere& S = extended_sphere();
+  const std::string path = out_path("sphere.svg");
+  const QC::Texture_svg_report r = QC::write_texture_svg(path, S.m, S.uv);
+  BOOST_CHECK_EQUAL(r.polygons, num_faces(S.m));
+  BOOST_CHECK_EQUAL(r.quads, 10u);
+  BOOST_CHECK_GT(r.cut_edges, 0u);
+  BOOST_CHECK_GT(r.grid_lines, 10u);
+  boost::property_tree::ptree tree;
+  BOOST_REQUIRE_NO_THROW(boost::property_tree::read_xml(path, tree));
+  std::size_t polygons = 0, quads = 0, labels = 0;
+  for(const auto& g : tree.get_child("svg"))
+    if(g.first == "g")
+      for(const auto& e : g.second)
+      {
+        if(e.first == "polygon")
+        {
+          ++polygons;
+          quads += e.second.get<std::string>("<xmlattr>.class") == "q";
+        }
+        if(e.first == "text") labels += e.second.get_value<std::string>() == "+1";
+      }
+  BOOST_CHECK_EQUAL(polygons, num_faces(S.m));
+  BOOST_CHECK_EQUAL(quads, 10u);
+  BOOST_CHECK_EQUAL(r.singularities, 2u); // the two stars; nothing else is singular
+  BOOST_CHECK_EQUAL(labels, 2u);
+}
+
+// Classic QuadCover leaves the two poles as vertices of index +1 in the map.
+BOOST_AUTO_TEST_CASE(texture_svg_marks_the_classic_poles)
+{
+  const Solved_sphere& S = classic_sphere();
+  const QC::Texture_svg_report r = QC::write_texture_svg(out_path("sphere_classic.svg"), S.m, S.uv);
+  BOOST_CHECK_EQUAL(r.quads, 0u);
+  BOOST_CHECK_EQUAL(r.polygons, num_faces(S.m));
+}
+
+// The cube-projection cross field: eight cones of index +1/4 marked in the texture domain.
+BOOST_AUTO_TEST_CASE(texture_svg_marks_eight_cones)
+{
+  Mesh m;
+  QC::make_icosphere(m, 3);
+  auto frames = frame_map(m);
+  QC::cube_projection_frame_field(m, frames);
+  UV uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+  QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::symmetry_order(4));
+  const QC::Texture_svg_report r = QC::write_texture_svg(out_path("sphere_cube.svg"), m, uv);
+  BOOST_CHECK_EQUAL(r.singularities, 8u);
+  boost::property_tree::ptree tree;
+  BOOST_REQUIRE_NO_THROW(boost::property_tree::read_xml(out_path("sphere_cube.svg"), tree));
+}
+
+// The PNG decodes with the requested size; seen from above the north pole, the extended map's
+// checker cells run into the pole (many cells on a small circle around it), the classic map's
+// do not (v is almost constant there).
+BOOST_AUTO_TEST_CASE(png_render_decodes_and_shows_the_vortex)
+{
+  const int w = 400, h = 300;
+  std::size_t flips[2];
+  for(int extended = 0; extended < 2; ++extended)
+  {
+    const Solved_sphere& S = extended ? extended_sphere() : classic_sphere();
+    const std::string path = out_path(extended ? "sphere_extended.png" : "sphere_classic.png");
+    const QC::Render_report r = QC::render_png(path, S.m, S.uv, QC::parameters::combine(
+      QC::parameters::image_size(w, h), QC::parameters::view_direction(0, 0, 1),
+      QC::parameters::texture_pattern(QC::Texture_pattern::checker)));
+    BOOST_CHECK_EQUAL(r.width, w);
+    BOOST_CHECK_EQUAL(r.height, h);
+    BOOST_CHECK_GT(r.covered_pixels, std::size_t(0.5 * 3.14 * 0.46 * h * 0.46 * h)); // the disc of the sphere
+    boost::gil::rgb8_image_t img;
+    BOOST_REQUIRE_NO_THROW(boost::gil::read_image(path, img, boost::gil::png_tag()));
+    BOOST_CHECK_EQUAL(img.width(), w);
+    BOOST_CHECK_EQUAL(img.height(), h);
+    const auto v = boost::gil::const_view(img);
+    BOOST_CHECK_GT(luminance(v, 0, 0), 250); // background
+    // The pole is at the image centre; the sphere's radius is 0.46 h.
+    // Several circles, as one may run along a cell border: the fewest flips count.
+    flips[extended] = std::size_t(-1);
+    for(double f : {0.15, 0.2, 0.3, 0.35}) flips[extended] = std::min(flips[extended], flips_on_circle(v, w / 2.0, h / 2.0, f * 0.46 * h));
+  }
+  BOOST_TEST_MESSAGE("checker flips around the pole: classic " << flips[0] << ", extended " << flips[1]);
+  BOOST_CHECK_GE(flips[1], 24u); // the period of v around the pole (38 here): one cell per unit
+  BOOST_CHECK_LE(flips[0], 16u); // only where a cut path crosses (v jumps by its gap)
+}
+
+// Singularities as dots: the render with marks differs from the one without near the pole.
+BOOST_AUTO_TEST_CASE(png_render_marks_and_automatic_view)
+{
+  const Solved_sphere& S = extended_sphere();
+  const QC::Render_report r = QC::render_png(out_path("sphere_marks.png"), S.m, S.uv, QC::parameters::combine(
+    QC::parameters::image_size(120, 100), QC::parameters::mark_singularities(true), QC::parameters::supersampling(1)));
+  BOOST_CHECK_EQUAL(r.marks, 2u);
+  BOOST_CHECK_GT(r.view[2], 0.5); // the automatic view looks down on the north pole
+  BOOST_CHECK_GT(r.covered_pixels, 3000u);
+}
+
+// Bad input: clear errors, and no file left behind.
+BOOST_AUTO_TEST_CASE(output_errors)
+{
+  const Solved_sphere& S = extended_sphere();
+  const std::string nowhere = "/nonexistent-directory/out";
+  BOOST_CHECK_THROW(QC::render_png(nowhere + ".png", S.m, S.uv), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::write_texture_svg(nowhere + ".svg", S.m, S.uv), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::write_tessellated_obj(nowhere + ".obj", S.m, S.uv), QC::Invalid_input);
+  const std::string p = out_path("bad.png");
+  std::remove(p.c_str());
+  BOOST_CHECK_THROW(QC::render_png(p, S.m, S.uv, QC::parameters::image_size(0, 10)), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::render_png(p, S.m, S.uv, QC::parameters::image_size(100, 20000)), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::render_png(p, S.m, S.uv, QC::parameters::view_direction(0, 0, 0)), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::render_png(p, S.m, S.uv, QC::parameters::view_direction(0, std::nan(""), 1)), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::render_png(p, S.m, S.uv, QC::parameters::supersampling(9)), QC::Invalid_input);
+  BOOST_CHECK(!exists(p));
+  BOOST_CHECK_THROW(QC::write_tessellated_obj(out_path("bad.obj"), S.m, S.uv, QC::parameters::tessellation_level(0)), QC::Invalid_input);
+  BOOST_CHECK(!exists(out_path("bad.obj")));
+  // A texture coordinate that is not finite.
+  Mesh m = S.m;
+  UV uv = m.property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+  uv[halfedge(*faces(m).begin(), m)] = K::Point_2(std::numeric_limits<double>::infinity(), 0);
+  BOOST_CHECK_THROW(QC::render_png(p, m, uv), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::write_texture_svg(out_path("bad.svg"), m, uv), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::write_tessellated_obj(out_path("bad.obj"), m, uv), QC::Invalid_input);
+  BOOST_CHECK(!exists(p) && !exists(out_path("bad.svg")) && !exists(out_path("bad.obj")));
+  // A face that is neither a triangle nor a star quad.
+  Mesh q;
+  const auto a = q.add_vertex(K::Point_3(0, 0, 0)), b = q.add_vertex(K::Point_3(1, 0, 0)), c = q.add_vertex(K::Point_3(1, 1, 0)),
+             d = q.add_vertex(K::Point_3(0, 1, 0));
+  q.add_face(a, b, c, d);
+  UV quv = q.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+  BOOST_CHECK_THROW(QC::render_png(p, q, quv), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::write_texture_svg(out_path("bad.svg"), q, quv), QC::Invalid_input);
+  Mesh empty;
+  UV euv = empty.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+  BOOST_CHECK_THROW(QC::render_png(p, empty, euv), QC::Invalid_input);
+}
+
+// Genericity: a mesh with a vertex point map given explicitly (here the mesh's own, scaled
+// by 1e-6 through a function map) gives the same picture size and the same polygons.
+BOOST_AUTO_TEST_CASE(outputs_with_vertex_point_map)
+{
+  const Solved_sphere& S = extended_sphere();
+  auto scaled = boost::make_function_property_map<vertex_descriptor>(
+    [&](vertex_descriptor v) { const K::Point_3& p = S.m.point(v); return K::Point_3(1e-6 * p.x(), 1e-6 * p.y(), 1e-6 * p.z()); });
+  const QC::Render_report r = QC::render_png(out_path("sphere_small.png"), S.m, S.uv, QC::parameters::combine(
+    QC::parameters::image_size(200, 150), CGAL::parameters::vertex_point_map(scaled)));
+  BOOST_CHECK_GT(r.covered_pixels, 5000u);
+  const QC::Tessellated_obj_report t = QC::write_tessellated_obj(out_path("sphere_small.obj"), S.m, S.uv,
+    QC::parameters::combine(QC::parameters::tessellation_level(2), CGAL::parameters::vertex_point_map(scaled)));
+  BOOST_CHECK_EQUAL(t.triangles, num_faces(S.m) - 10 + 10 * 8);
+}

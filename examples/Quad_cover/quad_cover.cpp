@@ -2,19 +2,26 @@
 // quad_cover: the package's command-line tool. Reads a triangle mesh (or builds a reference
 // surface), builds a frame field, reports its exact singularity indices, and computes the
 // QuadCover parameterization with the vertices of positive integral index as degenerate quad
-// stars (or, with --classic, without). Exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure.
+// stars (or, with --classic, without), and writes what was asked for: OBJ, tessellated OBJ, SVG
+// of the texture domain, PNG render. Without arguments it writes all of them for the built-in
+// sphere into the folder quad_cover_output. Exit codes: 0 success, 2 bad usage, 3 invalid input,
+// 4 numerical failure.
 #include <CGAL/Quad_cover.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <vector>
 
 namespace QC = CGAL::Quad_cover;
@@ -28,6 +35,10 @@ const char* const usage =
   "usage: quad_cover [MESH] [--demo sphere|torus|graph] [--field SPEC] [--symmetry N] [--report FILE.json]\n"
   "                  [--out FILE.obj] [--density S | --edge-length H] [--rounding none|direct|greedy]\n"
   "                  [--integer-singularities] [--stiffening ROUNDS] [--classic]\n"
+  "                  [--tessellated FILE.obj] [--tessellation K] [--svg FILE.svg]\n"
+  "                  [--png FILE.png] [--view VIEW] [--size WxH] [--texture PATTERN] [--marks]\n"
+  "  (no arguments: the built-in sphere's OBJ, tessellated OBJ, PNG, SVG and report into the\n"
+  "  folder quad_cover_output)\n"
   "  MESH             OFF, OBJ or PLY triangle mesh; without it the built-in sphere (--demo) is used\n"
   "  --demo NAME      sphere (subdivided icosahedron, a vertex at each pole), torus (of revolution\n"
   "                   about z), graph (z = sin x cos y); default sphere\n"
@@ -45,6 +56,17 @@ const char* const usage =
   "  --stiffening R   up to R rounds of re-weighting flipped and distorted faces (default 0)\n"
   "  --classic        classic QuadCover: do not resolve the vertices of positive integral index by\n"
   "                   degenerate quad stars\n"
+  "  --tessellated FILE.obj  write an OBJ of triangles only, each quad as K x K bilinear cells, with\n"
+  "                   a material file FILE.mtl and a grid texture FILE_grid.png, for any viewer\n"
+  "  --tessellation K cells per quad side in --tessellated (1 to 1024, default 8)\n"
+  "  --svg FILE.svg   draw the texture domain: faces at (u, v), quads grey, cut edges red,\n"
+  "                   singularities with their index, integer grid lines\n"
+  "  --png FILE.png   render the textured surface (bilinear on quads, linear on triangles)\n"
+  "  --view VIEW      auto (default), x, -x, y, -y, z, -z (the side seen from) or DX,DY,DZ (the\n"
+  "                   direction towards the viewer)\n"
+  "  --size WxH       image size in pixels, 1 to 16384 each (default 800x600)\n"
+  "  --texture NAME   checker-grid (default), checker or grid\n"
+  "  --marks          mark the singularities in the PNG (red +1, orange other positive, blue negative)\n"
   "  --help           this text\n";
 
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
@@ -52,6 +74,13 @@ struct Usage_error : std::runtime_error { using std::runtime_error::runtime_erro
 struct Options
 {
   std::string mesh, demo = "sphere", field, report, out; // field "" : height:z, around:z on the torus
+  std::string tessellated, svg, png;
+  int tessellation = 8;
+  std::array<int, 2> size{{800, 600}};
+  bool view_given = false, marks = false;
+  std::array<double, 3> view{{0, 0, 1}};
+  QC::Texture_pattern texture = QC::Texture_pattern::checker_grid;
+  std::string output_folder; // set when run without arguments
   int symmetry = 0; // 0: the field's own
   double density = 0, edge_length = 0;
   QC::Rounding rounding = QC::Rounding::direct;
@@ -62,6 +91,15 @@ struct Options
 Options parse(int argc, char** argv)
 {
   Options o;
+  if(argc == 1) // everything for the built-in sphere, into one folder
+  {
+    o.output_folder = "quad_cover_output";
+    o.report = o.output_folder + "/report.json";
+    o.out = o.output_folder + "/sphere.obj";
+    o.tessellated = o.output_folder + "/sphere_tessellated.obj";
+    o.svg = o.output_folder + "/sphere_texture.svg";
+    o.png = o.output_folder + "/sphere.png";
+  }
   bool demo_given = false;
   for(int i = 1; i < argc; ++i)
   {
@@ -76,6 +114,63 @@ Options parse(int argc, char** argv)
     else if(a == "--report") o.report = value();
     else if(a == "--out") o.out = value();
     else if(a == "--classic") o.classic = true;
+    else if(a == "--tessellated") o.tessellated = value();
+    else if(a == "--svg") o.svg = value();
+    else if(a == "--png") o.png = value();
+    else if(a == "--marks") o.marks = true;
+    else if(a == "--tessellation")
+    {
+      const std::string v = value();
+      if(v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 4 || std::stoi(v) < 1 || std::stoi(v) > 1024)
+        throw Usage_error("--tessellation takes a number of cells from 1 to 1024, not '" + v + "'");
+      o.tessellation = std::stoi(v);
+    }
+    else if(a == "--size")
+    {
+      const std::string v = value();
+      const auto x = v.find('x');
+      auto number = [](const std::string& t) {
+        return !t.empty() && t.size() <= 5 && t.find_first_not_of("0123456789") == std::string::npos ? std::stoi(t) : 0;
+      };
+      const int w = x == std::string::npos ? 0 : number(v.substr(0, x)), h = x == std::string::npos ? 0 : number(v.substr(x + 1));
+      if(w < 1 || h < 1 || w > 16384 || h > 16384)
+        throw Usage_error("--size takes WIDTHxHEIGHT in pixels, 1 to 16384 each (e.g. 800x600), not '" + v + "'");
+      o.size = {{w, h}};
+    }
+    else if(a == "--view")
+    {
+      const std::string v = value();
+      o.view_given = v != "auto";
+      const char* axes[] = {"x", "y", "z"};
+      bool known = v == "auto";
+      for(int c = 0; c < 3; ++c)
+        for(int sign : {1, -1})
+          if(v == (sign < 0 ? "-" : "") + std::string(axes[c]))
+          {
+            o.view = {{0, 0, 0}};
+            o.view[std::size_t(c)] = sign;
+            known = true;
+          }
+      if(!known)
+      {
+        std::istringstream in(v);
+        char c1 = 0, c2 = 0;
+        double x = 0, y = 0, z = 0;
+        in >> x >> c1 >> y >> c2 >> z;
+        if(!in || c1 != ',' || c2 != ',' || in.peek() != EOF || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) ||
+           (x == 0 && y == 0 && z == 0))
+          throw Usage_error("--view takes auto, x, -x, y, -y, z, -z or a non-zero direction DX,DY,DZ, not '" + v + "'");
+        o.view = {{x, y, z}};
+      }
+    }
+    else if(a == "--texture")
+    {
+      const std::string v = value();
+      if(v == "checker-grid") o.texture = QC::Texture_pattern::checker_grid;
+      else if(v == "checker") o.texture = QC::Texture_pattern::checker;
+      else if(v == "grid") o.texture = QC::Texture_pattern::grid;
+      else throw Usage_error("--texture takes checker-grid, checker or grid, not '" + v + "'");
+    }
     else if(a == "--integer-singularities") o.integer_singularities = true;
     else if(a == "--stiffening")
     {
@@ -131,6 +226,39 @@ Options parse(int argc, char** argv)
   return o;
 }
 
+// Fails early, before the solve, if an output file cannot be created (its folder is missing or
+// not writable); the writers themselves also check, and write through a temporary file.
+void check_writable(const std::string& path)
+{
+  if(path.empty()) return;
+  const std::string probe = path + ".part";
+  std::ofstream test(probe);
+  if(!test) throw QC::Invalid_input("cannot write '" + path + "'");
+  test.close();
+  std::remove(probe.c_str());
+}
+
+// Progress on stderr for the stages that take more than about a second: those on meshes of
+// 100k faces or more.
+class Progress
+{
+public:
+  void enable(bool on) { on_ = on; }
+  void begin(const std::string& what)
+  {
+    if(on_) std::cerr << "quad_cover: " << what << " ..." << std::flush;
+    start_ = std::chrono::steady_clock::now();
+  }
+  void end()
+  {
+    if(on_) std::cerr << " " << std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() << " s\n";
+  }
+
+private:
+  bool on_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
 QC::Axis axis_of(const std::string& spec) { return QC::Axis(spec.back() - 'x'); }
 
 std::string json_string(const std::string& s)
@@ -164,9 +292,20 @@ private:
 int run(const Options& o)
 {
   Stopwatch clock;
+  Progress progress;
+  if(!o.output_folder.empty()) ::mkdir(o.output_folder.c_str(), 0777); // exists already: fine
+  for(const std::string* p : {&o.report, &o.out, &o.tessellated, &o.svg, &o.png}) check_writable(*p);
   Mesh mesh;
   std::string source;
-  if(!o.mesh.empty()) { QC::read_triangle_mesh(o.mesh, mesh); source = o.mesh; }
+  if(!o.mesh.empty())
+  {
+    struct stat st;
+    progress.enable(::stat(o.mesh.c_str(), &st) == 0 && st.st_size > 8000000);
+    progress.begin("reading " + o.mesh);
+    QC::read_triangle_mesh(o.mesh, mesh);
+    progress.end();
+    source = o.mesh;
+  }
   else if(o.demo == "sphere") { QC::make_icosphere(mesh, 4); source = "demo:sphere"; }
   else if(o.demo == "torus") { QC::make_torus(mesh, 2.0, 0.7, 96, 32); source = "demo:torus"; }
   else { QC::make_sin_cos_graph(mesh, 16); source = "demo:graph"; }
@@ -190,6 +329,7 @@ int run(const Options& o)
   }
   const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
   clock.stage("field");
+  progress.enable(num_faces(mesh) >= 100000);
 
   // The QuadCover solve, with the vertices of positive integral index as quad stars.
   const std::size_t input_vertices = num_vertices(mesh), input_faces = num_faces(mesh);
@@ -201,12 +341,41 @@ int run(const Options& o)
                                                QC::parameters::rounding(o.rounding),
                                                QC::parameters::stiffening_rounds(o.stiffening),
                                                QC::parameters::positive_index_stars(!o.classic));
+  progress.begin("parameterizing " + std::to_string(num_faces(mesh)) + " faces");
   const auto result = density > 0 ? QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::combine(options, QC::parameters::density(density)))
                                   : QC::parameterize_with_quad_stars(mesh, frames, uv, options);
   const auto& solved = result.parameterization;
   const QC::Cut_graph_report& cut = result.cut_graph;
+  progress.end();
   clock.stage("parameterization");
-  if(!o.out.empty()) QC::write_obj(o.out, mesh, uv);
+  if(!o.out.empty())
+  {
+    progress.begin("writing " + o.out);
+    QC::write_obj(o.out, mesh, uv);
+    progress.end();
+  }
+  if(!o.tessellated.empty())
+  {
+    progress.begin("writing " + o.tessellated);
+    QC::write_tessellated_obj(o.tessellated, mesh, uv, QC::parameters::tessellation_level(o.tessellation));
+    progress.end();
+  }
+  if(!o.svg.empty())
+  {
+    progress.begin("drawing " + o.svg);
+    QC::write_texture_svg(o.svg, mesh, uv);
+    progress.end();
+  }
+  if(!o.png.empty())
+  {
+    progress.begin("rendering " + o.png);
+    const auto common = QC::parameters::combine(QC::parameters::image_size(o.size[0], o.size[1]),
+                                                QC::parameters::texture_pattern(o.texture),
+                                                QC::parameters::mark_singularities(o.marks));
+    if(o.view_given) QC::render_png(o.png, mesh, uv, QC::parameters::combine(common, QC::parameters::view_direction(o.view[0], o.view[1], o.view[2])));
+    else QC::render_png(o.png, mesh, uv, common);
+    progress.end();
+  }
   clock.stage("output");
 
   // The input's singularities: those left in the map and the resolved stars, by input vertex.
@@ -247,7 +416,8 @@ int run(const Options& o)
     std::cout << " (" << solved.flipped_faces_before_stiffening << " before " << solved.stiffening_rounds
               << " stiffening rounds)";
   std::cout << ", seam error " << solved.seam_max_error << "\n";
-  if(!o.out.empty()) std::cout << "wrote " << o.out << "\n";
+  for(const std::string* p : {&o.out, &o.tessellated, &o.svg, &o.png})
+    if(!p->empty()) std::cout << "wrote " << *p << (p == &o.tessellated ? " (with its .mtl and _grid.png)" : "") << "\n";
 
   if(!o.report.empty())
   {
@@ -293,6 +463,14 @@ int run(const Options& o)
       out << (i ? ", " : "") << json_string(st[i].first) << ": " << st[i].second;
     out << "}\n}\n";
     if(!out) throw QC::Invalid_input("cannot write the report '" + o.report + "'");
+    std::cout << "wrote " << o.report << "\n";
+  }
+  if(!o.output_folder.empty())
+  {
+    char* here = ::realpath(o.output_folder.c_str(), nullptr);
+    std::cout << "output folder: " << (here ? std::string(here) : o.output_folder)
+              << " (the built-in sphere: OBJ, tessellated OBJ, PNG, SVG, report; see --help for options)\n";
+    std::free(here);
   }
   return 0;
 }

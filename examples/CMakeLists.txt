@@ -6,3 +6,14 @@ foreach(e ${QUAD_COVER_EXAMPLES})
 endforeach()
 add_executable(quad_cover Quad_cover/quad_cover.cpp)
 target_link_libraries(quad_cover PRIVATE CGAL::Quad_cover)
+
+# The paper's figures (figs. 1, 7, 9, 10) as PNG and SVG; `figures` regenerates the manual's copies.
+add_executable(paper_figures Quad_cover/paper_figures.cpp)
+target_link_libraries(paper_figures PRIVATE CGAL::Quad_cover)
+target_compile_definitions(paper_figures PRIVATE QUAD_COVER_EXAMPLE_DATA="${PROJECT_SOURCE_DIR}/test/data")
+add_custom_target(figures
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_SOURCE_DIR}/doc/Quad_cover/fig
+  COMMAND paper_figures ${PROJECT_SOURCE_DIR}/doc/Quad_cover/fig
+  DEPENDS paper_figures
+  COMMENT "Paper figures -> doc/Quad_cover/fig"
+  VERBATIM)

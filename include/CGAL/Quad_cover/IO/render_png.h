@@ -60,12 +60,12 @@ inline std::array<double, 3> cross(const std::array<double, 3>& a, const std::ar
 inline double dot(const std::array<double, 3>& a, const std::array<double, 3>& b)
 { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-// The texture value at (u, v): 0 = grid line, 1 = dark cell, 2 = light cell. `line` is the
-// half width of a grid line in parameter units.
-inline int texture_class(Texture_pattern pattern, double u, double v, double line)
+// The texture value at (u, v): 0 = grid line, 1 = dark cell, 2 = light cell. `line_u`, `line_v`
+// are the half widths of the lines u ∈ Z, v ∈ Z in parameter units.
+inline int texture_class(Texture_pattern pattern, double u, double v, double line_u, double line_v)
 {
   const double fu = u - std::floor(u), fv = v - std::floor(v);
-  if(pattern != Texture_pattern::checker && (std::min(fu, 1 - fu) < line || std::min(fv, 1 - fv) < line)) return 0;
+  if(pattern != Texture_pattern::checker && (std::min(fu, 1 - fu) < line_u || std::min(fv, 1 - fv) < line_v)) return 0;
   if(pattern == Texture_pattern::grid) return 2;
   return ((long long)std::floor(u) + (long long)std::floor(v)) % 2 == 0 ? 2 : 1;
 }
@@ -197,20 +197,28 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
     face_list.push_back(f);
     shade.push_back(nn > 0 ? float(0.22 + 0.78 * std::abs(internal::dot(n, eye)) / nn) : 0.22f);
     const double area = (S[1][0] - S[0][0]) * (S[2][1] - S[0][1]) - (S[2][0] - S[0][0]) * (S[1][1] - S[0][1]);
-    // Grid lines about one output pixel wide: the face's parameter units per sample, from its
-    // texture area over its screen area, bounded to [0.03, 0.15] units.
-    double uv_area = 0;
+    // Grid lines about one output pixel wide: half widths in parameter units from the face's
+    // screen-space gradients of u and v (for a quad, of the linear map on (p, a_k, a_{k+1}) with
+    // p at the middle of q_k and q_{k+1}), at most 0.2 units.
     {
-      const internal::Point2d A = internal::uv_at(uv, t.corner[0]), B = internal::uv_at(uv, t.corner[1]), C = internal::uv_at(uv, t.corner[2]);
-      uv_area = std::abs((B[0] - A[0]) * (C[1] - A[1]) - (C[0] - A[0]) * (B[1] - A[1]));
-      if(t.is_quad()) // the quad's texture polygon (q_k, a_k, a_{k+1}, q_{k+1})
+      internal::Point2d T[3] = {internal::uv_at(uv, t.corner[0]), internal::uv_at(uv, t.corner[1]), internal::uv_at(uv, t.corner[2])};
+      if(t.is_quad())
       {
         const internal::Point2d D = internal::uv_at(uv, prev(t.quad_inner, pm));
-        uv_area += std::abs((C[0] - A[0]) * (D[1] - A[1]) - (D[0] - A[0]) * (C[1] - A[1]));
+        T[0] = {{0.5 * (T[0][0] + D[0]), 0.5 * (T[0][1] + D[1])}};
+      }
+      for(int c = 0; c < 2; ++c)
+      {
+        double w = 0.2;
+        if(std::abs(area) > 1e-12)
+        {
+          const double gx = ((T[1][c] - T[0][c]) * (S[2][1] - S[0][1]) - (T[2][c] - T[0][c]) * (S[1][1] - S[0][1])) / area;
+          const double gy = ((T[2][c] - T[0][c]) * (S[1][0] - S[0][0]) - (T[1][c] - T[0][c]) * (S[2][0] - S[0][0])) / area;
+          w = std::min(0.2, 0.6 * ss * std::sqrt(gx * gx + gy * gy));
+        }
+        line_width.push_back(float(w));
       }
     }
-    const double per_sample = std::abs(area) > 0 ? std::sqrt(uv_area / std::abs(area)) : 0;
-    line_width.push_back(float(std::clamp(0.5 * ss * per_sample, 0.03, 0.15)));
     if(!(std::abs(area) > 1e-12)) continue; // seen edge-on
     const int x0 = std::max(0, int(std::floor(std::min({S[0][0], S[1][0], S[2][0]}))));
     const int x1 = std::min(W - 1, int(std::ceil(std::max({S[0][0], S[1][0], S[2][0]}))));
@@ -247,7 +255,7 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
     if(face_of[k] == std::uint32_t(-1)) continue;
     const double b0 = std::clamp(double(bary[k][0]), 0.0, 1.0), b1 = std::clamp(double(bary[k][1]), 0.0, 1.0);
     const std::array<double, 2> t = evaluate_uv(pm, uv, face_list[face_of[k]], {{b0, b1, std::max(0.0, 1 - b0 - b1)}});
-    const int c = internal::texture_class(pattern, t[0], t[1], line_width[face_of[k]]);
+    const int c = internal::texture_class(pattern, t[0], t[1], line_width[2 * face_of[k]], line_width[2 * face_of[k] + 1]);
     for(int i = 0; i < 3; ++i) big[3 * k + i] = float(tone[c][i] * shade[face_of[k]]);
   }
 

@@ -41,7 +41,8 @@ enum class Texture_pattern
 /// What `render_png()` did.
 struct Render_report
 {
-  int width = 0, height = 0;            ///< the image size in pixels
+  int width = 0;                        ///< the image width in pixels
+  int height = 0;                       ///< the image height in pixels
   std::array<double, 3> view{{0, 0, 0}}; ///< the unit direction from the surface towards the viewer
   std::size_t covered_pixels = 0;       ///< pixels showing the surface
   std::size_t marks = 0;                ///< singularities marked (drawn or hidden behind the surface)

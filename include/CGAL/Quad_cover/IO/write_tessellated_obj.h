@@ -28,7 +28,9 @@ namespace Quad_cover {
 /// The files written by `write_tessellated_obj()` and their sizes.
 struct Tessellated_obj_report
 {
-  std::string obj, mtl, texture; ///< the paths written
+  std::string obj;               ///< the path of the OBJ file
+  std::string mtl;               ///< the path of the material file
+  std::string texture;           ///< the path of the texture image (PNG)
   std::size_t vertices = 0;      ///< `v` lines
   std::size_t texture_coordinates = 0; ///< `vt` lines
   std::size_t triangles = 0;     ///< `f` lines, all triangles

@@ -25,7 +25,8 @@ namespace Quad_cover {
 /// What `write_texture_svg()` drew.
 struct Texture_svg_report
 {
-  double width = 0, height = 0;   ///< the drawing's size in SVG user units (pixels)
+  double width = 0;               ///< the drawing's width in SVG user units (pixels)
+  double height = 0;              ///< the drawing's height in SVG user units
   std::size_t polygons = 0;       ///< one per face
   std::size_t quads = 0;          ///< of which degenerate quads (shaded)
   std::size_t cut_edges = 0;      ///< halfedges drawn as cut (each side of a seam once)

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds the command-line tool and runs it on the built-in sphere
 # (subdivided icosahedron, height field): analysis and QuadCover solve; prints the summary and
-# writes out/report.json and the textured mesh out/sphere.obj.
+# writes into out/ the report, the textured mesh (sphere.obj), the tessellated OBJ for any viewer
+# (sphere_tessellated.obj, .mtl, _grid.png), the render (sphere.png) and the texture domain
+# (sphere_texture.svg).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2 --target quad_cover
 mkdir -p out
-build/bin/quad_cover --report out/report.json --out out/sphere.obj "$@"
-echo "report written to $(pwd)/out/report.json"
+build/bin/quad_cover --report out/report.json --out out/sphere.obj --tessellated out/sphere_tessellated.obj \
+  --png out/sphere.png --svg out/sphere_texture.svg "$@"
+echo "report, OBJ, PNG and SVG written to $(pwd)/out/"

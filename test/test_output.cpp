@@ -286,6 +286,8 @@ BOOST_AUTO_TEST_CASE(output_errors)
   BOOST_CHECK_THROW(QC::render_png(p, S.m, S.uv, QC::parameters::view_direction(0, 0, 0)), QC::Invalid_input);
   BOOST_CHECK_THROW(QC::render_png(p, S.m, S.uv, QC::parameters::view_direction(0, std::nan(""), 1)), QC::Invalid_input);
   BOOST_CHECK_THROW(QC::render_png(p, S.m, S.uv, QC::parameters::supersampling(9)), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::render_png(p, S.m, S.uv, QC::parameters::combine(QC::parameters::image_size(16384, 16384),
+                                                                        QC::parameters::supersampling(1))), QC::Invalid_input);
   BOOST_CHECK(!exists(p));
   BOOST_CHECK_THROW(QC::write_tessellated_obj(out_path("bad.obj"), S.m, S.uv, QC::parameters::tessellation_level(0)), QC::Invalid_input);
   BOOST_CHECK(!exists(out_path("bad.obj")));

@@ -96,13 +96,14 @@ inline int texture_class(Texture_pattern pattern, double u, double v, double lin
 /// \param np `vertex_point_map`, `vertex_index_map`, `face_index_map`,
 ///        `parameters::image_size()` (default 800 × 600), `parameters::view_direction()`,
 ///        `parameters::texture_pattern()` (default `Texture_pattern::checker_grid`),
-///        `parameters::supersampling()` (default 2), `parameters::mark_singularities()`
+///        `parameters::supersampling()` (default 2, lowered to 1 when the image would need more
+///        than 2^27 samples), `parameters::mark_singularities()`
 ///        (default `false`: when `true`, every singularity of the map, read off its texture
 ///        angles as in `write_texture_svg()`, is a dot: red for a positive integral index,
 ///        orange for a positive fractional one, blue for a negative one)
 /// \returns the report
 /// \throws Invalid_input for an image size outside 1..16384, a supersampling factor outside
-///         1..4, a zero or non-finite view direction, an empty mesh, a face that is neither a
+///         1..4, more than 2^27 samples in all, a zero or non-finite view direction, an empty mesh, a face that is neither a
 ///         triangle nor a degenerate quad of a star, a texture coordinate that is not finite, or
 ///         a file that cannot be written
 template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -117,13 +118,20 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
   const char* who = "render_png()";
 
   const std::array<int, 2> size = choose_parameter(get_parameter(np, internal_np::image_size), std::array<int, 2>{{800, 600}});
-  const int ss = choose_parameter(get_parameter(np, internal_np::supersampling), 2);
+  const bool ss_given = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::supersampling_t>::value;
+  int ss = choose_parameter(get_parameter(np, internal_np::supersampling), 2);
   const Texture_pattern pattern = choose_parameter(get_parameter(np, internal_np::texture_pattern), Texture_pattern::checker_grid);
   const bool marks = choose_parameter(get_parameter(np, internal_np::mark_singularities), false);
   if(size[0] < 1 || size[1] < 1 || size[0] > 16384 || size[1] > 16384)
     throw Invalid_input(std::string(who) + ": the image size must be 1 to 16384 pixels in each direction, not " +
                         std::to_string(size[0]) + " x " + std::to_string(size[1]));
   if(ss < 1 || ss > 4) throw Invalid_input(std::string(who) + ": the supersampling factor must be 1 to 4, not " + std::to_string(ss));
+  // At most 2^27 samples (about 3.5 GiB of buffers): the default supersampling is lowered to fit.
+  const double max_samples = double(1 << 27);
+  if(!ss_given && double(size[0]) * size[1] * ss * ss > max_samples) ss = 1;
+  if(double(size[0]) * size[1] * ss * ss > max_samples)
+    throw Invalid_input(std::string(who) + ": " + std::to_string(size[0]) + " x " + std::to_string(size[1]) + " pixels with " +
+                        std::to_string(ss) + " x " + std::to_string(ss) + " samples each exceed 2^27 samples; lower the size or the supersampling");
   if(num_faces(pm) == 0) throw Invalid_input(std::string(who) + ": the mesh has no faces");
   internal::check_faces_and_uv(pm, uv, who);
 

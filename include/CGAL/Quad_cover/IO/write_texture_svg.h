@@ -50,7 +50,9 @@ struct Texture_svg_report
 /// a saddle 4π); a quad star has index `1 + Σ_k (π − θ(q_k) − θ(q_{k+1})) / 2π` over the texture
 /// angles of its quads at their inner corners, the turning of the inner loop of the `q`'s
 /// (index 1 when they lie on one straight segment, the image of the vortex's centre: paper
-/// fig. 6). Both are rounded to quarters.
+/// fig. 6). Both are rounded to quarters. Angles are signed, so a fold (a flipped triangle) is
+/// counted as such: the vertices around folds get marks of their own, as in the classic map of
+/// a sphere with the height field, whose thousands of folds near the poles give as many marks.
 ///
 /// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
 /// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point, as for `evaluate_uv()`

@@ -51,7 +51,7 @@ if(TARGET quad_cover)
                  quad_cover_output/sphere.png quad_cover_output/sphere_texture.svg quad_cover_output/report.json)
   cli_test(png 0 "wrote .*cli_graph.png" ARGS --demo graph --png ${rep}/cli_graph.png --size 320x240 --view 0,-1,1 --marks
            FILES ${rep}/cli_graph.png)
-  cli_test(png_axis_view 0 "wrote .*cli_torus.png" ARGS --demo torus --png ${rep}/cli_torus.png --size 200x100 --view -z --texture grid
+  cli_test(png_axis_view 0 "wrote .*cli_torus.png" ARGS --demo torus --png ${rep}/cli_torus.png --size 200x100 --view -z --texture grid --edges
            FILES ${rep}/cli_torus.png)
   cli_test(svg 0 "wrote .*cli_sphere.svg" ARGS --svg ${rep}/cli_sphere.svg FILES ${rep}/cli_sphere.svg)
   cli_test(tessellated 0 "wrote .*cli_sphere_tess.obj \\(with its .mtl and _grid.png\\)"

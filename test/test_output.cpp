@@ -269,6 +269,20 @@ BOOST_AUTO_TEST_CASE(png_render_marks_and_automatic_view)
   BOOST_CHECK_EQUAL(r.marks, 2u);
   BOOST_CHECK_GT(r.view[2], 0.5); // the automatic view looks down on the north pole
   BOOST_CHECK_GT(r.covered_pixels, 3000u);
+  // With the mesh edges drawn: more dark pixels than without.
+  auto dark = [](const std::string& path) {
+    boost::gil::rgb8_image_t img;
+    boost::gil::read_image(path, img, boost::gil::png_tag());
+    const auto v = boost::gil::const_view(img);
+    std::size_t n = 0;
+    for(int y = 0; y < v.height(); ++y)
+      for(int x = 0; x < v.width(); ++x) n += luminance(v, x, y) < 60;
+    return n;
+  };
+  const auto options = QC::parameters::combine(QC::parameters::image_size(300, 300), QC::parameters::texture_pattern(QC::Texture_pattern::checker));
+  QC::render_png(out_path("sphere_plain.png"), S.m, S.uv, options);
+  QC::render_png(out_path("sphere_edges.png"), S.m, S.uv, QC::parameters::combine(options, QC::parameters::draw_edges(true)));
+  BOOST_CHECK_GT(dark(out_path("sphere_edges.png")), dark(out_path("sphere_plain.png")) + 1000);
 }
 
 // Bad input: clear errors, and no file left behind.
@@ -299,6 +313,11 @@ BOOST_AUTO_TEST_CASE(output_errors)
   BOOST_CHECK_THROW(QC::write_texture_svg(out_path("bad.svg"), m, uv), QC::Invalid_input);
   BOOST_CHECK_THROW(QC::write_tessellated_obj(out_path("bad.obj"), m, uv), QC::Invalid_input);
   BOOST_CHECK(!exists(p) && !exists(out_path("bad.svg")) && !exists(out_path("bad.obj")));
+  // A point that is not finite.
+  Mesh bad = S.m;
+  bad.point(*vertices(bad).begin()) = K::Point_3(std::nan(""), 0, 0);
+  UV buv = bad.property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+  BOOST_CHECK_THROW(QC::render_png(p, bad, buv), QC::Invalid_input);
   // A face that is neither a triangle nor a star quad.
   Mesh q;
   const auto a = q.add_vertex(K::Point_3(0, 0, 0)), b = q.add_vertex(K::Point_3(1, 0, 0)), c = q.add_vertex(K::Point_3(1, 1, 0)),

@@ -55,10 +55,10 @@ UV solve(Mesh& mesh, int symmetry, bool stars, const char* name, double edge_len
 
 //! [render]
 // A PNG of the textured surface: checker and integer grid in (u, v), bilinear on the quads.
-void render(const Mesh& mesh, const UV& uv, const std::string& name, bool marks = true)
+void render(const Mesh& mesh, const UV& uv, const std::string& name, bool marks = true, bool edges = false)
 {
   const QC::Render_report r = QC::render_png(folder + name, mesh, uv, QC::parameters::combine(
-    QC::parameters::image_size(width, height), QC::parameters::mark_singularities(marks)));
+    QC::parameters::image_size(width, height), QC::parameters::mark_singularities(marks), QC::parameters::draw_edges(edges)));
   std::cout << "  wrote " << name << " (" << r.width << " x " << r.height << ", " << r.marks << " singularities marked)\n";
 }
 //! [render]
@@ -121,7 +121,7 @@ int main(int argc, char* argv[])
       Mesh m = with_frames(make_bump(8));
       QC::height_frame_field(m, QC::Axis::z, m.property_map<Mesh::Face_index, Frame>("f:frame").first);
       const UV uv = solve(m, 1, true, "figs. 7 and 9 (coarse bump)", 0.2);
-      render(m, uv, "fig7_surface.png");
+      render(m, uv, "fig7_surface.png", true, true); // with the mesh edges
       //! [svg]
       // The texture domain (paper fig. 9): faces at (u, v), quads grey, cut edges red, indices.
       const QC::Texture_svg_report svg = QC::write_texture_svg(folder + "fig9_texture.svg", m, uv,

@@ -36,7 +36,7 @@ const char* const usage =
   "                  [--out FILE.obj] [--density S | --edge-length H] [--rounding none|direct|greedy]\n"
   "                  [--integer-singularities] [--stiffening ROUNDS] [--classic]\n"
   "                  [--tessellated FILE.obj] [--tessellation K] [--svg FILE.svg]\n"
-  "                  [--png FILE.png] [--view VIEW] [--size WxH] [--texture PATTERN] [--marks]\n"
+  "                  [--png FILE.png] [--view VIEW] [--size WxH] [--texture PATTERN] [--marks] [--edges]\n"
   "  (no arguments: the built-in sphere's OBJ, tessellated OBJ, PNG, SVG and report into the\n"
   "  folder quad_cover_output)\n"
   "  MESH             OFF, OBJ or PLY triangle mesh; without it the built-in sphere (--demo) is used\n"
@@ -67,6 +67,7 @@ const char* const usage =
   "  --size WxH       image size in pixels, 1 to 16384 each (default 800x600)\n"
   "  --texture NAME   checker-grid (default), checker or grid\n"
   "  --marks          mark the singularities in the PNG (red +1, orange other positive, blue negative)\n"
+  "  --edges          draw the mesh edges in the PNG\n"
   "  --help           this text\n";
 
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
@@ -77,7 +78,7 @@ struct Options
   std::string tessellated, svg, png;
   int tessellation = 8;
   std::array<int, 2> size{{800, 600}};
-  bool view_given = false, marks = false;
+  bool view_given = false, marks = false, edges = false;
   std::array<double, 3> view{{0, 0, 1}};
   QC::Texture_pattern texture = QC::Texture_pattern::checker_grid;
   std::string output_folder; // set when run without arguments
@@ -118,6 +119,7 @@ Options parse(int argc, char** argv)
     else if(a == "--svg") o.svg = value();
     else if(a == "--png") o.png = value();
     else if(a == "--marks") o.marks = true;
+    else if(a == "--edges") o.edges = true;
     else if(a == "--tessellation")
     {
       const std::string v = value();
@@ -371,7 +373,8 @@ int run(const Options& o)
     progress.begin("rendering " + o.png);
     const auto common = QC::parameters::combine(QC::parameters::image_size(o.size[0], o.size[1]),
                                                 QC::parameters::texture_pattern(o.texture),
-                                                QC::parameters::mark_singularities(o.marks));
+                                                QC::parameters::mark_singularities(o.marks),
+                                                QC::parameters::draw_edges(o.edges));
     if(o.view_given) QC::render_png(o.png, mesh, uv, QC::parameters::combine(common, QC::parameters::view_direction(o.view[0], o.view[1], o.view[2])));
     else QC::render_png(o.png, mesh, uv, common);
     progress.end();

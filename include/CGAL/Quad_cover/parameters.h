@@ -32,6 +32,7 @@ enum view_direction_t { view_direction };
 enum texture_pattern_t { texture_pattern };
 enum mark_singularities_t { mark_singularities };
 enum supersampling_t { supersampling };
+enum draw_edges_t { draw_edges };
 enum mesh_checked_t { mesh_checked }; // package-internal: the mesh was validated by the caller stage
 } // namespace internal_np
 
@@ -163,6 +164,11 @@ inline Option<bool, internal_np::mark_singularities_t> mark_singularities(bool b
 /// averaged per pixel, which smooths the grid lines).
 inline Option<int, internal_np::supersampling_t> supersampling(int n)
 { return Option<int, internal_np::supersampling_t>(n); }
+
+/// Whether `render_png()` draws the mesh edges over the texture (default `false`), as in paper
+/// fig. 7, which shows a coarse mesh.
+inline Option<bool, internal_np::draw_edges_t> draw_edges(bool b)
+{ return Option<bool, internal_np::draw_edges_t>(b); }
 
 /// Returns its only argument.
 template <class T, class Tag, class Base>

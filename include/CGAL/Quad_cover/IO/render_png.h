@@ -100,10 +100,13 @@ inline int texture_class(Texture_pattern pattern, double u, double v, double lin
 ///        than 2^27 samples), `parameters::mark_singularities()`
 ///        (default `false`: when `true`, every singularity of the map, read off its texture
 ///        angles as in `write_texture_svg()`, is a dot: red for a positive integral index,
-///        orange for a positive fractional one, blue for a negative one)
+///        orange for a positive fractional one, blue for a negative one),
+///        `parameters::draw_edges()` (default `false`: when `true`, the mesh edges are drawn as dark
+///        lines about one pixel wide; a quad's edges are those of the triangle it covers, its
+///        zero-length inner edge excepted)
 /// \returns the report
 /// \throws Invalid_input for an image size outside 1..16384, a supersampling factor outside
-///         1..4, more than 2^27 samples in all, a zero or non-finite view direction, an empty mesh, a face that is neither a
+///         1..4, more than 2^27 samples in all, a point that is not finite, a zero or non-finite view direction, an empty mesh, a face that is neither a
 ///         triangle nor a degenerate quad of a star, a texture coordinate that is not finite, or
 ///         a file that cannot be written
 template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -122,6 +125,7 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
   int ss = choose_parameter(get_parameter(np, internal_np::supersampling), 2);
   const Texture_pattern pattern = choose_parameter(get_parameter(np, internal_np::texture_pattern), Texture_pattern::checker_grid);
   const bool marks = choose_parameter(get_parameter(np, internal_np::mark_singularities), false);
+  const bool edges = choose_parameter(get_parameter(np, internal_np::draw_edges), false);
   if(size[0] < 1 || size[1] < 1 || size[0] > 16384 || size[1] > 16384)
     throw Invalid_input(std::string(who) + ": the image size must be 1 to 16384 pixels in each direction, not " +
                         std::to_string(size[0]) + " x " + std::to_string(size[1]));
@@ -143,6 +147,8 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
   for(auto v : vertices(pm))
   {
     const Point3d p = internal::point_at(vpm, v);
+    if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw Invalid_input(std::string(who) + ": a vertex has a coordinate that is not finite");
     for(int c = 0; c < 3; ++c) { lo[c] = std::min(lo[c], p[c]); hi[c] = std::max(hi[c], p[c]); }
   }
   // Without a view direction: from the side of the shortest extent `a` (z on ties), tilted.
@@ -190,7 +196,7 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
   std::vector<std::uint32_t> face_of(npix, std::uint32_t(-1));
   std::vector<std::array<float, 2>> bary(npix);
   std::vector<face_descriptor> face_list;
-  std::vector<float> shade, line_width;
+  std::vector<float> shade, line_width, edge_height; // edge_height: 3 per face, in samples (with edges drawn)
   face_list.reserve(num_faces(pm));
   shade.reserve(num_faces(pm));
   std::size_t number = 0;
@@ -228,6 +234,14 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
         line_width.push_back(float(w));
       }
     }
+    if(edges) // the distance from vertex i to the opposite edge, so that b_i · h_i is the distance to that edge
+      for(int i = 0; i < 3; ++i)
+      {
+        const Point3d& A = S[(i + 1) % 3];
+        const Point3d& B = S[(i + 2) % 3];
+        const double len = std::hypot(B[0] - A[0], B[1] - A[1]);
+        edge_height.push_back(len > 0 ? float(std::abs(area) / len) : 0.f);
+      }
     if(!(std::abs(area) > 1e-12)) continue; // seen edge-on
     const int x0 = std::max(0, int(std::floor(std::min({S[0][0], S[1][0], S[2][0]}))));
     const int x1 = std::min(W - 1, int(std::ceil(std::max({S[0][0], S[1][0], S[2][0]}))));
@@ -256,7 +270,7 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
   }
 
   // Pass 2, over the samples: texture (eq. of evaluate_uv(): linear or bilinear) and shading.
-  const double tone[3][3] = {{40, 60, 140}, {230, 120, 60}, {250, 245, 235}}; // line, dark cell, light cell
+  const double tone[4][3] = {{40, 60, 140}, {230, 120, 60}, {250, 245, 235}, {25, 25, 25}}; // line, dark cell, light cell, mesh edge
   std::vector<float> big(npix * 3, 255.f);
   Render_report report;
   for(std::size_t k = 0; k < npix; ++k)
@@ -264,7 +278,13 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
     if(face_of[k] == std::uint32_t(-1)) continue;
     const double b0 = std::clamp(double(bary[k][0]), 0.0, 1.0), b1 = std::clamp(double(bary[k][1]), 0.0, 1.0);
     const std::array<double, 2> t = evaluate_uv(pm, uv, face_list[face_of[k]], {{b0, b1, std::max(0.0, 1 - b0 - b1)}});
-    const int c = internal::texture_class(pattern, t[0], t[1], line_width[2 * face_of[k]], line_width[2 * face_of[k] + 1]);
+    int c = internal::texture_class(pattern, t[0], t[1], line_width[2 * face_of[k]], line_width[2 * face_of[k] + 1]);
+    if(edges)
+    {
+      const float* e = &edge_height[3 * std::size_t(face_of[k])];
+      const double d = std::min({b0 * e[0], b1 * e[1], std::max(0.0, 1 - b0 - b1) * e[2]});
+      if(d < 0.5 * ss) c = 3;
+    }
     for(int i = 0; i < 3; ++i) big[3 * k + i] = float(tone[c][i] * shade[face_of[k]]);
   }
 

@@ -5,6 +5,8 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <array>
+
 namespace CGAL {
 namespace Quad_cover {
 
@@ -29,6 +31,13 @@ enum alignment_weight_t { alignment_weight };
 enum boundary_alignment_t { boundary_alignment };
 enum face_constraint_map_t { face_constraint_map };
 enum curvature_coupling_t { curvature_coupling };
+enum tessellation_level_t { tessellation_level };
+enum image_size_t { image_size };
+enum view_direction_t { view_direction };
+enum texture_pattern_t { texture_pattern };
+enum mark_singularities_t { mark_singularities };
+enum supersampling_t { supersampling };
+enum draw_edges_t { draw_edges };
 enum mesh_checked_t { mesh_checked }; // package-internal: the mesh was validated by the caller stage
 } // namespace internal_np
 
@@ -171,7 +180,8 @@ Option<PMap, internal_np::face_constraint_map_t> face_constraint_map(const PMap&
 { return Option<PMap, internal_np::face_constraint_map_t>(m); }
 
 /// The parameter `s` ∈ [−1, 1] of Knöppel et al.'s energy family for `smoothest_frame_field()`
-/// (default: 1 on every closed component of genus 1, 0 (the smoothest field) on the others): `E_s(z) = E_smooth(z) − s Σ_f D_f |z_f|²`, with
+/// (default: 1 on every closed component of genus 1, 0 (the smoothest field) on the others):
+/// `E_s(z) = E_smooth(z) − s Σ_f D_f |z_f|²`, with
 /// `D_f = N Σ_{v ∈ f} Ω_v A_f / A_v` the face's share of the angle defects `Ω_v` of its
 /// interior vertices (`A_v` the area of the faces around `v`), the discrete `∫ N K |z|²`.
 /// `s = 1` is the holomorphic energy, whose minimizers have singularities of positive index
@@ -181,6 +191,44 @@ Option<PMap, internal_np::face_constraint_map_t> face_constraint_map(const PMap&
 /// +1/N and −1/N cones, which is why it is not the default there.
 inline Option<double, internal_np::curvature_coupling_t> curvature_coupling(double s)
 { return Option<double, internal_np::curvature_coupling_t>(s); }
+
+/// The number `k` of rows and columns into which `write_tessellated_obj()` divides each
+/// degenerate quad (default 8, at least 1): `2k²` triangles whose corners carry the exact
+/// bilinear values of `evaluate_uv()`.
+inline Option<int, internal_np::tessellation_level_t> tessellation_level(int k)
+{ return Option<int, internal_np::tessellation_level_t>(k); }
+
+/// The size of the image in pixels, width and height (each 1 to 16384). `render_png()`:
+/// default 800 × 600; `write_texture_svg()`: the width of the drawing (default 1000; the height
+/// follows from the aspect ratio of the texture domain) and a maximal height (default 1000).
+inline Option<std::array<int, 2>, internal_np::image_size_t> image_size(int width, int height)
+{ return Option<std::array<int, 2>, internal_np::image_size_t>(std::array<int, 2>{{width, height}}); }
+
+/// The direction from the surface towards the viewer of `render_png()` (any non-zero, finite
+/// vector; the projection is orthographic). Default: chosen from the bounding box, see
+/// `render_png()`.
+inline Option<std::array<double, 3>, internal_np::view_direction_t> view_direction(double x, double y, double z)
+{ return Option<std::array<double, 3>, internal_np::view_direction_t>(std::array<double, 3>{{x, y, z}}); }
+
+/// The texture of `render_png()`, a `Texture_pattern` value (default `Texture_pattern::checker_grid`).
+template <class T>
+Option<T, internal_np::texture_pattern_t> texture_pattern(T t)
+{ return Option<T, internal_np::texture_pattern_t>(t); }
+
+/// Whether the singularities of the map are marked: by `render_png()` as coloured dots (default
+/// `false`), by `write_texture_svg()` as dots labelled with their index (default `true`).
+inline Option<bool, internal_np::mark_singularities_t> mark_singularities(bool b)
+{ return Option<bool, internal_np::mark_singularities_t>(b); }
+
+/// The samples per pixel and direction of `render_png()` (1 to 4, default 2: 2 × 2 samples
+/// averaged per pixel, which smooths the grid lines).
+inline Option<int, internal_np::supersampling_t> supersampling(int n)
+{ return Option<int, internal_np::supersampling_t>(n); }
+
+/// Whether `render_png()` draws the mesh edges over the texture (default `false`), as in paper
+/// fig. 7, which shows a coarse mesh.
+inline Option<bool, internal_np::draw_edges_t> draw_edges(bool b)
+{ return Option<bool, internal_np::draw_edges_t>(b); }
 
 /// Returns its only argument.
 template <class T, class Tag, class Base>

@@ -22,11 +22,14 @@ namespace internal {
 
 /// The heat method (Crane, Weischedel, Wardetzky 2013) with the cotangent Laplacian `L`
 /// (positive semi-definite) and the lumped mass `M`, for a connected mesh:
-/// 1. heat flow for the time `t = h²` (`h` the mean edge length): `(M + t L) u = δ_s`;
+/// 1. heat flow for the time `t = h²`, `h` the mean edge length but at least 1/100 of the
+///    bounding-box diagonal (so that the heat does not underflow far from the source on fine
+///    meshes): `(M + t L) u = δ_s`;
 /// 2. the unit field `X = −∇u / |∇u|` per face (0 where the heat underflowed);
 /// 3. the distance `φ` with `∇φ` closest to `X` in L²: `L φ = b`, `b_i = Σ_f A_f X_f · ∇ψ_i`,
 ///    with `φ(s) = 0`.
-/// Returns `φ` per vertex index; two sparse factorizations of the vertex Laplacian's size.
+/// Returns `φ` per vertex index; two numerical factorizations of the vertex Laplacian's size,
+/// one symbolic analysis.
 template <class TM, class VPM, class VIM, class FIM>
 std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM& vim, const FIM& fim,
                                          const std::vector<Face_basis>& basis, std::size_t s, bool cholmod)
@@ -48,23 +51,28 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
       const Vec3 a = B.p[(k + 1) % 3] - B.p[k], b = B.p[(k + 2) % 3] - B.p[k];
       const double w = 0.5 * a.dot(b) / a.cross(b).norm(); // ½ cot of the corner k
       const int i = corner[fi][(k + 1) % 3], j = corner[fi][(k + 2) % 3];
-      for(auto* T : {&L, &Lpinned})
-      {
-        const bool pin = T == &Lpinned;
-        if(!pin || (i != int(s) && j != int(s)))
-        {
-          T->emplace_back(i, j, -w);
-          T->emplace_back(j, i, -w);
-        }
-        if(!pin || i != int(s)) T->emplace_back(i, i, w);
-        if(!pin || j != int(s)) T->emplace_back(j, j, w);
-      }
+      // L, and L with the row and column of the source zeroed (kept as explicit zeros, so that
+      // both matrices have one sparsity pattern and share the symbolic factorization)
+      const double off = (i != int(s) && j != int(s)) ? -w : 0.0;
+      L.emplace_back(i, j, -w);
+      L.emplace_back(j, i, -w);
+      L.emplace_back(i, i, w);
+      L.emplace_back(j, j, w);
+      Lpinned.emplace_back(i, j, off);
+      Lpinned.emplace_back(j, i, off);
+      Lpinned.emplace_back(i, i, i != int(s) ? w : 0.0);
+      Lpinned.emplace_back(j, j, j != int(s) ? w : 0.0);
       mass[corner[fi][k]] += B.area / 3;
       edge_sum += (B.p[(k + 1) % 3] - B.p[k]).norm();
     }
   }
   Lpinned.emplace_back(int(s), int(s), 1.0);
-  const double h = edge_sum / (3.0 * double(basis.size()));
+  // The heat of one backward step decays like e^{−d/√t} with the distance d: with √t at least
+  // 1/100 of the bounding-box diagonal it stays above double's underflow up to d ≈ 7 diagonals.
+  Vec3 lo = basis[0].p[0], hi = lo;
+  for(const auto& B : basis)
+    for(const auto& p : B.p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  const double h = (std::max)(edge_sum / (3.0 * double(basis.size())), (hi - lo).norm() / 100);
   const double t = h * h;
 
   Sparse_matrix A(nv, nv), P(nv, nv);
@@ -75,12 +83,12 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
   D.diagonal() = mass;
   A = D + t * A;
 
-  Spd_solver heat(cholmod);
-  if(!heat.factorize(A, 0, false, {}))
+  Spd_solver solver(cholmod);
+  if(!solver.factorize(A, 0, false, {}))
     throw Numerical_failure("the sparse factorization of the heat-flow system failed");
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(nv);
   delta[int(s)] = 1;
-  const Eigen::VectorXd u = heat.solve(delta);
+  const Eigen::VectorXd u = solver.solve(delta);
 
   Eigen::VectorXd b = Eigen::VectorXd::Zero(nv);
   for(std::size_t fi = 0; fi < basis.size(); ++fi)
@@ -93,10 +101,12 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
       b[corner[fi][k]] += 0.5 * X.dot(B.n.cross(B.p[(k + 2) % 3] - B.p[(k + 1) % 3]));
   }
   b[int(s)] = 0;
-  Spd_solver poisson(cholmod);
-  if(!poisson.factorize(P, 0, false, {}))
+  P.makeCompressed();
+  A.makeCompressed();
+  const bool same_pattern = P.nonZeros() == A.nonZeros(); // the source's diagonal entry is in both
+  if(!solver.factorize(P, 0, same_pattern, {}))
     throw Numerical_failure("the sparse factorization of the distance (Poisson) system failed");
-  const Eigen::VectorXd phi = poisson.solve(b);
+  const Eigen::VectorXd phi = solver.solve(b);
   std::vector<double> out(static_cast<std::size_t>(nv));
   for(int i = 0; i < nv; ++i)
   {
@@ -112,8 +122,10 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
 /// The geodesic polar field around the vertex `origin` (`--field geodesic:VERTEX` of the
 /// command-line tool), symmetry order 1: `K0` = the normalized gradient of the geodesic
 /// distance from `origin`, `K1 = n × K0`. The distance is estimated by the heat method
-/// (Crane, Weischedel, Wardetzky 2013; one heat step of time `h²`, `h` the mean edge length,
-/// and one Poisson solve, both with the cotangent Laplacian and the package's sparse solver).
+/// (Crane, Weischedel, Wardetzky 2013; one heat step of time `h²`, `h` the mean edge length or
+/// 1/100 of the bounding-box diagonal if larger, so that the heat does not underflow far from
+/// the source on fine meshes, and one Poisson solve, both with the cotangent Laplacian and the
+/// package's sparse solver).
 /// `origin` is the minimum of the distance, so the field has index +1 there, and +1 again at
 /// the maxima of the distance (on a sphere, the antipode): with
 /// `parameterize_with_quad_stars()` this gives a polar parameterization around `origin`, `u`

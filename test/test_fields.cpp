@@ -347,6 +347,17 @@ BOOST_AUTO_TEST_CASE(geodesic_polar_field)
     BOOST_CHECK_GT(away, num_faces(m) * 99 / 100);
   }
 
+  // A long thin torus (half its length is about 1000 mean edge lengths): the heat of one
+  // step of time h² would underflow to 0 on the far side; the distance stays a Morse function
+  // (one minimum, one maximum, two saddles).
+  Mesh ring;
+  QC::make_torus(ring, 100.0, 1.0, 4000, 16);
+  auto rf = frame_map(ring);
+  QC::geodesic_polar_frame_field(ring, vertex_descriptor(0), rf);
+  const Analysis r = analyze(ring, 1);
+  BOOST_CHECK_EQUAL(r.index_sum_quarters, 0);
+  BOOST_CHECK_LE(r.singularities.size(), 4u);
+
   // A real mesh (genus 0 with boundary): +1 at the source, and the extension resolves it.
   Mesh b = read_mesh("demosthenes_lowres.off");
   auto bf = frame_map(b);

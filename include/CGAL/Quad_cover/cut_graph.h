@@ -168,11 +168,17 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
     if(parent_edge[v] != std::size_t(-1)) in_spt[parent_edge[v]] = 1;
   // Kruskal minimizes: edges off T first, longest loops first; edges of T only where needed
   // (on meshes with boundary a path of T can separate faces).
-  auto order_key = boost::make_function_property_map<edge_descriptor>([&](edge_descriptor e) {
+  // (computed once per edge: the sort inside Kruskal reads each key about 2 log E times)
+  std::vector<double> key(ne, 0.0);
+  for(edge_descriptor e : edges(tm))
+  {
     const halfedge_descriptor h = halfedge(e, tm);
     const double sigma = dist[get(vim, source(h, tm))] + double(get(weight, e)) + dist[get(vim, target(h, tm))];
-    return in_spt[internal::edge_key(h, tm, him)] ? sigma : -sigma;
-  });
+    const std::size_t k = internal::edge_key(h, tm, him);
+    key[k] = in_spt[k] ? sigma : -sigma;
+  }
+  auto order_key = boost::make_function_property_map<edge_descriptor>(
+    [&](edge_descriptor e) { return key[internal::edge_key(halfedge(e, tm), tm, him)]; });
   CGAL::Dual<TriangleMesh> dual(tm);
   boost::filtered_graph<CGAL::Dual<TriangleMesh>, internal::Interior_edge<TriangleMesh>> interior_dual(
     dual, internal::Interior_edge<TriangleMesh>{&tm});

@@ -46,24 +46,16 @@ public:
   Cholmod_factor(const Cholmod_factor&) = delete;
   Cholmod_factor& operator=(const Cholmod_factor&) = delete;
 
-  // A fill-reducing order of the lower triangle `H`: AMD for small systems, where a symbolic
-  // analysis would cost as much as the factorization; CHOLMOD's own choice (AMD or METIS, with
-  // a symbolic analysis of each) for large ones.
+  // A fill-reducing order of the lower triangle `H`: AMD. (CHOLMOD's default analysis also tries
+  // METIS on large systems; on the QuadCover system of a million-face mesh that cost more time
+  // in the ordering than it saved in the factorization: 12-14 s against 9 s in all, for 12 %
+  // less memory.)
   std::vector<int> ordering(Sparse_matrix& H)
   {
     cholmod_sparse A = view(H);
-    if(H.rows() < 200000)
-    {
-      std::vector<int> order(std::size_t(H.rows()));
-      if(!cholmod_amd(&A, nullptr, 0, order.data(), &c_))
-        throw Numerical_failure("the ordering of the QuadCover system failed");
-      return order;
-    }
-    cholmod_factor* F = cholmod_analyze(&A, &c_);
-    if(!F) throw Numerical_failure("the symbolic analysis of the QuadCover system failed");
-    const int* p = static_cast<const int*>(F->Perm);
-    std::vector<int> order(p, p + H.rows());
-    cholmod_free_factor(&F, &c_);
+    std::vector<int> order(std::size_t(H.rows()));
+    if(!cholmod_amd(&A, nullptr, 0, order.data(), &c_))
+      throw Numerical_failure("the ordering of the sparse system failed");
     return order;
   }
 
@@ -74,7 +66,12 @@ public:
     if((!same_pattern || !L_) && !natural)
     {
       if(L_) cholmod_free_factor(&L_, &c_);
+      const int nmethods = c_.nmethods, ordering = c_.method[0].ordering;
+      c_.nmethods = 1; // AMD only, as in ordering()
+      c_.method[0].ordering = CHOLMOD_AMD;
       L_ = cholmod_analyze(&A, &c_);
+      c_.nmethods = nmethods;
+      c_.method[0].ordering = ordering;
       if(!L_) return false;
     }
     else if(!same_pattern || !L_)

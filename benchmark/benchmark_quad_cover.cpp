@@ -8,7 +8,8 @@
 //                             [--stiffening R] [--subdivide K] [--quad-stars] [--fields] [mesh.off ...]
 //   --quad-stars: run parameterize_with_quad_stars() instead (the extension, in place).
 //   --fields: time the frame-field builders instead (curvature, smoothest, smoothest aligned
-//   with weight 100, geodesic polar field from the first vertex), each with its singularity count.
+//   with weight 100, geodesic polar field from the first vertex), each with its singularity
+//   count and the seconds of its stages (Frame_field_report::timings).
 //   --stiffening R: also solve with up to R stiffening rounds and report the flipped faces with
 //   and without (default 3; 0 skips it); --subdivide K: Loop-subdivide each mesh file K times.
 //   generated cases: torus (around:z, N = 1, no singularity), sphere (height:z, N = 1, two +1
@@ -209,17 +210,20 @@ void run_fields(const std::string& name, Mesh& mesh)
   double slowest = 0;
   auto time = [&](const char* field, int N, auto&& build) {
     const auto t = std::chrono::steady_clock::now();
-    build();
+    const QC::Frame_field_report report = build();
     const double s = seconds_since(t);
     slowest = (std::max)(slowest, s);
     QC::compute_period_jumps(mesh, frames, jumps, QC::parameters::symmetry_order(N));
     out << (field[0] == 'c' ? "" : ", ") << "\"" << field << "\": {\"seconds\": " << s
-        << ", \"singularities\": " << QC::compute_singularities(mesh, jumps).size() << "}";
+        << ", \"singularities\": " << QC::compute_singularities(mesh, jumps).size() << ", \"stages\": {";
+    for(std::size_t k = 0; k < report.timings.size(); ++k)
+      out << (k ? ", " : "") << "\"" << report.timings[k].first << "\": " << report.timings[k].second;
+    out << "}}";
   };
-  time("curvature", 4, [&] { QC::curvature_frame_field(mesh, frames); });
-  time("smooth", 4, [&] { QC::smoothest_frame_field(mesh, frames); });
-  time("smooth_aligned", 4, [&] { QC::smoothest_frame_field(mesh, frames, QC::parameters::alignment_weight(100.0)); });
-  time("geodesic", 1, [&] { QC::geodesic_polar_frame_field(mesh, *vertices(mesh).begin(), frames); });
+  time("curvature", 4, [&] { return QC::curvature_frame_field(mesh, frames); });
+  time("smooth", 4, [&] { return QC::smoothest_frame_field(mesh, frames); });
+  time("smooth_aligned", 4, [&] { return QC::smoothest_frame_field(mesh, frames, QC::parameters::alignment_weight(100.0)); });
+  time("geodesic", 1, [&] { return QC::geodesic_polar_frame_field(mesh, *vertices(mesh).begin(), frames); });
   const double lap = laplacian_seconds(mesh);
   out << "}, \"laplacian_seconds\": " << lap << ", \"ratio_slowest\": " << slowest / lap
       << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";

@@ -29,8 +29,10 @@ namespace internal {
 /// least 16 points (at most 4 rings), oriented by the area-weighted vertex normal.
 template <class TM, class VPM, class VIM, class FIM>
 std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& vim, const FIM& fim,
-                                      const std::vector<Face_basis>& basis, int N)
+                                      const std::vector<Face_basis>& basis, int N,
+                                      std::vector<std::pair<std::string, double>>* timings = nullptr)
 {
+  Stage_clock clock;
   using SC = CGAL::Simple_cartesian<double>;
   using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
   constexpr std::size_t min_points = 16, min_fit = 6; // a degree-2 jet has 6 coefficients
@@ -92,6 +94,7 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
     anisotropy[iv] = std::abs(k1 - k2) / (std::abs(k1) + std::abs(k2) + inv_scale);
   }
 
+  if(timings) timings->emplace_back("jet_fitting", clock.lap());
   std::vector<Complex> out(num_faces(tm), 0.0);
   for(auto f : faces(tm))
   {
@@ -105,6 +108,7 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
     }
     out[get(fim, f)] = sum / 3.0;
   }
+  if(timings) timings->emplace_back("averaging", clock.lap());
   return out;
 }
 
@@ -147,12 +151,13 @@ Frame_field_report curvature_frame_field(const TriangleMesh& tm, FaceFrameMap fr
     throw Invalid_input("principal curvature directions have no orientation: the curvature field needs "
                         "symmetry order 2 or 4, not " + std::to_string(N));
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  const std::vector<internal::Complex> q = internal::curvature_powers(tm, S.vpm, vim, S.fim, S.basis, N);
+  Frame_field_report report;
+  const std::vector<internal::Complex> q = internal::curvature_powers(tm, S.vpm, vim, S.fim, S.basis, N, &report.timings);
+  internal::Stage_clock clock;
 
   std::vector<internal::Vec3> dir(q.size(), internal::Vec3::Zero());
   for(std::size_t i = 0; i < q.size(); ++i)
     if(std::abs(q[i]) > 1e-9) dir[i] = internal::direction_of(S.basis[i], q[i], N);
-  Frame_field_report report;
   report.symmetry_order = N;
   report.filled_faces = internal::fill_missing_directions(tm, S.fim, S.basis, dir, N);
   for(face_descriptor f : faces(tm))
@@ -166,6 +171,7 @@ Frame_field_report curvature_frame_field(const TriangleMesh& tm, FaceFrameMap fr
     auto confidence = get_parameter(np, internal_np::confidence_map);
     for(face_descriptor f : faces(tm)) put(confidence, f, std::abs(q[get(S.fim, f)]));
   }
+  report.timings.emplace_back("filling_and_output", clock.lap());
   return report;
 }
 

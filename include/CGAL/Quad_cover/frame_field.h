@@ -16,8 +16,11 @@
 #include <CGAL/Origin.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -52,9 +55,29 @@ struct Frame_field_report
 {
   int symmetry_order = 4;       ///< `N` ∈ {1, 2, 4}
   std::size_t filled_faces = 0; ///< faces whose direction came from their neighbours
+  /// seconds per stage, for the builders that have stages: `curvature_frame_field()`
+  /// (jet_fitting, averaging, filling_and_output), `smoothest_frame_field()` (setup, curvature
+  /// with alignment, assembly, factorization, eigenvector_and_solve, output),
+  /// `geodesic_polar_frame_field()` (heat, poisson, gradient)
+  std::vector<std::pair<std::string, double>> timings;
 };
 
 namespace internal {
+
+class Stage_clock
+{
+public:
+  double lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 template <class Vector_3>
 Vector_3 to_vector(const Vec3& v)

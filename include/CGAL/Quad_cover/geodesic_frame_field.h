@@ -32,8 +32,10 @@ namespace internal {
 /// one symbolic analysis.
 template <class TM, class VPM, class VIM, class FIM>
 std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM& vim, const FIM& fim,
-                                         const std::vector<Face_basis>& basis, std::size_t s, bool cholmod)
+                                         const std::vector<Face_basis>& basis, std::size_t s, bool cholmod,
+                                         std::vector<std::pair<std::string, double>>& timings)
 {
+  Stage_clock clock;
   const int nv = int(num_vertices(tm));
   std::vector<Eigen::Triplet<double>> L, Lpinned;
   L.reserve(9 * basis.size());
@@ -89,6 +91,7 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(nv);
   delta[int(s)] = 1;
   const Eigen::VectorXd u = solver.solve(delta);
+  timings.emplace_back("heat", clock.lap());
 
   Eigen::VectorXd b = Eigen::VectorXd::Zero(nv);
   for(std::size_t fi = 0; fi < basis.size(); ++fi)
@@ -107,6 +110,7 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
   if(!solver.factorize(P, 0, same_pattern, {}))
     throw Numerical_failure("the sparse factorization of the distance (Poisson) system failed");
   const Eigen::VectorXd phi = solver.solve(b);
+  timings.emplace_back("poisson", clock.lap());
   std::vector<double> out(static_cast<std::size_t>(nv));
   for(int i = 0; i < nv; ++i)
   {
@@ -172,11 +176,16 @@ Frame_field_report geodesic_polar_frame_field(const TriangleMesh& tm,
     if(reached != num_vertices(tm))
       throw Invalid_input("the geodesic polar field needs a connected mesh; this one has several components");
   }
+  std::vector<std::pair<std::string, double>> timings;
   const std::vector<double> distance =
     internal::heat_method_distance(tm, S.vpm, vim, S.fim, S.basis, std::size_t(get(vim, origin)),
-                                   internal::use_cholmod(np));
+                                   internal::use_cholmod(np), timings);
+  internal::Stage_clock clock;
   auto dm = boost::make_iterator_property_map(distance.begin(), vim);
-  return frames_from_gradient(tm, dm, frames, np);
+  Frame_field_report report = frames_from_gradient(tm, dm, frames, np);
+  timings.emplace_back("gradient", clock.lap());
+  report.timings = timings;
+  return report;
 }
 
 } // namespace Quad_cover

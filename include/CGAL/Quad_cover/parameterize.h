@@ -7,6 +7,7 @@
 /// the frame field best, with grid-automorphism transitions across the cut and integer gaps.
 
 #include <CGAL/Quad_cover/cut_graph.h>
+#include <CGAL/Quad_cover/frame_field.h>
 #include <CGAL/Quad_cover/internal/seamless_layout.h>
 #include <CGAL/Quad_cover/internal/sparse_solver.h>
 
@@ -106,21 +107,6 @@ struct Seam_writer
     const auto g = halfedge(e, *w.tm);
     (*w.seam)[get(w.him, g)] = (*w.seam)[get(w.him, opposite(g, *w.tm))] = b;
   }
-};
-
-class Stage_clock
-{
-public:
-  double lap()
-  {
-    const auto now = std::chrono::steady_clock::now();
-    const double s = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-    return s;
-  }
-
-private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
 } // namespace internal

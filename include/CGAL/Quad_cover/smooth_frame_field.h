@@ -84,6 +84,8 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   using internal::Complex;
   using internal::Vec3;
+  internal::Stage_clock clock;
+  Frame_field_report report;
   internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
   using Vector_3 = typename decltype(S)::Vector_3;
   const int N = choose_parameter(get_parameter(np, internal_np::symmetry_order), 4);
@@ -152,9 +154,11 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   // Soft alignment: per-face weight α_f = (w / A) c_f A_f towards the unit curvature power u_f.
   std::vector<double> alpha(nf, 0.0);
   std::vector<Complex> aim(nf, 0.0);
+  report.timings.emplace_back("setup", clock.lap());
   if(weight > 0)
   {
     const std::vector<Complex> q = internal::curvature_powers(tm, S.vpm, vim, S.fim, S.basis, N);
+    report.timings.emplace_back("curvature", clock.lap());
     double total = 0;
     for(const auto& B : S.basis) total += B.area;
     for(std::size_t i = 0; i < nf; ++i)
@@ -284,9 +288,11 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   {
     internal::Sparse_matrix K(n, n);
     K.setFromTriplets(T.begin(), T.end());
+    report.timings.emplace_back("assembly", clock.lap());
     internal::Spd_solver solver(internal::use_cholmod(np));
     if(!solver.factorize(K, 0, false, {}, 2)) // (Re z, Im z) pairs
       throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
+    report.timings.emplace_back("factorization", clock.lap());
     Eigen::VectorXd x = solver.solve(drive); // the driven components; 0 on the others
 
     // The smallest eigenvector of (K, M) on each undriven component: subspace iteration with
@@ -363,6 +369,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
       for(std::size_t c : large)
         for(int row : rows_of[c]) x[row] = X(row, 0);
     }
+    report.timings.emplace_back("eigenvector_and_solve", clock.lap());
     for(std::size_t i = 0; i < nf; ++i)
       if(unknown[i] >= 0)
       {
@@ -378,8 +385,8 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
     const Vec3 d = internal::direction_of(S.basis[i], z[i], N);
     put(frames, f, Frame<Vector_3>{internal::to_vector<Vector_3>(d), internal::to_vector<Vector_3>(S.basis[i].rotate(d))});
   }
-  Frame_field_report report;
   report.symmetry_order = N;
+  report.timings.emplace_back("output", clock.lap());
   return report;
 }
 

@@ -225,6 +225,12 @@ BOOST_AUTO_TEST_CASE(texture_svg_marks_eight_cones)
   BOOST_CHECK_EQUAL(r.singularities, 8u);
   boost::property_tree::ptree tree;
   BOOST_REQUIRE_NO_THROW(boost::property_tree::read_xml(out_path("sphere_cube.svg"), tree));
+  // Seen along a cube diagonal, four of the eight cones (the corners of the cube) face the
+  // viewer and four are behind the sphere: only the four are drawn.
+  const QC::Render_report p = QC::render_png(out_path("sphere_cube.png"), m, uv, QC::parameters::combine(
+    QC::parameters::view_direction(1, 1.1, 1.2), QC::parameters::mark_singularities(true)));
+  BOOST_CHECK_EQUAL(p.marks, 8u);
+  BOOST_CHECK_EQUAL(p.visible_marks, 4u);
 }
 
 // The PNG decodes with the requested size; seen from above the north pole, the extended map's

@@ -46,6 +46,7 @@ struct Render_report
   std::array<double, 3> view{{0, 0, 0}}; ///< the unit direction from the surface towards the viewer
   std::size_t covered_pixels = 0;       ///< pixels showing the surface
   std::size_t marks = 0;                ///< singularities marked (drawn or hidden behind the surface)
+  std::size_t visible_marks = 0;        ///< of these, the ones drawn (not hidden behind the surface)
   double seconds = 0;                   ///< time of the rasterization, shading and encoding
 };
 
@@ -291,7 +292,7 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
   // Singularities as dots, where not hidden (the depth test with a tolerance of 1 % of the size).
   if(marks)
   {
-    const double tolerance = 0.01 * extent * scale;
+    const double tolerance = 0.01 * extent; // depths are in model units (x and y in samples)
     const int radius = std::max(2, std::min(W, H) / 110);
     for(const internal::Map_singularity& s : internal::map_singularities(pm, uv, np))
     {
@@ -302,6 +303,7 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
       // visible if nothing in a small window is clearly in front of it
       const float front = depth[std::size_t(qy) * std::size_t(W) + std::size_t(qx)];
       if(std::isfinite(front) && front < q[2] - tolerance) continue;
+      ++report.visible_marks;
       const double colour[3] = {s.quarter_index < 0 ? 30.0 : 220.0, s.quarter_index < 0 ? 90.0 : (s.quarter_index % 4 == 0 ? 20.0 : 150.0),
                                 s.quarter_index < 0 ? 230.0 : 20.0};
       for(int y = std::max(0, qy - radius); y <= std::min(H - 1, qy + radius); ++y)

@@ -15,6 +15,7 @@
 //   generated cases: torus (around:z, N = 1, no singularity), sphere (height:z, N = 1, two +1
 //   poles), cube (icosphere with the cube-projection cross field, N = 4, eight cones),
 //   cubesphere (a cube grid projected to the sphere, 12 n² faces, with the same cross field);
+//   mesh files take the height field, or with --case cube or --case smooth that cross field;
 //   face counts are approximate (a grid, or the icosphere level nearest in log scale).
 #include <CGAL/Quad_cover.h>
 
@@ -120,12 +121,14 @@ void make_cube_sphere(Mesh& m, int n)
     }
 }
 
-// The field of a run: "around" (about z), "height" (z) or the cube-projection cross field.
+// The field of a run: "around" (about z), "height" (z), "smooth" (the smoothest cross field) or
+// the cube-projection cross field.
 template <class FrameMap>
 QC::Frame_field_report make_field(const std::string& kind, const Mesh& mesh, FrameMap frames)
 {
   if(kind == "around") return QC::rotation_frame_field(mesh, QC::Axis::z, frames);
   if(kind == "height") return QC::height_frame_field(mesh, QC::Axis::z, frames);
+  if(kind == "smooth") return QC::smoothest_frame_field(mesh, frames);
   return QC::cube_projection_frame_field(mesh, frames);
 }
 
@@ -301,7 +304,7 @@ int main(int argc, char** argv)
         CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(subdivisions));
       const std::string name = f + (subdivisions > 0 ? " loop" + std::to_string(subdivisions) : std::string());
       if(fields) run_fields(name, m);
-      else run(name, kind == "cube" ? "cube" : "height", m);
+      else run(name, kind == "cube" || kind == "smooth" ? kind : "height", m);
     }
   }
   catch(const std::exception& e)

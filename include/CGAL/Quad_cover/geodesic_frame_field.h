@@ -38,7 +38,8 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
   Stage_clock clock;
   const int nv = int(num_vertices(tm));
   std::vector<Eigen::Triplet<double>> L, Lpinned;
-  L.reserve(9 * basis.size());
+  L.reserve(12 * basis.size());
+  Lpinned.reserve(12 * basis.size() + 1);
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
   std::vector<std::array<int, 3>> corner(basis.size());
   double edge_sum = 0;

@@ -154,17 +154,17 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   // Soft alignment: per-face weight α_f = (w / A) c_f A_f towards the unit curvature power u_f.
   std::vector<double> alpha(nf, 0.0);
   std::vector<Complex> aim(nf, 0.0);
+  double total_area = 0;
+  for(const auto& B : S.basis) total_area += B.area;
   report.timings.emplace_back("setup", clock.lap());
   if(weight > 0)
   {
     const std::vector<Complex> q = internal::curvature_powers(tm, S.vpm, vim, S.fim, S.basis, N);
     report.timings.emplace_back("curvature", clock.lap());
-    double total = 0;
-    for(const auto& B : S.basis) total += B.area;
     for(std::size_t i = 0; i < nf; ++i)
       if(std::abs(q[i]) > 1e-9)
       {
-        alpha[i] = weight / total * std::abs(q[i]) * S.basis[i].area;
+        alpha[i] = weight / total_area * std::abs(q[i]) * S.basis[i].area;
         aim[i] = q[i] / std::abs(q[i]);
       }
   }
@@ -174,16 +174,14 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   std::vector<std::size_t> parent(nf);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   for(const auto& e : E) parent[internal::find_root(parent, e.i)] = internal::find_root(parent, e.j);
-  std::vector<char> driven(nf, 0);
-  for(std::size_t i = 0; i < nf; ++i)
-    if(fixed[i] || alpha[i] > 0) driven[internal::find_root(parent, i)] = 1;
   std::vector<std::size_t> comp(nf);
   for(std::size_t i = 0; i < nf; ++i) comp[i] = internal::find_root(parent, i);
+  std::vector<char> driven(nf, 0);
+  for(std::size_t i = 0; i < nf; ++i)
+    if(fixed[i] || alpha[i] > 0) driven[comp[i]] = 1;
 
   // The curvature term s D_f (see parameters::curvature_coupling()), and the shift c that keeps
   // K = S − s D + c M positive definite (S is positive semi-definite): c A_f > s D_f.
-  double total_area = 0;
-  for(const auto& B : S.basis) total_area += B.area;
   const double sigma = 1e-6 / total_area; // far below the first non-zero eigenvalue (~ 1/A)
   std::vector<double> curvature(nf, 0.0), component_coupling(nf, coupling);
   if(automatic_coupling) // s = 1 on closed components of genus 1, 0 elsewhere

@@ -8,8 +8,11 @@
 
 #include <CGAL/Quad_cover/cut_graph.h>
 #include <CGAL/Quad_cover/frame_field.h>
+#include <CGAL/Quad_cover/internal/fixed_corners.h>
+#include <CGAL/Quad_cover/internal/poincare_hopf.h>
 #include <CGAL/Quad_cover/internal/seamless_layout.h>
 #include <CGAL/Quad_cover/internal/sparse_solver.h>
+#include <CGAL/Quad_cover/internal/untangle.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <boost/property_map/property_map.hpp>
@@ -25,6 +28,9 @@
 #include <string>
 #include <utility>
 #include <vector>
+#ifdef QC_UNTANGLE_DEBUG
+#include <iostream>
+#endif
 
 namespace CGAL {
 namespace Quad_cover {
@@ -55,6 +61,27 @@ struct Cut_path_transition
 };
 
 /// \ingroup PkgQuadCoverRef
+/// What the fold-over removal stage did (`parameters::untangle()`). Its elements are the
+/// triangles of the map and, with `parameterize_with_quad_stars()`, the four corners of every
+/// quad of a star (a quad is strictly convex exactly when its four corner triangles are
+/// counter-clockwise). An element is inverted when its (u, v) triangle is not counter-clockwise
+/// (exact predicate). `det J` is measured in the metric of the frame field: `J = I` where the
+/// map's gradients equal `s·K0`, `s·K1`.
+struct Untangle_report
+{
+  bool enabled = false;             ///< whether the stage was asked for
+  std::size_t inverted_before = 0;  ///< inverted elements after rounding (and stiffening)
+  std::size_t inverted_after = 0;   ///< inverted elements of the returned map
+  double min_det_before = 0;        ///< smallest `det J` before the stage
+  double min_det_after = 0;         ///< smallest `det J` of the returned map
+  int rounds = 0;                   ///< free regions tried (each wider than the last)
+  int iterations = 0;               ///< steps of the regularisation `ε`
+  int newton_steps = 0;             ///< Newton steps (one sparse factorization each)
+  std::size_t free_vertices = 0;    ///< vertices of the widest free region
+  double seconds = 0;               ///< time of the stage
+};
+
+/// \ingroup PkgQuadCoverRef
 /// What a solve produced.
 template <class VertexDescriptor, class HalfedgeDescriptor>
 struct Parameterization_report
@@ -69,14 +96,102 @@ struct Parameterization_report
   int stiffening_rounds = 0;     ///< stiffening rounds done (stops early when nothing is flipped)
   double seam_max_error = 0;     ///< largest seam violation (and, when rounded, distance of a gap to an integer), divided by max(1, parameter range)
   std::size_t factorizations = 0; ///< sparse factorizations done by the parameterizer so far
+  Untangle_report untangle;       ///< the fold-over removal stage
+  /// Poincaré–Hopf per connected component of the input (checked: a solve whose singularities
+  /// do not sum to χ throws `Numerical_failure`)
+  std::vector<Component_index_sum> index_sums;
+  /// the faces still flipped in the returned map, by index (`face_index_map`); empty when
+  /// `flipped_faces` is 0
+  std::vector<std::size_t> flipped_face_indices;
+  /// the singular vertices within two rings of a face still flipped: where no flip-free map
+  /// exists with the rounded gaps, they are usually the cause (cones rounded too close)
+  std::vector<VertexDescriptor> singularities_near_flips;
   /// seconds per stage: matching, singularities, cut_graph, layout, assembly, factorization,
-  /// solve (of the constructor), rounding_and_output (of this solve)
+  /// solve (of the constructor), rounding, untangle, output (of this solve)
   std::vector<std::pair<std::string, double>> timings;
 };
 
 namespace internal {
 
+/// A (u, v) point as a combination Σ M_k uv(h_k) of corner values (halfedge indices of the
+/// solved mesh): how a positive-index star's quad corners q_k (eq. 3) enter the untangling.
+using Corner_combination = std::vector<std::pair<int, Eigen::Matrix2d>>;
+
+/// Elements that `parameterize_with_quad_stars()` adds to the untangling of its cut-open mesh:
+/// the corners of the quads that will replace the petals, whose own triangles are skipped.
+struct Untangle_extension
+{
+  struct Element
+  {
+    std::array<Corner_combination, 3> corner;
+    Eigen::Matrix<double, 3, 2> B;
+    double weight = 0;
+    std::vector<int> vertices;
+  };
+  std::vector<char> skip_face; // by face index
+  /// the elements, given the rounded map (corner value of a halfedge index)
+  std::function<std::vector<Element>(const std::function<Eigen::Vector2d(int)>&)> elements;
+  mutable std::vector<std::size_t> inverted; // out: the extension elements still inverted
+};
+
+} // namespace internal
+
+namespace internal {
+
 using Form = std::vector<std::pair<int, double>>; // sum coef * unknown
+
+/// The diagonal of the bounding box of a mesh's points.
+template <class TM, class VPM>
+double bounding_box_diagonal(const TM& tm, const VPM& vpm)
+{
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for(auto v : vertices(tm))
+  {
+    const Vec3 p = to_vec3(get(vpm, v));
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return num_vertices(tm) == 0 ? 0 : (hi - lo).norm();
+}
+
+template <class TM>
+double bounding_box_diagonal(const TM& tm) { return bounding_box_diagonal(tm, get(CGAL::vertex_point, tm)); }
+
+/// The grid density of `parameters::density()` or `parameters::target_edge_length()` (which
+/// wins when both are given), else 50 / `diagonal`.
+template <class NP>
+double density_of(const NP& np, double diagonal)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  constexpr bool has_density = !CGAL::parameters::is_default_parameter<NP, internal_np::density_t>::value;
+  constexpr bool has_length = !CGAL::parameters::is_default_parameter<NP, internal_np::target_edge_length_t>::value;
+  const double given_s = choose_parameter(get_parameter(np, internal_np::density), 1.0);
+  const double given_h = choose_parameter(get_parameter(np, internal_np::target_edge_length), 1.0);
+  if(!(given_s > 0) || !std::isfinite(given_s) || !(given_h > 0) || !std::isfinite(given_h))
+    throw Invalid_input("the density and the target edge length must be positive and finite");
+  const double s = has_length ? 1 / given_h : (has_density ? given_s : 50 / diagonal);
+  if(!(s > 0) || !std::isfinite(s)) throw Invalid_input("the density (or target edge length) must be positive and finite");
+  return s;
+}
+
+/// The face weights of `parameters::face_weight_map()` by face index (1 without it), checked.
+template <class TM, class FIM, class NP>
+std::vector<double> face_weights(const TM& tm, const FIM& fim, const NP& np)
+{
+  std::vector<double> w(num_faces(tm), 1.0);
+  if constexpr(!CGAL::parameters::is_default_parameter<NP, internal_np::face_weight_map_t>::value)
+  {
+    const auto wm = CGAL::parameters::get_parameter(np, internal_np::face_weight_map);
+    for(auto f : faces(tm))
+    {
+      const double x = double(get(wm, f));
+      if(!(x > 0) || !std::isfinite(x)) throw Invalid_input("the weight of " + name("face", f, fim) + " must be positive and finite");
+      w[get(fim, f)] = x;
+    }
+  }
+  return w;
+}
 
 inline double evaluate(const Form& f, const Eigen::VectorXd& y)
 {
@@ -189,24 +304,21 @@ public:
     {
       type[get(vim, s.vertex)] = s.type;
       singular[get(vim, s.vertex)] = 1;
+      singular_index_.push_back(int(get(vim, s.vertex)));
     }
+    solver_cholmod_ = use_cholmod(choose_parameter(get_parameter(np, internal_np::linear_solver), Linear_solver::automatic));
     L_ = internal::build_seamless_layout(*M_, seam, jump, type, singular, integer_singularities_);
     E_ = internal::eliminate_relations(L_.relations);
     number_unknowns();
     timings_.emplace_back("layout", clock.lap());
 
     prepare_faces(frames, rotation, fim);
-    base_weight_.assign(M_->nf, 1.0);
-    if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::face_weight_map_t>::value)
+    base_weight_ = internal::face_weights(tm, fim, np);
     {
-      const auto wm = get_parameter(np, internal_np::face_weight_map);
-      for(face_descriptor fd : faces(tm))
-      {
-        const double w = double(get(wm, fd));
-        if(!(w > 0) || !std::isfinite(w))
-          throw Invalid_input("the weight of " + internal::name("face", fd, fim) + " must be positive and finite");
-        base_weight_[get(fim, fd)] = w;
-      }
+      std::vector<int> quarter(num_vertices(tm), 0);
+      for(const auto& x : singularities_) quarter[get(vim, x.vertex)] = x.quarter_index;
+      index_sums_ = internal::index_sums(tm, vpm, frames, quarter, jump, vim, fim, him);
+      internal::check_index_sums(index_sums_);
     }
     weight_ = base_weight_;
     assemble();
@@ -247,15 +359,7 @@ public:
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     internal::Stage_clock clock;
-    constexpr bool has_density = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::density_t>::value;
-    constexpr bool has_length = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::target_edge_length_t>::value;
-    const double given_s = choose_parameter(get_parameter(np, internal_np::density), 1.0);
-    const double given_h = choose_parameter(get_parameter(np, internal_np::target_edge_length), 1.0);
-    if(!(given_s > 0) || !std::isfinite(given_s) || !(given_h > 0) || !std::isfinite(given_h))
-      throw Invalid_input("the density and the target edge length must be positive and finite");
-    const double s = has_length ? 1 / given_h : (has_density ? given_s : 50 / bbox_diagonal());
-    if(!(s > 0) || !std::isfinite(s))
-      throw Invalid_input("the density (or target edge length) must be positive and finite");
+    const double s = internal::density_of(np, bbox_diagonal());
     const Rounding rounding = choose_parameter(get_parameter(np, internal_np::rounding), Rounding::direct);
     const int rounds = choose_parameter(get_parameter(np, internal_np::stiffening_rounds), 0);
     if(rounds < 0) throw Invalid_input("the number of stiffening rounds must not be negative");
@@ -263,6 +367,7 @@ public:
     Report r;
     r.density = s;
     r.singularities = singularities_;
+    r.index_sums = index_sums_;
     r.timings = timings_;
     if(stiffened_) // every solve starts from the energy with the base weights
     {
@@ -287,31 +392,62 @@ public:
       const std::size_t f = flipped_faces(wedge_values(z));
       if(f < flips) { flips = f; y = z; }
     }
-    r.energy = energy(y, s);
     if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
+    r.timings.emplace_back("rounding", clock.lap());
 
-    // Wedge values, transitions, checks.
-    const std::vector<Eigen::Vector2d> w = wedge_values(y);
-    for(std::size_t P = 0; P < L_.paths.size(); ++P)
+    r.untangle.enabled = choose_parameter(get_parameter(np, internal_np::untangle), true);
+    if(r.untangle.enabled)
     {
-      Cut_path_transition<halfedge_descriptor> t;
-      for(int g : L_.paths[P].halfedges) t.halfedges.push_back(halfedge_of_[g]);
-      t.matching = L_.paths[P].matching;
-      for(int c = 0; c < 2; ++c)
-      {
-        t.gap_first_pass[c] = internal::evaluate(interface_forms_[2 * P + c], y0); // base weights
-        t.gap[c] = internal::evaluate(interface_forms_[2 * P + c], y);
-      }
-      r.cut_paths.push_back(t);
+      const internal::Untangle_extension* extension = choose_parameter(
+        get_parameter(np, internal_np::untangle_extension), static_cast<const internal::Untangle_extension*>(nullptr));
+      untangle_unknowns(y, s, extension, r.untangle);
+      r.timings.emplace_back("untangle", clock.lap());
     }
-    r.seam_max_error = seam_error(w, rounding != Rounding::none);
-    r.flipped_faces = flipped_faces(w);
+    r.energy = energy(y, s);
+    y_ = y;
+    s_ = s;
+    rounded_ = rounding != Rounding::none;
+    write_map(uv, r, rounding != Rounding::none, y0);
     r.factorizations = factorizations_;
-    r.timings.emplace_back("rounding_and_output", clock.lap());
+    r.timings.emplace_back("output", clock.lap());
+    return r;
+  }
 
-    using UV = typename boost::property_traits<UVMap>::value_type;
-    for(int g = 0; g < M_->nh; ++g)
-      if(!M_->is_border(g)) put(uv, halfedge_of_[g], UV(w[L_.wedge_of[g]].x(), w[L_.wedge_of[g]].y()));
+  /// Runs the fold-over removal stage (`parameters::untangle()`) on a map of the last `solve()`
+  /// edited by the caller, and writes the result back. The map is read at one corner per vertex
+  /// (the others follow by the transitions); the transitions, gaps and cone positions of the last
+  /// solve are kept, so that the result is seamless with the same gaps.
+  /// \param uv the map to untangle, as written by `solve()`; read and written
+  /// \returns the report of `solve()` for the untangled map (energy, flips, transitions, untangle)
+  /// \throws Invalid_input if `solve()` was not called before, or `uv` is not finite
+  template <class UVMap>
+  Report untangle(UVMap uv)
+  {
+    if(y_.size() != n_) throw Invalid_input("Seamless_parameterizer::untangle() needs a solve() first");
+    internal::Stage_clock clock;
+    Report r;
+    r.density = s_;
+    r.singularities = singularities_;
+    r.index_sums = index_sums_;
+    Eigen::VectorXd y = y_;
+    for(int v = 0; v < M_->nv; ++v)
+      if(ref_[v] >= 0)
+      {
+        const auto t = get(uv, halfedge_of_[ref_corner_[v]]);
+        const double x[2] = {CGAL::to_double(t.x()), CGAL::to_double(t.y())};
+        for(int c = 0; c < 2; ++c)
+        {
+          if(!std::isfinite(x[c])) throw Invalid_input("the map to untangle has a value that is not finite");
+          y[ref_index(ref_[v], c)] = x[c];
+        }
+      }
+    r.untangle.enabled = true;
+    untangle_unknowns(y, s_, nullptr, r.untangle);
+    r.energy = r.energy_first_pass = energy(y, s_);
+    y_ = y;
+    write_map(uv, r, rounded_, y);
+    r.factorizations = factorizations_;
+    r.timings.emplace_back("untangle", clock.lap());
     return r;
   }
 
@@ -340,6 +476,154 @@ public:
 private:
   static bool use_cholmod(Linear_solver s) { return internal::use_cholmod(s); }
 
+  int ref_index(int k, int c) const { return decoupled_ ? k + c * half_ : 2 * k + c; }
+
+  // The transitions, checks and corner values of the map y (y0: the first pass, for the gaps
+  // before rounding), into the report and `uv`.
+  template <class UVMap>
+  void write_map(UVMap& uv, Report& r, bool integral, const Eigen::VectorXd& y0) const
+  {
+    const std::vector<Eigen::Vector2d> w = wedge_values(y_);
+    for(std::size_t P = 0; P < L_.paths.size(); ++P)
+    {
+      Cut_path_transition<halfedge_descriptor> t;
+      for(int g : L_.paths[P].halfedges) t.halfedges.push_back(halfedge_of_[g]);
+      t.matching = L_.paths[P].matching;
+      for(int c = 0; c < 2; ++c)
+      {
+        t.gap_first_pass[c] = internal::evaluate(interface_forms_[2 * P + c], y0);
+        t.gap[c] = internal::evaluate(interface_forms_[2 * P + c], y_);
+      }
+      r.cut_paths.push_back(t);
+    }
+    r.seam_max_error = seam_error(w, integral);
+    r.flipped_face_indices = flipped_face_list(w);
+    r.flipped_faces = r.flipped_face_indices.size();
+    r.singularities_near_flips = singularities_near(r.flipped_face_indices);
+    using UV = typename boost::property_traits<UVMap>::value_type;
+    for(int g = 0; g < M_->nh; ++g)
+      if(!M_->is_border(g)) put(uv, halfedge_of_[g], UV(w[L_.wedge_of[g]].x(), w[L_.wedge_of[g]].y()));
+  }
+
+  // The singular vertices within two rings of the given faces.
+  std::vector<vertex_descriptor> singularities_near(const std::vector<std::size_t>& faces) const
+  {
+    std::vector<vertex_descriptor> out;
+    if(faces.empty()) return out;
+    std::vector<int> level(M_->nv, -1), queue;
+    for(std::size_t f : faces)
+    {
+      int h = M_->face_halfedge[f];
+      for(int c = 0; c < 3; ++c, h = M_->next[h])
+        if(level[M_->target[h]] < 0) { level[M_->target[h]] = 0; queue.push_back(M_->target[h]); }
+    }
+    for(std::size_t i = 0; i < queue.size(); ++i)
+    {
+      const int v = queue[i];
+      if(level[v] >= 2) continue;
+      int h = M_->vertex_halfedge[v];
+      const int start = h;
+      do {
+        const int u = M_->source(h);
+        if(level[u] < 0) { level[u] = level[v] + 1; queue.push_back(u); }
+        h = M_->opposite[M_->next[h]];
+      } while(h != start);
+    }
+    for(const auto& x : singularities_)
+      if(level[singular_index_[std::size_t(&x - singularities_.data())]] >= 0) out.push_back(x.vertex);
+    return out;
+  }
+
+  // The untangling elements of the faces (not those skipped by the extension) and of the
+  // extension: J in the frame metric, J = ∇(u, v) (s K)⁻¹ with K = (K0; K1) the combed frame.
+  std::vector<internal::Untangle_element> untangle_elements(double s, const std::vector<Eigen::Vector2d>& w,
+                                                            const internal::Untangle_extension* extension) const
+  {
+    std::vector<internal::Untangle_element> out;
+    out.reserve(std::size_t(M_->nf));
+    auto point_of_wedge = [&](int wedge, const Eigen::Matrix2d& M, internal::Linear_point& p) {
+      for(int c = 0; c < 2; ++c)
+        for(const auto& t : forms_[2 * std::size_t(wedge) + std::size_t(c)])
+        {
+          const Eigen::Vector2d a = t.second * M.col(c);
+          auto it = std::find_if(p.begin(), p.end(), [&](const auto& x) { return x.first == t.first; });
+          if(it == p.end()) p.emplace_back(t.first, a);
+          else it->second += a;
+        }
+    };
+    for(int f = 0; f < M_->nf; ++f)
+    {
+      if(extension && extension->skip_face[std::size_t(f)]) continue;
+      const Face_data& F = face_[std::size_t(f)];
+      Eigen::Matrix2d K;
+      K.row(0) = s * F.k[0].transpose();
+      K.row(1) = s * F.k[1].transpose();
+      const double scale = s * s * F.k[0].norm() * F.k[1].norm();
+      if(!(K.determinant() > 1e-3 * scale)) // no positive frame: the cross field of K0
+      {
+        K.row(1) = Eigen::Vector2d(-K(0, 1), K(0, 0)).transpose() * (F.k[1].norm() / F.k[0].norm());
+        if(!(K.determinant() > 0)) K = s * F.k[0].norm() * Eigen::Matrix2d::Identity();
+      }
+      internal::Untangle_element E;
+      for(int i = 0; i < 3; ++i) point_of_wedge(F.wedge[i], Eigen::Matrix2d::Identity(), E.corner[std::size_t(i)]);
+      E.B = F.D.transpose() * K.inverse();
+      E.weight = F.area * K.determinant();
+      int h = M_->face_halfedge[f];
+      for(int c = 0; c < 3; ++c, h = M_->next[h]) E.vertices.push_back(M_->target[h]);
+      out.push_back(std::move(E));
+    }
+    if(extension)
+    {
+      auto value = [&](int h) { return w[std::size_t(L_.wedge_of[std::size_t(h)])]; };
+      for(const auto& X : extension->elements(value))
+      {
+        internal::Untangle_element E;
+        for(int i = 0; i < 3; ++i)
+          for(const auto& t : X.corner[std::size_t(i)])
+            point_of_wedge(L_.wedge_of[std::size_t(t.first)], t.second, E.corner[std::size_t(i)]);
+        E.B = X.B;
+        E.weight = X.weight;
+        E.vertices = X.vertices;
+        out.push_back(std::move(E));
+      }
+    }
+    return out;
+  }
+
+  // The fold-over removal stage on the unknowns y: only the vertex unknowns move.
+  void untangle_unknowns(Eigen::VectorXd& y, double s, const internal::Untangle_extension* extension, Untangle_report& R) const
+  {
+    internal::Stage_clock clock;
+    const std::vector<Eigen::Vector2d> w = wedge_values(y);
+    const std::size_t faces_in = extension ? std::size_t(std::count(extension->skip_face.begin(), extension->skip_face.end(), 0))
+                                           : std::size_t(M_->nf);
+    internal::Untangler U(untangle_elements(s, w, extension), vertex_of_unknown_, M_->nv);
+    internal::Untangle_options o;
+    o.cholmod = solver_cholmod_;
+#ifdef QC_UNTANGLE_DEBUG
+    if(getenv("QC_EPS")) o.first_eps = atof(getenv("QC_EPS"));
+    if(getenv("QC_SIGMA")) o.sigma_floor = atof(getenv("QC_SIGMA"));
+    if(getenv("QC_NEWTON")) o.newton_steps = atoi(getenv("QC_NEWTON"));
+    if(getenv("QC_RADIUS")) o.first_radius = atof(getenv("QC_RADIUS"));
+#endif
+    const internal::Untangle_result res = U.run(y, o);
+    R.inverted_before = res.inverted_before;
+    R.inverted_after = res.inverted_after;
+    R.min_det_before = res.min_det_before;
+    R.min_det_after = res.min_det_after;
+    R.rounds = res.rounds;
+    R.iterations = res.iterations;
+    R.newton_steps = res.newton_steps;
+    R.free_vertices = res.free_vertices;
+    if(extension)
+    {
+      extension->inverted.clear();
+      for(std::size_t e : res.inverted)
+        if(e >= faces_in) extension->inverted.push_back(e - faces_in);
+    }
+    R.seconds = clock.lap();
+  }
+
   double bbox_diagonal() const
   {
     internal::Vec3 lo = M_->point[0], hi = lo;
@@ -353,9 +637,22 @@ private:
   {
     const int nv = M_->nv;
     // components of the mesh (through faces), and the pinned vertex of each: the one with the
-    // smallest coordinates, so that the choice does not depend on the vertex order
+    // smallest coordinates, so that the choice does not depend on the vertex order, among those
+    // with no singular vertex in their ring where there are such (a pinned vertex cannot move
+    // when fold-overs are removed)
     std::vector<int> comp(nv, -1);
     std::vector<int> pinned;
+    std::vector<char> near_singular(nv, 0);
+    for(int v : singular_index_)
+    {
+      near_singular[v] = 1;
+      int h = M_->vertex_halfedge[v];
+      const int start = h;
+      do {
+        near_singular[M_->source(h)] = 1;
+        h = M_->opposite[M_->next[h]];
+      } while(h != start);
+    }
     for(int v0 = 0; v0 < nv; ++v0)
     {
       if(comp[v0] >= 0 || M_->vertex_halfedge[v0] < 0) continue;
@@ -363,13 +660,21 @@ private:
       std::vector<int> q{v0};
       comp[v0] = c;
       int best = -1;
+      bool best_clear = false;
       for(std::size_t i = 0; i < q.size(); ++i)
       {
         const int v = q[i];
-        if(L_.has_ref[v] && (best < 0 || std::lexicographical_compare(
-                                            M_->point[v].data(), M_->point[v].data() + 3,
-                                            M_->point[best].data(), M_->point[best].data() + 3)))
-          best = v;
+        if(L_.has_ref[v])
+        {
+          const bool clear = !near_singular[v];
+          if(best < 0 || (clear && !best_clear) ||
+             (clear == best_clear && std::lexicographical_compare(M_->point[v].data(), M_->point[v].data() + 3,
+                                                                  M_->point[best].data(), M_->point[best].data() + 3)))
+          {
+            best = v;
+            best_clear = clear;
+          }
+        }
         int h = M_->vertex_halfedge[v];
         const int start = h;
         do {
@@ -413,7 +718,18 @@ private:
     n_ = 2 * count;
     for(int j = 0; j < ns; ++j)
       if(free_index[j] >= 0) fixed_.push_back(free_index[j]);
-    ref_index_ = [index](int r, int c) { return index(r, c); };
+    ref_corner_.assign(nv, -1);
+    for(int g = 0; g < M_->nh; ++g)
+      if(!M_->is_border(g))
+      {
+        const int v = M_->target[g];
+        const internal::Wedge& w = L_.wedges[std::size_t(L_.wedge_of[g])];
+        if(ref_corner_[v] < 0 && w.rho == 0 && w.terms.empty()) ref_corner_[v] = g;
+      }
+    vertex_of_unknown_.assign(std::size_t(n_), -1);
+    for(int v = 0; v < nv; ++v)
+      if(ref_[v] >= 0)
+        for(int c = 0; c < 2; ++c) vertex_of_unknown_[std::size_t(index(ref_[v], c))] = v;
     // every scalar interface unknown as a form over the unknowns
     interface_forms_.assign(ns, internal::Form());
     for(int j = 0; j < ns; ++j)
@@ -437,8 +753,8 @@ private:
         const internal::Mat2 R = internal::rotation(w.rho);
         for(int c = 0; c < 2; ++c)
         {
-          if(R(0, c) != 0) fu.emplace_back(ref_index_(r, c), R(0, c));
-          if(R(1, c) != 0) fv.emplace_back(ref_index_(r, c), R(1, c));
+          if(R(0, c) != 0) fu.emplace_back(ref_index(r, c), R(0, c));
+          if(R(1, c) != 0) fv.emplace_back(ref_index(r, c), R(1, c));
         }
       }
       for(const internal::Term& t : w.terms)
@@ -663,7 +979,26 @@ private:
         for(int a = 0; a <= m; ++a) cur += S_.col(set[a]) * lambda[a];
       }
     }
+    separate_fixed_corners(c, yF);
     return solve_fixed(c, s);
+  }
+
+  // Rounding choices that put fixed corners (cones, the pinned vertex) where no fold-free map can
+  // reach them are undone (see internal/fixed_corners.h).
+  void separate_fixed_corners(Eigen::VectorXd& c, const Eigen::VectorXd& yF) const
+  {
+    std::vector<int> quarter(std::size_t(M_->nv), 0);
+    for(std::size_t i = 0; i < singularities_.size(); ++i) quarter[std::size_t(singular_index_[i])] = singularities_[i].quarter_index;
+    const internal::Fixed_corner_checks checks(*M_, L_, forms_, vertex_of_unknown_, fixed_, quarter);
+#ifdef QC_UNTANGLE_DEBUG
+    std::cerr << "fixed-corner checks " << checks.size() << ", conflicts " << checks.conflicts(c) << "\n";
+#endif
+    const std::size_t left = checks.separate(c, yF);
+#ifdef QC_UNTANGLE_DEBUG
+    std::cerr << "conflicts after " << left << ", changed " << (c - yF.array().round().matrix()).cwiseAbs().sum() << "\n";
+#else
+    (void)left;
+#endif
   }
 
   // Largest violation of uv_R = J^r uv_L + d with one d per path (integral when rounded), over
@@ -692,10 +1027,10 @@ private:
     return err / range;
   }
 
-  std::size_t flipped_faces(const std::vector<Eigen::Vector2d>& w) const
+  std::vector<std::size_t> flipped_face_list(const std::vector<Eigen::Vector2d>& w) const
   {
     using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
-    std::size_t n = 0;
+    std::vector<std::size_t> out;
     for(int f = 0; f < M_->nf; ++f)
     {
       const int h0 = M_->face_halfedge[f], h1 = M_->next[h0], h2 = M_->next[h1];
@@ -704,21 +1039,31 @@ private:
       const auto& c = w[L_.wedge_of[h1]];
       if(CGAL::orientation(EK::Point_2(a.x(), a.y()), EK::Point_2(b.x(), b.y()), EK::Point_2(c.x(), c.y())) !=
          CGAL::POSITIVE)
-        ++n;
+        out.push_back(std::size_t(f));
     }
-    return n;
+    return out;
   }
+
+  std::size_t flipped_faces(const std::vector<Eigen::Vector2d>& w) const { return flipped_face_list(w).size(); }
+
 
   const TriangleMesh& tm_;
   bool integer_singularities_ = false;
   std::vector<Singularity<vertex_descriptor>> singularities_;
+  std::vector<Component_index_sum> index_sums_;
   Cut_graph_report cut_;
   std::unique_ptr<internal::Halfedge_arrays> M_;
   std::vector<halfedge_descriptor> halfedge_of_;
   internal::Seamless_layout L_;
   internal::Eliminated_relations E_;
   std::vector<int> ref_, fixed_;
-  std::function<int(int, int)> ref_index_;
+  std::vector<int> ref_corner_;         // per vertex: a halfedge whose corner is its reference wedge
+  std::vector<int> vertex_of_unknown_;  // per unknown: its vertex, or -1 (interface unknowns)
+  std::vector<int> singular_index_;     // per singularity: its vertex index
+  bool solver_cholmod_ = false;
+  Eigen::VectorXd y_;                   // the unknowns of the last solve
+  double s_ = 0;
+  bool rounded_ = false;
   std::function<int(halfedge_descriptor)> halfedge_index_;
   bool decoupled_ = false;
   int half_ = 0; // > 0: H is two equal diagonal blocks of this size

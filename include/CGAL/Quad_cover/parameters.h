@@ -13,6 +13,7 @@ namespace Quad_cover {
 namespace internal_np {
 enum symmetry_order_t { symmetry_order };
 enum matching_map_t { matching_map };
+enum period_jump_map_t { period_jump_map };
 enum second_vector_map_t { second_vector_map };
 enum singularity_index_map_t { singularity_index_map };
 enum face_rotation_map_t { face_rotation_map };
@@ -38,7 +39,9 @@ enum texture_pattern_t { texture_pattern };
 enum mark_singularities_t { mark_singularities };
 enum supersampling_t { supersampling };
 enum draw_edges_t { draw_edges };
+enum untangle_t { untangle };
 enum mesh_checked_t { mesh_checked }; // package-internal: the mesh was validated by the caller stage
+enum untangle_extension_t { untangle_extension }; // package-internal: the quad stars' elements
 } // namespace internal_np
 
 /// \ingroup PkgQuadCoverRef
@@ -73,6 +76,15 @@ inline Option<int, internal_np::symmetry_order_t> symmetry_order(int n)
 template <class PMap>
 Option<PMap, internal_np::matching_map_t> matching_map(const PMap& m)
 { return Option<PMap, internal_np::matching_map_t>(m); }
+
+/// A halfedge property map (value `int`) of period jumps chosen by the caller, in quarter
+/// turns, used as they are (`p_ji = −p_ij` required); it takes precedence over
+/// `matching_map()` and the symmetry order. Passing the jumps, not only the matchings, keeps
+/// every index exactly where the field turns by half a turn across an edge (a tie that the
+/// matchings alone leave to rounding). See `compute_period_jumps()`.
+template <class PMap>
+Option<PMap, internal_np::period_jump_map_t> period_jump_map(const PMap& m)
+{ return Option<PMap, internal_np::period_jump_map_t>(m); }
 
 /// A face property map giving the second frame vector `K1` of each face (default: `K1 = n × K0`).
 template <class PMap>
@@ -128,6 +140,14 @@ Option<S, internal_np::linear_solver_t> linear_solver(S s)
 /// sparsity pattern (the symbolic factorization is reused), at most this many times.
 inline Option<int, internal_np::stiffening_rounds_t> stiffening_rounds(int n)
 { return Option<int, internal_np::stiffening_rounds_t>(n); }
+
+/// Whether the solve ends with the fold-over removal stage (default `true`): after rounding,
+/// the vertices near inverted triangles (and, with `parameterize_with_quad_stars()`, near quads
+/// whose texture is not strictly convex) are moved to minimise the untangling energy of
+/// Garanzha et al. 2021, with every transition, integer gap and cone position kept fixed. See
+/// `Untangle_report`.
+inline Option<bool, internal_np::untangle_t> untangle(bool b)
+{ return Option<bool, internal_np::untangle_t>(b); }
 
 /// A face property map (value `double`, positive and finite) of weights `w_f` of the energy:
 /// `E = Σ_f w_f A_f (|∇u − s K0|² + |∇v − s K1|²)` (default 1 on every face). Use it to trust

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -28,7 +29,7 @@ inline int matching(int period_jump) { return ((period_jump % 4) + 4) % 4; }
 ///
 /// With `parameters::matching_map()` the caller fixes the matchings instead: `p_ij` is then the
 /// integer nearest to `(θ_i + κ_ij − θ_j)/(π/2)` among those `≡ r_ij (mod 4)`, and the symmetry
-/// order is not used.
+/// order is not used. With `parameters::period_jump_map()` the jumps are copied as they are.
 ///
 /// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
 /// \tparam PeriodJumpMap a `WritablePropertyMap` from halfedges to `int`
@@ -36,10 +37,12 @@ inline int matching(int period_jump) { return ((period_jump % 4) + 4) % 4; }
 /// \param frames the frame of each face
 /// \param period_jumps receives the period jump of each halfedge, in quarter turns
 /// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `halfedge_index_map`,
-///        `parameters::symmetry_order()` (default 4), `parameters::matching_map()`
+///        `parameters::symmetry_order()` (default 4), `parameters::matching_map()`,
+///        `parameters::period_jump_map()`
 /// \throws Invalid_input if the mesh is invalid, a frame vector `K0` is zero or not finite, the
 ///         symmetry order is not 1, 2 or 4, or a given matching is not in 0..3 or not
-///         antisymmetric (`r_ji ≠ −r_ij mod 4`); the message names the face or edge
+///         antisymmetric (`r_ji ≠ −r_ij mod 4`), or given period jumps are not antisymmetric;
+///         the message names the face or edge
 template <class TriangleMesh, class FaceFrameMap, class PeriodJumpMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, PeriodJumpMap period_jumps,
@@ -76,8 +79,25 @@ void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, Pe
     theta[i] = basis[i].angle_of(k0);
   }
 
-  auto basis_of = [&](auto f) -> const internal::Face_basis& { return basis[get(fim, f)]; };
   std::vector<int> p(num_halfedges(tm), 0);
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::period_jump_map_t>::value)
+  {
+    const auto given_p = get_parameter(np, internal_np::period_jump_map);
+    for(auto e : edges(tm))
+    {
+      const halfedge_descriptor h = halfedge(e, tm);
+      if(is_border_edge(h, tm)) continue;
+      const int a = get(given_p, h), b = get(given_p, opposite(h, tm));
+      if(a != -b)
+        throw Invalid_input(internal::edge_name(h, tm, vim) + ": the given period jumps " + std::to_string(a) + ", " +
+                            std::to_string(b) + " are not opposite");
+      p[get(him, h)] = a;
+      p[get(him, opposite(h, tm))] = b;
+    }
+    for(auto h : halfedges(tm)) put(period_jumps, h, p[get(him, h)]);
+    return;
+  }
+  auto basis_of = [&](auto f) -> const internal::Face_basis& { return basis[get(fim, f)]; };
   const double quarter = CGAL_PI / 2;
   for(auto e : edges(tm))
   {

@@ -79,6 +79,7 @@ struct Seamless_layout
   std::vector<char> has_ref;   // per vertex: w_ref is an unknown
   int vector_vars = 0;         // paths + cone positions
   Eigen::MatrixXd relations;   // rows over the 2*vector_vars scalar interface unknowns
+  std::vector<int> first_corner; // per vertex: the halfedge (pointing to it) where its walk starts
   std::vector<int> path_of;    // per halfedge on the cut: its path; -1 elsewhere
   std::vector<char> forward;   // per halfedge on the cut: along its path's direction
 };
@@ -186,6 +187,7 @@ inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std
 
   // 3. Wedges by walking around each vertex; loop relations at nodes.
   L.wedge_of.assign(nh, -1);
+  L.first_corner.assign(nv, -1);
   std::vector<Eigen::RowVectorXd> rows;
   const int ns = 2 * L.vector_vars;
   for(int v : order)
@@ -200,6 +202,7 @@ inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std
       std::rotate(in.begin(), in.begin() + (k + 1) % in.size(), in.end());
     }
     const int first = int(L.wedges.size());
+    L.first_corner[v] = in.front();
     L.wedges.push_back(Wedge());
     L.wedges.back().vertex = v;
     for(std::size_t k = 0; k < in.size(); ++k)

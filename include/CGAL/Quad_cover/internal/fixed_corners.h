@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_INTERNAL_FIXED_CORNERS_H
+#define CGAL_QUAD_COVER_INTERNAL_FIXED_CORNERS_H
+
+// Rounding that leaves the fold-over removal something to work with. After rounding, a corner
+// whose value depends on the integer unknowns only (a cone's, or the pinned vertex's) is fixed:
+// no later stage moves it. Some roundings put fixed corners where no fold-free map can reach:
+//  - two fixed corners around one vertex on the same point (as seen from that vertex, through
+//    its charts), e.g. two neighbouring cones rounded onto one grid point;
+//  - a face whose three corners are fixed and turn clockwise;
+//  - a fixed vertex whose fixed neighbours lie at angles its fan cannot sweep: the triangles
+//    between two of them open less than π each, and the whole fan of a cone of index k/4 opens
+//    (4 − k)·π/2 (e.g. a +1/4 cone whose two fixed neighbours are 270° apart the wrong way round).
+// `Fixed_corner_checks` finds these conflicts and undoes the rounding choices behind them, one to
+// four integer unknowns at a time, each moved to its other neighbouring integer.
+
+#include <CGAL/Quad_cover/internal/halfedge_arrays.h>
+#include <CGAL/Quad_cover/internal/seamless_layout.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+namespace internal {
+
+class Fixed_corner_checks
+{
+public:
+  using Form = std::vector<std::pair<int, double>>;
+  using Point = std::vector<std::pair<int, Eigen::Vector2d>>; // Σ c[k] a_k over the integer unknowns k
+
+  /// `forms`: the u and v forms of every wedge over the unknowns; `vertex_of_unknown`: -1 for
+  /// the unknowns that are not a vertex's; `integer`: the integer unknowns, in the order of `c`
+  /// in `separate()`; `quarter_index`: 4·ind(v) per vertex.
+  Fixed_corner_checks(const Halfedge_arrays& M, const Seamless_layout& L, const std::vector<Form>& forms,
+                      const std::vector<int>& vertex_of_unknown, const std::vector<int>& integer,
+                      const std::vector<int>& quarter_index)
+    : M_(M), L_(L), forms_(forms), vertex_of_unknown_(vertex_of_unknown), quarter_(quarter_index)
+  {
+    position_.assign(vertex_of_unknown.size(), -1);
+    for(std::size_t k = 0; k < integer.size(); ++k) position_[std::size_t(integer[k])] = int(k);
+    for(int v = 0; v < M_.nv; ++v) add_vertex_checks(v);
+    add_face_checks();
+    checks_of_.resize(integer.size());
+    for(std::size_t i = 0; i < checks_.size(); ++i)
+      for(int k : unknowns_of(i)) checks_of_[std::size_t(k)].push_back(i);
+  }
+
+  std::size_t size() const { return checks_.size(); }
+
+  std::size_t conflicts(const Eigen::VectorXd& c) const
+  {
+    std::size_t n = 0;
+    for(const Check& C : checks_) n += bad(C, c);
+    return n;
+  }
+
+  /// Changes the rounded integers `c` (continuous values `yF`) to remove conflicts: around a
+  /// conflict, its integer unknowns and those of the conflicts next to it (at most 12); moves
+  /// of 1 to 4 of them by ±1, the fewest first, then the closest to `yF`; a move is taken when
+  /// it lowers the number of conflicts. Returns the conflicts left.
+  std::size_t separate(Eigen::VectorXd& c, const Eigen::VectorXd& yF) const
+  {
+    std::vector<char> is_bad(checks_.size()), given_up(checks_.size(), 0);
+    std::size_t conflicts = 0;
+    for(std::size_t i = 0; i < checks_.size(); ++i) conflicts += (is_bad[i] = bad(checks_[i], c));
+    for(std::size_t i = 0; i < checks_.size() && conflicts > 0; ++i)
+    {
+      if(!is_bad[i] || given_up[i]) continue;
+      std::vector<std::pair<int, int>> move;
+      if(!best_move(candidates(i, is_bad), c, yF, is_bad, move))
+      {
+        given_up[i] = 1;
+        continue;
+      }
+      for(const auto& kd : move)
+      {
+        c[kd.first] += kd.second;
+        for(std::size_t j : checks_of_[std::size_t(kd.first)])
+        {
+          const bool b = bad(checks_[j], c);
+          conflicts += std::size_t(b) - std::size_t(is_bad[j]);
+          is_bad[j] = b;
+        }
+      }
+      std::fill(given_up.begin(), given_up.end(), 0); // what failed before may work now
+      i = std::size_t(-1);
+    }
+    return conflicts;
+  }
+
+private:
+  enum class Kind { distinct, left_turn, closed_fan, open_fan };
+  struct Check
+  {
+    Kind kind;
+    std::vector<Point> p;    // distinct: 2 points; left_turn: 3; fans: the fixed neighbours in order
+    std::vector<int> faces;  // fans: triangles from neighbour i to the next
+    double angle = 0;        // closed fan: the angle the whole fan opens
+  };
+
+  bool is_fixed(int wedge) const
+  {
+    for(int k = 0; k < 2; ++k)
+      for(const auto& t : forms_[2 * std::size_t(wedge) + std::size_t(k)])
+        if(vertex_of_unknown_[std::size_t(t.first)] >= 0) return false;
+    return true;
+  }
+
+  // M times the value of a wedge without its vertex unknowns.
+  Point point(int wedge, const Eigen::Matrix2d& M) const
+  {
+    Point p;
+    for(int k = 0; k < 2; ++k)
+      for(const auto& t : forms_[2 * std::size_t(wedge) + std::size_t(k)])
+      {
+        const int j = position_[std::size_t(t.first)];
+        if(j >= 0) add(p, j, t.second * M.col(k));
+      }
+    return p;
+  }
+
+  static void add(Point& p, int j, const Eigen::Vector2d& a)
+  {
+    auto it = std::find_if(p.begin(), p.end(), [&](const auto& x) { return x.first == j; });
+    if(it == p.end()) p.emplace_back(j, a);
+    else it->second += a;
+  }
+
+  static Eigen::Vector2d at(const Point& p, const Eigen::VectorXd& x)
+  {
+    Eigen::Vector2d z = Eigen::Vector2d::Zero();
+    for(const auto& t : p) z += x[t.first] * t.second;
+    return z;
+  }
+
+  // The halfedges pointing to v counter-clockwise from where the layout's walk around v starts
+  // (after the border, or after a cut edge): the neighbours' positions relative to v, taken back
+  // to v's first chart, then turn continuously. face(h) lies between the previous neighbour and
+  // source(h).
+  std::vector<int> fan(int v) const
+  {
+    std::vector<int> in;
+    const int start = L_.first_corner[std::size_t(v)];
+    int h = start;
+    do {
+      in.push_back(h);
+      if(M_.is_border(M_.opposite[h])) break;
+      h = M_.ccw_in(h);
+    } while(h != start);
+    return in;
+  }
+
+  // The position of the corner `hu` relative to the corner `hv` of v in the same face, in v's
+  // first chart.
+  Point relative(int hv, int hu) const
+  {
+    const int wv = L_.wedge_of[std::size_t(hv)];
+    const Eigen::Matrix2d back = rotation(-L_.wedges[std::size_t(wv)].rho);
+    Point p = point(L_.wedge_of[std::size_t(hu)], back);
+    for(const auto& t : point(wv, back)) add(p, t.first, -t.second);
+    return p;
+  }
+
+  void add_vertex_checks(int v)
+  {
+    if(M_.vertex_halfedge[v] < 0) return;
+    const std::vector<int> in = fan(v);
+    const bool closed = !M_.is_border(M_.opposite[in.back()]);
+    bool v_fixed = false;
+    std::vector<std::pair<int, Point>> fixed; // (side, relative position) in fan order
+    if(!closed && is_fixed(L_.wedge_of[std::size_t(M_.next[in.front()])])) // the first border neighbour
+      fixed.emplace_back(-1, relative(in.front(), M_.next[in.front()]));
+    for(std::size_t k = 0; k < in.size(); ++k)
+    {
+      const int h = in[k];
+      v_fixed = v_fixed || is_fixed(L_.wedge_of[std::size_t(h)]);
+      if(!is_fixed(L_.wedge_of[std::size_t(M_.prev(h))])) continue;
+      fixed.emplace_back(int(k), relative(h, M_.prev(h)));
+    }
+    // no two fixed neighbours (nor v itself, if fixed) on one point
+    for(std::size_t a = 0; a < fixed.size(); ++a)
+    {
+      if(v_fixed) checks_.push_back({Kind::distinct, {fixed[a].second, Point()}, {}, 0});
+      for(std::size_t b = a + 1; b < fixed.size(); ++b) checks_.push_back({Kind::distinct, {fixed[a].second, fixed[b].second}, {}, 0});
+    }
+    // the fan of a fixed vertex sweeps its fixed neighbours in order
+    if(!v_fixed || fixed.size() < 2) return;
+    Check C{closed ? Kind::closed_fan : Kind::open_fan, {}, {}, 0};
+    for(std::size_t a = 0; a < fixed.size(); ++a)
+    {
+      C.p.push_back(fixed[a].second);
+      if(a + 1 < fixed.size()) C.faces.push_back(fixed[a + 1].first - fixed[a].first);
+      else if(closed) C.faces.push_back(int(in.size()) - fixed[a].first + fixed[0].first);
+    }
+    C.angle = CGAL_PI / 2 * (4 - quarter_[std::size_t(v)]);
+    checks_.push_back(std::move(C));
+  }
+
+  void add_face_checks()
+  {
+    for(int f = 0; f < M_.nf; ++f)
+    {
+      const int h0 = M_.face_halfedge[f], h1 = M_.next[h0], h2 = M_.next[h1];
+      const int w[3] = {L_.wedge_of[std::size_t(h0)], L_.wedge_of[std::size_t(h1)], L_.wedge_of[std::size_t(h2)]};
+      if(is_fixed(w[0]) && is_fixed(w[1]) && is_fixed(w[2]))
+      {
+        const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+        checks_.push_back({Kind::left_turn, {point(w[0], I), point(w[1], I), point(w[2], I)}, {}, 0});
+      }
+    }
+  }
+
+  bool bad(const Check& C, const Eigen::VectorXd& x) const
+  {
+    using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+    if(C.kind == Kind::distinct) return at(C.p[0], x) == at(C.p[1], x);
+    if(C.kind == Kind::left_turn)
+    {
+      const Eigen::Vector2d a = at(C.p[0], x), b = at(C.p[1], x), d = at(C.p[2], x);
+      return CGAL::orientation(EK::Point_2(a.x(), a.y()), EK::Point_2(b.x(), b.y()), EK::Point_2(d.x(), d.y())) != CGAL::LEFT_TURN;
+    }
+    return !fan_feasible(C, x);
+  }
+
+  // Between consecutive fixed neighbours i, i+1 the fan turns by δ_i + 2π n_i (δ_i in [0, 2π)
+  // from their directions, n_i ≥ 0 whole turns), at least a little and less than π per face;
+  // a closed fan turns by its cone angle in all.
+  static bool fan_feasible(const Check& C, const Eigen::VectorXd& x)
+  {
+    const double two_pi = 2 * CGAL_PI;
+    std::vector<double> dir;
+    for(const Point& p : C.p)
+    {
+      const Eigen::Vector2d d = at(p, x);
+      if(d.x() == 0 && d.y() == 0) return false;
+      dir.push_back(std::atan2(d.y(), d.x()));
+    }
+    // a closed fan ends where its cone angle says: the last step is what is left of it
+    long low = 0, high = 0;
+    double sum = 0;
+    for(std::size_t i = 0; i < C.faces.size(); ++i)
+    {
+      double delta;
+      if(C.kind == Kind::closed_fan && i + 1 == C.faces.size()) delta = C.angle - sum;
+      else delta = dir[i + 1] - dir[i];
+      delta = std::fmod(delta, two_pi);
+      if(delta < 0) delta += two_pi;
+      const long lo = delta < 1e-12 ? 1 : 0;
+      const long hi = long(std::ceil((C.faces[i] * CGAL_PI - delta) / two_pi)) - 1; // δ + 2πn < m π
+      if(hi < lo) return false;
+      low += lo;
+      high += hi;
+      sum += delta;
+    }
+    if(C.kind == Kind::open_fan) return true;
+    const long n = std::lround((C.angle - sum) / two_pi); // whole turns to share out
+    return n >= low && n <= high;
+  }
+
+  std::vector<int> unknowns_of(std::size_t i) const
+  {
+    std::vector<int> u;
+    for(const Point& p : checks_[i].p)
+      for(const auto& t : p)
+        if(std::find(u.begin(), u.end(), t.first) == u.end()) u.push_back(t.first);
+    return u;
+  }
+
+  // The integer unknowns of conflict i and of the conflicts that share one with it.
+  std::vector<int> candidates(std::size_t i, const std::vector<char>& is_bad) const
+  {
+    std::vector<int> cand = unknowns_of(i);
+    for(std::size_t j = 0; j < cand.size() && cand.size() < 12; ++j)
+      for(std::size_t k : checks_of_[std::size_t(cand[j])])
+        if(is_bad[k])
+          for(int u : unknowns_of(k))
+            if(cand.size() < 12 && std::find(cand.begin(), cand.end(), u) == cand.end()) cand.push_back(u);
+    return cand;
+  }
+
+  // Conflicts after − before, if `move` were applied to c.
+  long change(const std::vector<std::pair<int, int>>& move, Eigen::VectorXd& c, const std::vector<char>& is_bad) const
+  {
+    std::vector<std::size_t> touched;
+    for(const auto& kd : move)
+    {
+      c[kd.first] += kd.second;
+      touched.insert(touched.end(), checks_of_[std::size_t(kd.first)].begin(), checks_of_[std::size_t(kd.first)].end());
+    }
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    long delta = 0;
+    for(std::size_t i : touched) delta += long(bad(checks_[i], c)) - long(is_bad[i]);
+    for(const auto& kd : move) c[kd.first] -= kd.second;
+    return delta;
+  }
+
+  bool best_move(const std::vector<int>& cand, Eigen::VectorXd& c, const Eigen::VectorXd& yF, const std::vector<char>& is_bad,
+                 std::vector<std::pair<int, int>>& best) const
+  {
+    const int m = int(cand.size());
+    for(int changes = 1; changes <= (std::min)(4, m); ++changes)
+    {
+      long best_delta = 0;
+      double best_cost = 0;
+      std::vector<int> pick(static_cast<std::size_t>(changes));
+      for(int a = 0; a < changes; ++a) pick[std::size_t(a)] = a;
+      for(;;)
+      {
+        for(int signs = 0; signs < (1 << changes); ++signs)
+        {
+          std::vector<std::pair<int, int>> move;
+          double cost = 0;
+          for(int a = 0; a < changes; ++a)
+          {
+            const int k = cand[std::size_t(pick[std::size_t(a)])], d = (signs >> a) & 1 ? 1 : -1;
+            move.emplace_back(k, d);
+            cost += std::abs(c[k] + d - yF[k]) - std::abs(c[k] - yF[k]);
+          }
+          const long delta = change(move, c, is_bad);
+          if(delta < best_delta || (delta == best_delta && delta < 0 && cost < best_cost))
+          {
+            best_delta = delta;
+            best_cost = cost;
+            best = move;
+          }
+        }
+        int a = changes - 1; // the next subset
+        while(a >= 0 && pick[std::size_t(a)] == m - changes + a) --a;
+        if(a < 0) break;
+        ++pick[std::size_t(a)];
+        for(int b = a + 1; b < changes; ++b) pick[std::size_t(b)] = pick[std::size_t(b - 1)] + 1;
+      }
+      if(best_delta < 0) return true;
+    }
+    return false;
+  }
+
+  const Halfedge_arrays& M_;
+  const Seamless_layout& L_;
+  const std::vector<Form>& forms_;
+  const std::vector<int>& vertex_of_unknown_;
+  const std::vector<int>& quarter_;
+  std::vector<int> position_;
+  std::vector<Check> checks_;
+  std::vector<std::vector<std::size_t>> checks_of_;
+};
+
+} // namespace internal
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_INTERNAL_FIXED_CORNERS_H

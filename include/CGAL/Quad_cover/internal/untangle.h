@@ -1,0 +1,520 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_INTERNAL_UNTANGLE_H
+#define CGAL_QUAD_COVER_INTERNAL_UNTANGLE_H
+
+// Fold-over removal (untangling) of a map that is linear in a vector of unknowns y, after
+// Garanzha, Kaporin, Kudryavtseva, Protais, Ray, Sokolov, "Foldover-free maps in 50 lines of
+// code" (ACM TOG 40(4), 2021). Every element is a triangle whose three (u, v) corners are linear
+// in y; its Jacobian J (relative to a reference triangle: J = I is the ideal) enters
+//   f_ε(J) = ((1 − θ) tr(JᵀJ) + θ (det²J + 1)) / χ(det J, ε),  χ(D, ε) = (D + √(ε² + D²)) / 2,
+// which is finite for every J when ε > 0 and grows without bound on inverted elements as ε → 0.
+// F_ε = Σ_e w_e f_ε(J_e) is minimised by projected Newton steps (each element Hessian made
+// positive semi-definite in J-space) with ε decreasing by the paper's rule (its eq. 7 and
+// Algorithm 1: σ = max(1 − E/E_prev, 0.1), μ = (1 − σ) χ(D_min, ε), ε = 2 √(μ (μ − D_min))).
+//
+// Only unknowns near inverted elements move: the free set is the vertices within a few rings of
+// them (grown when that is not enough), so that the cost follows the size of the folded regions,
+// not of the mesh. Unknowns that are not attached to a vertex (translations of the transitions,
+// cone positions) never move, which keeps the map seamless with its integer gaps.
+
+#include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/sparse_solver.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+#ifdef QC_UNTANGLE_DEBUG
+#include <iostream>
+#endif
+
+namespace CGAL {
+namespace Quad_cover {
+namespace internal {
+
+/// A 2-vector linear in the unknowns: Σ_j y_j a_j.
+using Linear_point = std::vector<std::pair<int, Eigen::Vector2d>>;
+
+/// One element of the untangling energy: the triangle (c_0, c_1, c_2) of (u, v) corners, with
+/// J = [c_0 c_1 c_2] B (2×2) and weight w (the area of its reference triangle). It is inverted
+/// when (c_0, c_1, c_2) is not a counter-clockwise triangle (exact predicate).
+struct Untangle_element
+{
+  std::array<Linear_point, 3> corner;
+  Eigen::Matrix<double, 3, 2> B;
+  double weight = 0;
+  std::vector<int> vertices; // the mesh vertices it touches (for growing the free region)
+};
+
+/// B of an element whose reference triangle is (r_0, r_1, r_2) (counter-clockwise), and its area.
+inline std::pair<Eigen::Matrix<double, 3, 2>, double> reference_triangle(const Eigen::Vector2d& r0, const Eigen::Vector2d& r1,
+                                                                          const Eigen::Vector2d& r2)
+{
+  Eigen::Matrix2d R;
+  R.col(0) = r1 - r0;
+  R.col(1) = r2 - r0;
+  Eigen::Matrix<double, 3, 2> E;
+  E << -1, -1, 1, 0, 0, 1;
+  return {E * R.inverse(), 0.5 * R.determinant()};
+}
+
+struct Untangle_options
+{
+  double theta = 1.0 / 128; // weight of the area term (the reference code's value)
+  int rounds = 5;           // free regions tried, each twice as wide as the last
+  double first_radius = 1;  // extent of the first free region around the inverted elements, in grid cells
+  int max_iterations = 60;  // ε steps per round
+  int newton_steps = 2;     // Newton steps per ε
+  double first_eps = 0.1;   // J is normalised (J = I is the ideal), and most of the map is untangled already
+  double sigma_floor = 0.3; // the least relative decrease of ε per step
+  int patience = 12;        // steps without fewer inverted elements before a region is given up
+  bool cholmod = false;
+};
+
+struct Untangle_result
+{
+  std::size_t inverted_before = 0, inverted_after = 0;
+  double min_det_before = 0, min_det_after = 0; // smallest det J (J = I is the ideal)
+  int rounds = 0, iterations = 0, newton_steps = 0;
+  std::size_t free_vertices = 0; // in the widest region
+  std::vector<std::size_t> inverted; // the elements still inverted
+};
+
+class Untangler
+{
+public:
+  /// `vertex_of_unknown[j]`: the vertex whose position unknown y_j is, or -1 for an unknown that
+  /// must not move. `nv`: number of vertices.
+  Untangler(std::vector<Untangle_element> elements, std::vector<int> vertex_of_unknown, int nv)
+    : elements_(std::move(elements)), vertex_of_unknown_(std::move(vertex_of_unknown)), nv_(nv)
+  {
+    terms_.resize(elements_.size());
+    for(std::size_t e = 0; e < elements_.size(); ++e) terms_[e] = jacobian_terms(elements_[e]);
+    // vertex -> elements
+    first_.assign(std::size_t(nv_) + 1, 0);
+    for(const auto& E : elements_)
+      for(int v : E.vertices) ++first_[std::size_t(v) + 1];
+    for(int v = 0; v < nv_; ++v) first_[std::size_t(v) + 1] += first_[std::size_t(v)];
+    incident_.resize(first_.back());
+    std::vector<std::size_t> fill(first_.begin(), first_.end() - 1);
+    for(std::size_t e = 0; e < elements_.size(); ++e)
+      for(int v : elements_[e].vertices) incident_[fill[std::size_t(v)]++] = e;
+  }
+
+  std::size_t size() const { return elements_.size(); }
+
+  /// Whether element e is inverted at y (exact orientation of its corners).
+  bool inverted(std::size_t e, const Eigen::VectorXd& y) const
+  {
+    using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+    Eigen::Vector2d c[3];
+    for(int i = 0; i < 3; ++i) c[i] = value(elements_[e].corner[std::size_t(i)], y);
+    return CGAL::orientation(EK::Point_2(c[0].x(), c[0].y()), EK::Point_2(c[1].x(), c[1].y()),
+                             EK::Point_2(c[2].x(), c[2].y())) != CGAL::LEFT_TURN;
+  }
+
+  std::vector<std::size_t> inverted_elements(const Eigen::VectorXd& y) const
+  {
+    std::vector<std::size_t> out;
+    for(std::size_t e = 0; e < elements_.size(); ++e)
+      if(inverted(e, y)) out.push_back(e);
+    return out;
+  }
+
+  double min_det(const Eigen::VectorXd& y) const
+  {
+    double d = std::numeric_limits<double>::infinity();
+    for(std::size_t e = 0; e < elements_.size(); ++e) d = (std::min)(d, jacobian(e, y).determinant());
+    return d;
+  }
+
+  /// Moves the free unknowns of y until no element is inverted, or the rounds are spent.
+  Untangle_result run(Eigen::VectorXd& y, const Untangle_options& options)
+  {
+    Untangle_result R;
+    std::vector<std::size_t> bad = inverted_elements(y);
+    R.inverted_before = bad.size();
+    R.min_det_before = elements_.empty() ? 1 : min_det(y);
+    double radius = options.first_radius;
+    for(int round = 0; round < options.rounds && !bad.empty(); ++round, radius *= 2)
+    {
+      const std::vector<int> region = grow(bad, radius);
+      R.free_vertices = (std::max)(R.free_vertices, region.size());
+      const Eigen::VectorXd before = y;
+      ++R.rounds;
+      for(const std::vector<int>& part : components(region)) minimize(y, part, options, R);
+      std::vector<std::size_t> now = inverted_elements(y);
+#ifdef QC_UNTANGLE_DEBUG
+      std::cerr << "round " << round << " radius " << radius << " region " << region.size() << " inverted " << bad.size() << " -> " << now.size() << "\n";
+#endif
+      if(now.size() > bad.size()) y = before; // never worse than the input
+      if(now.size() >= bad.size()) break;     // a wider region did not help: an obstruction
+      bad = std::move(now);
+      if(int(region.size()) >= nv_) break;    // everything was free already
+    }
+    R.inverted = inverted_elements(y);
+#ifdef QC_UNTANGLE_DEBUG
+    for(std::size_t e : R.inverted)
+    {
+      std::cerr << "inverted " << e << " free terms:";
+      for(const Term& t : terms_[e]) std::cerr << " " << t.first << (vertex_of_unknown_[std::size_t(t.first)] >= 0 ? "v" : "i");
+      std::cerr << " corners:";
+      for(int i = 0; i < 3; ++i) std::cerr << " (" << value(elements_[e].corner[std::size_t(i)], y).transpose() << ")";
+      std::cerr << " det " << jacobian(e, y).determinant() << "\n";
+    }
+#endif
+    R.inverted_after = R.inverted.size();
+    R.min_det_after = elements_.empty() ? 1 : min_det(y);
+    return R;
+  }
+
+private:
+  using Vec4 = Eigen::Matrix<double, 4, 1>;
+  using Mat4 = Eigen::Matrix<double, 4, 4>;
+  using Term = std::pair<int, Vec4>; // (unknown, ∂ vec(J) / ∂ y_j), vec row-major
+
+  static Eigen::Vector2d value(const Linear_point& c, const Eigen::VectorXd& y)
+  {
+    Eigen::Vector2d x = Eigen::Vector2d::Zero();
+    for(const auto& t : c) x += y[t.first] * t.second;
+    return x;
+  }
+
+  // J = Σ_i c_i B_iᵀ, so ∂J/∂y_j = Σ_i a_ij B_iᵀ (an outer product per corner term).
+  static std::vector<Term> jacobian_terms(const Untangle_element& E)
+  {
+    std::vector<Term> T;
+    for(int i = 0; i < 3; ++i)
+      for(const auto& t : E.corner[std::size_t(i)])
+      {
+        const Eigen::Matrix2d d = t.second * E.B.row(i);
+        const Vec4 v(d(0, 0), d(0, 1), d(1, 0), d(1, 1));
+        auto it = std::find_if(T.begin(), T.end(), [&](const Term& x) { return x.first == t.first; });
+        if(it == T.end()) T.emplace_back(t.first, v);
+        else it->second += v;
+      }
+    return T;
+  }
+
+  Eigen::Matrix2d jacobian(std::size_t e, const Eigen::VectorXd& y) const
+  {
+    Vec4 j = Vec4::Zero();
+    for(const Term& t : terms_[e]) j += y[t.first] * t.second;
+    Eigen::Matrix2d J;
+    J << j[0], j[1], j[2], j[3];
+    return J;
+  }
+
+  static double chi(double d, double eps)
+  {
+    const double r = std::sqrt(eps * eps + d * d);
+    return d > 0 ? 0.5 * (d + r) : 0.5 * eps * eps / (r - d); // no cancellation for d < 0
+  }
+
+  // f_ε, and optionally its gradient and (projected) Hessian with respect to vec(J).
+  double energy(const Vec4& x, double eps, double theta, Vec4* grad, Mat4* hess) const
+  {
+    const double d = x[0] * x[3] - x[1] * x[2];
+    const double r = std::sqrt(eps * eps + d * d);
+    const double c = chi(d, eps);
+    const double A = (1 - theta) * x.squaredNorm() + theta * (1 + d * d);
+    const double f = A / c;
+    if(!grad) return f;
+    const Vec4 g(x[3], -x[2], -x[1], x[0]); // ∂ det / ∂ vec(J)
+    const double c1 = 0.5 * (1 + d / r), c2 = 0.5 * eps * eps / (r * r * r);
+    const Vec4 dA = 2 * (1 - theta) * x + 2 * theta * d * g;
+    *grad = dA / c - A * c1 / (c * c) * g;
+    if(!hess) return f;
+    Mat4 Hd = Mat4::Zero();
+    Hd(0, 3) = Hd(3, 0) = 1;
+    Hd(1, 2) = Hd(2, 1) = -1;
+    const Mat4 ggT = g * g.transpose();
+    const Mat4 HA = 2 * (1 - theta) * Mat4::Identity() + 2 * theta * (ggT + d * Hd);
+    Mat4 H = HA / c - (dA * g.transpose() + g * dA.transpose()) * (c1 / (c * c)) +
+             A * (2 * c1 * c1 / (c * c * c) - c2 / (c * c)) * ggT - A * c1 / (c * c) * Hd;
+    Eigen::SelfAdjointEigenSolver<Mat4> es(H);
+    const Vec4 lambda = es.eigenvalues().cwiseMax(0.0);
+    *hess = es.eigenvectors() * lambda.asDiagonal() * es.eigenvectors().transpose();
+    return f;
+  }
+
+  Vec4 vec_jacobian(std::size_t e, const Eigen::VectorXd& y) const
+  {
+    Vec4 j = Vec4::Zero();
+    for(const Term& t : terms_[e]) j += y[t.first] * t.second;
+    return j;
+  }
+
+  // The vertices within `radius` (in the frame metric: about `radius` grid cells) of the
+  // inverted elements, and at least two element-rings; each element is crossed in
+  // √(2 · its reference area).
+  std::vector<int> grow(const std::vector<std::size_t>& seeds, double radius) const
+  {
+    std::vector<double> dist(std::size_t(nv_), std::numeric_limits<double>::infinity());
+    std::vector<int> ring(std::size_t(nv_), 0), out;
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for(std::size_t e : seeds)
+      for(int v : elements_[e].vertices)
+        if(dist[std::size_t(v)] > 0) { dist[std::size_t(v)] = 0; queue.emplace(0.0, v); }
+    while(!queue.empty())
+    {
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if(d > dist[std::size_t(v)]) continue;
+      out.push_back(v);
+      for(std::size_t k = first_[std::size_t(v)]; k < first_[std::size_t(v) + 1]; ++k)
+      {
+        const Untangle_element& E = elements_[incident_[k]];
+        const double step = std::sqrt(2 * std::abs(E.weight)), nd = d + step;
+        for(int w : E.vertices)
+          if(nd < dist[std::size_t(w)] && (nd <= radius || ring[std::size_t(v)] < 2))
+          {
+            dist[std::size_t(w)] = nd;
+            ring[std::size_t(w)] = ring[std::size_t(v)] + 1;
+            queue.emplace(nd, w);
+          }
+      }
+    }
+    return out;
+  }
+
+  // The parts of `region` that share no element: each is untangled on its own.
+  std::vector<std::vector<int>> components(const std::vector<int>& region) const
+  {
+    std::vector<int> part(std::size_t(nv_), -2);
+    for(int v : region) part[std::size_t(v)] = -1;
+    std::vector<std::vector<int>> out;
+    for(int v0 : region)
+    {
+      if(part[std::size_t(v0)] != -1) continue;
+      out.emplace_back(1, v0);
+      part[std::size_t(v0)] = int(out.size()) - 1;
+      for(std::size_t i = 0; i < out.back().size(); ++i)
+      {
+        const int v = out.back()[i];
+        for(std::size_t k = first_[std::size_t(v)]; k < first_[std::size_t(v) + 1]; ++k)
+          for(int w : elements_[incident_[k]].vertices)
+            if(part[std::size_t(w)] == -1)
+            {
+              part[std::size_t(w)] = part[std::size_t(v0)];
+              out.back().push_back(w);
+            }
+      }
+    }
+    return out;
+  }
+
+
+  // The free unknowns of `region`, the elements they touch, and the sparsity of their Hessian.
+  struct Problem
+  {
+    std::vector<int> unknown;             // local -> global unknown
+    std::vector<int> local;               // global -> local, or -1
+    std::vector<std::size_t> active;      // elements with a free unknown
+    std::vector<std::vector<int>> slots;  // per active element: value positions of its (a, b) pairs
+    Sparse_matrix H;
+  };
+
+  Problem setup(const std::vector<int>& region, const Eigen::VectorXd& y) const
+  {
+    Problem P;
+    std::vector<char> in(std::size_t(nv_), 0);
+    for(int v : region) in[std::size_t(v)] = 1;
+    P.local.assign(std::size_t(y.size()), -1);
+    for(Eigen::Index j = 0; j < y.size(); ++j)
+    {
+      const int v = vertex_of_unknown_[std::size_t(j)];
+      if(v >= 0 && in[std::size_t(v)])
+      {
+        P.local[std::size_t(j)] = int(P.unknown.size());
+        P.unknown.push_back(int(j));
+      }
+    }
+    std::vector<char> seen(elements_.size(), 0);
+    for(int v : region)
+      for(std::size_t k = first_[std::size_t(v)]; k < first_[std::size_t(v) + 1]; ++k)
+      {
+        const std::size_t e = incident_[k];
+        if(seen[e]) continue;
+        seen[e] = 1;
+        for(const Term& t : terms_[e])
+          if(P.local[std::size_t(t.first)] >= 0) { P.active.push_back(e); break; }
+      }
+    std::sort(P.active.begin(), P.active.end());
+    const int m = int(P.unknown.size());
+    std::vector<Eigen::Triplet<double>> T;
+    for(std::size_t e : P.active)
+      for(const Term& a : terms_[e])
+        for(const Term& b : terms_[e])
+        {
+          const int i = P.local[std::size_t(a.first)], j = P.local[std::size_t(b.first)];
+          if(i >= 0 && j >= 0) T.emplace_back(i, j, 0.0);
+        }
+    for(int i = 0; i < m; ++i) T.emplace_back(i, i, 0.0);
+    P.H.resize(m, m);
+    P.H.setFromTriplets(T.begin(), T.end());
+    P.H.makeCompressed();
+    P.slots.resize(P.active.size());
+    for(std::size_t k = 0; k < P.active.size(); ++k)
+    {
+      const auto& terms = terms_[P.active[k]];
+      for(const Term& a : terms)
+        for(const Term& b : terms)
+        {
+          const int i = P.local[std::size_t(a.first)], j = P.local[std::size_t(b.first)];
+          P.slots[k].push_back(i >= 0 && j >= 0 ? slot(P.H, i, j) : -1);
+        }
+    }
+    return P;
+  }
+
+  static int slot(const Sparse_matrix& H, int row, int col)
+  {
+    const int* begin = H.innerIndexPtr() + H.outerIndexPtr()[col];
+    const int* end = H.innerIndexPtr() + H.outerIndexPtr()[col + 1];
+    return int(std::lower_bound(begin, end, row) - H.innerIndexPtr());
+  }
+
+  struct Sums
+  {
+    double F = 0, det_min = std::numeric_limits<double>::infinity();
+  };
+
+  Sums evaluate(const Problem& P, const Eigen::VectorXd& y, double eps, double theta) const
+  {
+    Sums S;
+    for(std::size_t e : P.active)
+    {
+      const Vec4 x = vec_jacobian(e, y);
+      S.F += elements_[e].weight * energy(x, eps, theta, nullptr, nullptr);
+      S.det_min = (std::min)(S.det_min, x[0] * x[3] - x[1] * x[2]);
+    }
+    return S;
+  }
+
+  // Gradient and projected Hessian of F_ε in the free unknowns, into g and P.H.
+  void assemble(Problem& P, const Eigen::VectorXd& y, double eps, double theta, Eigen::VectorXd& g) const
+  {
+    g.setZero(Eigen::Index(P.unknown.size()));
+    double* values = P.H.valuePtr();
+    std::fill(values, values + P.H.nonZeros(), 0.0);
+    Vec4 grad;
+    Mat4 hess;
+    for(std::size_t k = 0; k < P.active.size(); ++k)
+    {
+      const std::size_t e = P.active[k];
+      const double w = elements_[e].weight;
+      energy(vec_jacobian(e, y), eps, theta, &grad, &hess);
+      const auto& terms = terms_[e];
+      const std::size_t n = terms.size();
+      for(std::size_t a = 0; a < n; ++a)
+      {
+        const int i = P.local[std::size_t(terms[a].first)];
+        if(i < 0) continue;
+        g[i] += w * terms[a].second.dot(grad);
+        const Vec4 Ha = hess * terms[a].second;
+        for(std::size_t b = 0; b < n; ++b)
+        {
+          const int s = P.slots[k][a * n + b];
+          if(s >= 0) values[s] += w * terms[b].second.dot(Ha);
+        }
+      }
+    }
+  }
+
+  void minimize(Eigen::VectorXd& y, const std::vector<int>& region, const Untangle_options& o, Untangle_result& R) const
+  {
+    Problem P = setup(region, y);
+    if(P.unknown.empty()) return;
+    Spd_solver solver(o.cholmod);
+    bool analysed = false;
+    Eigen::VectorXd g, step, trial;
+    double eps = o.first_eps;
+    int clean_iterations = 0, stalled = 0;
+    std::size_t fewest = std::numeric_limits<std::size_t>::max();
+    double mean_diag = 1;
+    for(int it = 0; it < o.max_iterations; ++it)
+    {
+      ++R.iterations;
+      const double E_prev = evaluate(P, y, eps, o.theta).F;
+      for(int s = 0; s < o.newton_steps; ++s)
+      {
+        assemble(P, y, eps, o.theta, g);
+        if(!analysed) // a small shift keeps the projected Hessian definite
+        {
+          mean_diag = 0;
+          for(int i = 0; i < P.H.rows(); ++i) mean_diag += P.H.coeff(i, i);
+          mean_diag = mean_diag > 0 ? mean_diag / double(P.H.rows()) : 1;
+        }
+        for(int i = 0; i < P.H.rows(); ++i) P.H.coeffRef(i, i) += 1e-9 * mean_diag;
+        if(!solver.factorize(P.H, 0, analysed, {})) break;
+        analysed = true;
+        ++R.newton_steps;
+        step = -solver.solve(g);
+        const double slope = g.dot(step);
+        if(!(slope < 0) || !step.allFinite()) break;
+        const double F0 = evaluate(P, y, eps, o.theta).F;
+        double alpha = 1;
+        bool moved = false;
+        for(int k = 0; k < 40; ++k, alpha *= 0.5)
+        {
+          trial = y;
+          for(std::size_t i = 0; i < P.unknown.size(); ++i) trial[P.unknown[i]] += alpha * step[Eigen::Index(i)];
+          const double F1 = evaluate(P, trial, eps, o.theta).F;
+          if(std::isfinite(F1) && F1 <= F0 + 1e-4 * alpha * slope)
+          {
+            y = trial;
+            moved = true;
+            break;
+          }
+        }
+        if(!moved || alpha * step.cwiseAbs().maxCoeff() < 1e-12 * (1 + y.cwiseAbs().maxCoeff())) break;
+      }
+      const Sums S = evaluate(P, y, eps, o.theta);
+#ifdef QC_UNTANGLE_DEBUG
+      {
+        std::size_t ninv = 0;
+        for(std::size_t e : P.active) ninv += inverted(e, y);
+        std::cerr << "  it " << it << " eps " << eps << " E " << S.F << " detmin " << S.det_min << " inverted " << ninv
+                  << " free " << P.unknown.size() << " active " << P.active.size() << "\n";
+      }
+#endif
+      // Done when nothing near the region is inverted (exactly) with some margin, after a few
+      // steps for distortion.
+      std::size_t now = 0;
+      for(std::size_t e : P.active) now += inverted(e, y);
+      const bool clean = now == 0 && S.det_min > 1e-6;
+      if(clean && (++clean_iterations >= 4 || std::abs(E_prev - S.F) <= 1e-4 * S.F)) break;
+      // No flip-free map near here with these transitions: the inverted elements stay and det J
+      // creeps to 0 with ε. Give up on this region after a while.
+      if(now < fewest) { fewest = now; stalled = 0; }
+      else if(++stalled >= o.patience && eps < 1e-3) break;
+      // ε update (the paper's Algorithm 1)
+      const double sigma = (std::max)(1 - S.F / E_prev, o.sigma_floor);
+      const double mu = (1 - sigma) * chi(S.det_min, eps);
+      eps = S.det_min < mu ? (std::max)(1e-9, 2 * std::sqrt(mu * (mu - S.det_min))) : 1e-9;
+    }
+  }
+
+  std::vector<Untangle_element> elements_;
+  std::vector<std::vector<Term>> terms_;
+  std::vector<int> vertex_of_unknown_;
+  int nv_ = 0;
+  std::vector<std::size_t> first_, incident_;
+};
+
+} // namespace internal
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_INTERNAL_UNTANGLE_H

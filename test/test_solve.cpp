@@ -319,8 +319,8 @@ BOOST_AUTO_TEST_CASE(stiffening_does_not_add_flips_and_keeps_the_map_seamless)
   QC::Seamless_parameterizer<Mesh> p(m, frames);
   const std::size_t factorized = p.factorizations();
   UV uv = uv_map(m);
-  const Report plain = p.solve(uv);
-  const Report stiff = p.solve(uv, QC::parameters::stiffening_rounds(4));
+  const Report plain = p.solve(uv, QC::parameters::untangle(false));
+  const Report stiff = p.solve(uv, QC::parameters::combine(QC::parameters::stiffening_rounds(4), QC::parameters::untangle(false)));
   BOOST_CHECK_EQUAL(stiff.flipped_faces_before_stiffening, plain.flipped_faces);
   BOOST_CHECK_LE(stiff.flipped_faces, plain.flipped_faces);
   BOOST_CHECK_LE(stiff.stiffening_rounds, 4);
@@ -329,7 +329,7 @@ BOOST_AUTO_TEST_CASE(stiffening_does_not_add_flips_and_keeps_the_map_seamless)
   BOOST_CHECK_EQUAL(p.factorizations(), factorized * (1 + std::size_t(stiff.stiffening_rounds)));
   // the next solve starts from unit weights again: the plain map comes back
   UV again = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv_again").first;
-  const Report back = p.solve(again);
+  const Report back = p.solve(again, QC::parameters::untangle(false));
   BOOST_CHECK_EQUAL(back.flipped_faces, plain.flipped_faces);
   BOOST_CHECK_CLOSE(back.energy, plain.energy, 1e-6);
   BOOST_CHECK_THROW(p.solve(uv, QC::parameters::stiffening_rounds(-1)), QC::Invalid_input);

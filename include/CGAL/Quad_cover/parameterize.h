@@ -70,6 +70,10 @@ struct Cut_path_transition
 struct Untangle_report
 {
   bool enabled = false;             ///< whether the stage was asked for
+  /// the vertices of positive integral index left in the map: no piecewise-linear map is
+  /// fold-free around them (paper §5.1), so the stage does not run when there are any (resolve
+  /// them with `parameterize_with_quad_stars()`)
+  std::size_t positive_index_vertices = 0;
   std::size_t inverted_before = 0;  ///< inverted elements after rounding (and stiffening)
   std::size_t inverted_after = 0;   ///< inverted elements of the returned map
   double min_det_before = 0;        ///< smallest `det J` before the stage
@@ -594,6 +598,12 @@ private:
   void untangle_unknowns(Eigen::VectorXd& y, double s, const internal::Untangle_extension* extension, Untangle_report& R) const
   {
     internal::Stage_clock clock;
+    for(const auto& x : singularities_) R.positive_index_vertices += x.kind() == Singularity_class::positive_integer;
+    if(R.positive_index_vertices > 0)
+    {
+      R.inverted_before = R.inverted_after = flipped_faces(wedge_values(y));
+      return;
+    }
     const std::vector<Eigen::Vector2d> w = wedge_values(y);
     const std::size_t faces_in = extension ? std::size_t(std::count(extension->skip_face.begin(), extension->skip_face.end(), 0))
                                            : std::size_t(M_->nf);
@@ -605,6 +615,7 @@ private:
     if(getenv("QC_SIGMA")) o.sigma_floor = atof(getenv("QC_SIGMA"));
     if(getenv("QC_NEWTON")) o.newton_steps = atoi(getenv("QC_NEWTON"));
     if(getenv("QC_RADIUS")) o.first_radius = atof(getenv("QC_RADIUS"));
+    if(getenv("QC_PATIENCE")) o.patience = atoi(getenv("QC_PATIENCE"));
 #endif
     const internal::Untangle_result res = U.run(y, o);
     R.inverted_before = res.inverted_before;

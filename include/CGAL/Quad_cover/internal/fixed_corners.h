@@ -46,8 +46,20 @@ public:
   {
     position_.assign(vertex_of_unknown.size(), -1);
     for(std::size_t k = 0; k < integer.size(); ++k) position_[std::size_t(integer[k])] = int(k);
-    for(int v = 0; v < M_.nv; ++v) add_vertex_checks(v);
-    add_face_checks();
+    // in the order of the points, so that the repair does not depend on the vertex order
+    std::vector<int> order(std::size_t(M_.nv));
+    for(int v = 0; v < M_.nv; ++v) order[std::size_t(v)] = v;
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      const Vec3 &p = M_.point[std::size_t(a)], &q = M_.point[std::size_t(b)];
+      return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3) || (p == q && a < b);
+    });
+    std::vector<int> rank(std::size_t(M_.nv));
+    for(std::size_t i = 0; i < order.size(); ++i) rank[std::size_t(order[i])] = int(i);
+    for(int v : order)
+    {
+      add_vertex_checks(v);
+      add_face_checks(v, rank);
+    }
     checks_of_.resize(integer.size());
     for(std::size_t i = 0; i < checks_.size(); ++i)
       for(int k : unknowns_of(i)) checks_of_[std::size_t(k)].push_back(i);
@@ -204,18 +216,26 @@ private:
     checks_.push_back(std::move(C));
   }
 
-  void add_face_checks()
+  // The faces whose three corners are fixed, each once (from its first corner in point order).
+  void add_face_checks(int v, const std::vector<int>& rank)
   {
-    for(int f = 0; f < M_.nf; ++f)
-    {
-      const int h0 = M_.face_halfedge[f], h1 = M_.next[h0], h2 = M_.next[h1];
-      const int w[3] = {L_.wedge_of[std::size_t(h0)], L_.wedge_of[std::size_t(h1)], L_.wedge_of[std::size_t(h2)]};
-      if(is_fixed(w[0]) && is_fixed(w[1]) && is_fixed(w[2]))
+    if(M_.vertex_halfedge[v] < 0) return;
+    int h = M_.vertex_halfedge[v];
+    const int start = h;
+    do {
+      if(!M_.is_border(h))
       {
-        const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
-        checks_.push_back({Kind::left_turn, {point(w[0], I), point(w[1], I), point(w[2], I)}, {}, 0});
+        const int h1 = M_.next[h], h2 = M_.next[h1];
+        const int w[3] = {L_.wedge_of[std::size_t(h)], L_.wedge_of[std::size_t(h1)], L_.wedge_of[std::size_t(h2)]};
+        const bool first = rank[std::size_t(v)] < rank[std::size_t(M_.target[h1])] && rank[std::size_t(v)] < rank[std::size_t(M_.target[h2])];
+        if(first && is_fixed(w[0]) && is_fixed(w[1]) && is_fixed(w[2]))
+        {
+          const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+          checks_.push_back({Kind::left_turn, {point(w[0], I), point(w[1], I), point(w[2], I)}, {}, 0});
+        }
       }
-    }
+      h = M_.opposite[M_.next[h]];
+    } while(h != start);
   }
 
   bool bad(const Check& C, const Eigen::VectorXd& x) const
@@ -326,7 +346,9 @@ private:
             cost += std::abs(c[k] + d - yF[k]) - std::abs(c[k] - yF[k]);
           }
           const long delta = change(move, c, is_bad);
-          if(delta < best_delta || (delta == best_delta && delta < 0 && cost < best_cost))
+          // (costs within 1e-9 are equal: the first move found wins, so that round-off in the
+          // continuous values does not decide)
+          if(delta < best_delta || (delta == best_delta && delta < 0 && cost < best_cost - 1e-9))
           {
             best_delta = delta;
             best_cost = cost;

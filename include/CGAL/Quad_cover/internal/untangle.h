@@ -144,23 +144,30 @@ public:
     std::vector<std::size_t> bad = inverted_elements(y);
     R.inverted_before = bad.size();
     R.min_det_before = elements_.empty() ? 1 : min_det(y);
+    // Rounds of wider regions while they lower the number of inverted elements; the best map
+    // of all is kept (a round may pass through a worse one on its way).
     double radius = options.first_radius;
+    Eigen::VectorXd best = y;
+    std::size_t fewest = bad.size();
     for(int round = 0; round < options.rounds && !bad.empty(); ++round, radius *= 2)
     {
       const std::vector<int> region = grow(bad, radius);
       R.free_vertices = (std::max)(R.free_vertices, region.size());
-      const Eigen::VectorXd before = y;
       ++R.rounds;
       for(const std::vector<int>& part : components(region)) minimize(y, part, options, R);
-      std::vector<std::size_t> now = inverted_elements(y);
+      bad = inverted_elements(y);
 #ifdef QC_UNTANGLE_DEBUG
-      std::cerr << "round " << round << " radius " << radius << " region " << region.size() << " inverted " << bad.size() << " -> " << now.size() << "\n";
+      std::cerr << "round " << round << " radius " << radius << " region " << region.size() << " inverted -> " << bad.size() << "\n";
 #endif
-      if(now.size() > bad.size()) y = before; // never worse than the input
-      if(now.size() >= bad.size()) break;     // a wider region did not help: an obstruction
-      bad = std::move(now);
-      if(int(region.size()) >= nv_) break;    // everything was free already
+      const bool progress = bad.size() < fewest;
+      if(progress)
+      {
+        best = y;
+        fewest = bad.size();
+      }
+      if(!progress || int(region.size()) >= nv_) break; // wider regions do not help, or everything was free
     }
+    y = best;
     R.inverted = inverted_elements(y);
 #ifdef QC_UNTANGLE_DEBUG
     for(std::size_t e : R.inverted)
@@ -393,14 +400,16 @@ private:
   Sums evaluate(const Problem& P, const Eigen::VectorXd& y, double eps, double theta) const
   {
     Sums S;
-    for(std::size_t e : P.active)
+    for(std::size_t k = 0; k < P.active.size(); ++k)
     {
+      const std::size_t e = P.active[k];
       const Vec4 x = vec_jacobian(e, y);
       S.F += elements_[e].weight * energy(x, eps, theta, nullptr, nullptr);
       S.det_min = (std::min)(S.det_min, x[0] * x[3] - x[1] * x[2]);
     }
     return S;
   }
+
 
   // Gradient and projected Hessian of F_ε in the free unknowns, into g and P.H.
   void assemble(Problem& P, const Eigen::VectorXd& y, double eps, double theta, Eigen::VectorXd& g) const
@@ -432,10 +441,15 @@ private:
     }
   }
 
+  // Untangles one free region.
   void minimize(Eigen::VectorXd& y, const std::vector<int>& region, const Untangle_options& o, Untangle_result& R) const
   {
     Problem P = setup(region, y);
-    if(P.unknown.empty()) return;
+    if(!P.unknown.empty()) newton(y, P, o, R);
+  }
+
+  void newton(Eigen::VectorXd& y, Problem& P, const Untangle_options& o, Untangle_result& R) const
+  {
     Spd_solver solver(o.cholmod);
     bool analysed = false;
     Eigen::VectorXd g, step, trial;
@@ -495,8 +509,8 @@ private:
       for(std::size_t e : P.active) now += inverted(e, y);
       const bool clean = now == 0 && S.det_min > 1e-6;
       if(clean && (++clean_iterations >= 4 || std::abs(E_prev - S.F) <= 1e-4 * S.F)) break;
-      // No flip-free map near here with these transitions: the inverted elements stay and det J
-      // creeps to 0 with ε. Give up on this region after a while.
+      // Where no flip-free map exists with these transitions (cones too close for the grid), the
+      // inverted elements stay and det J creeps to 0 with ε: the region is given up after a while.
       if(now < fewest) { fewest = now; stalled = 0; }
       else if(++stalled >= o.patience && eps < 1e-3) break;
       // ε update (the paper's Algorithm 1)

@@ -5,7 +5,8 @@
 // stars (or, with --classic, without), and writes what was asked for: OBJ, tessellated OBJ, SVG
 // of the texture domain, PNG render. Without arguments it writes all of them for the built-in
 // sphere into the folder quad_cover_output. Exit codes: 0 success, 2 bad usage, 3 invalid input,
-// 4 numerical failure.
+// 4 numerical failure, 5 result written but failing a check (flipped triangles, star checks,
+// seams), which stderr and the report name.
 #include <CGAL/Quad_cover.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -34,7 +35,7 @@ namespace {
 const char* const usage =
   "usage: quad_cover [MESH] [--demo sphere|torus|graph] [--field SPEC] [--symmetry N] [--report FILE.json]\n"
   "                  [--out FILE.obj] [--density S | --edge-length H] [--rounding none|direct|greedy]\n"
-  "                  [--integer-singularities] [--stiffening ROUNDS] [--classic]\n"
+  "                  [--integer-singularities] [--stiffening ROUNDS] [--no-untangle] [--classic]\n"
   "                  [--tessellated FILE.obj] [--tessellation K] [--svg FILE.svg]\n"
   "                  [--png FILE.png] [--view VIEW] [--size WxH] [--texture PATTERN] [--marks] [--edges]\n"
   "  (no arguments: the built-in sphere's OBJ, tessellated OBJ, PNG, SVG and report into the\n"
@@ -57,6 +58,8 @@ const char* const usage =
   "  --rounding MODE  none (first pass only), direct (default), greedy\n"
   "  --integer-singularities  also put every cone on an integer point\n"
   "  --stiffening R   up to R rounds of re-weighting flipped and distorted faces (default 0)\n"
+  "  --no-untangle    skip the fold-over removal after rounding (on by default: the vertices near\n"
+  "                   flipped triangles and non-convex quads move, gaps and cones stay)\n"
   "  --classic        classic QuadCover: do not resolve the vertices of positive integral index by\n"
   "                   degenerate quad stars\n"
   "  --tessellated FILE.obj  write an OBJ of triangles only, each quad as K x K bilinear cells, with\n"
@@ -71,7 +74,9 @@ const char* const usage =
   "  --texture NAME   checker-grid (default), checker or grid\n"
   "  --marks          mark the singularities in the PNG (red +1, orange other positive, blue negative)\n"
   "  --edges          draw the mesh edges in the PNG\n"
-  "  --help           this text\n";
+  "  --help           this text\n"
+  "  exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure, 5 result written but\n"
+  "  failing a check (flipped triangles, quad star checks, seams; listed on stderr and in the report)\n";
 
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
@@ -88,7 +93,7 @@ struct Options
   int symmetry = 0; // 0: the field's own
   double density = 0, edge_length = 0;
   QC::Rounding rounding = QC::Rounding::direct;
-  bool integer_singularities = false, classic = false;
+  bool integer_singularities = false, classic = false, untangle = true;
   int stiffening = 0;
 };
 
@@ -177,6 +182,7 @@ Options parse(int argc, char** argv)
       else throw Usage_error("--texture takes checker-grid, checker or grid, not '" + v + "'");
     }
     else if(a == "--integer-singularities") o.integer_singularities = true;
+    else if(a == "--no-untangle") o.untangle = false;
     else if(a == "--stiffening")
     {
       const std::string v = value();
@@ -317,6 +323,176 @@ private:
   std::vector<std::pair<std::string, double>> stages_;
 };
 
+using Result = QC::Quad_star_parameterization_report<Mesh::Vertex_index, Mesh::Halfedge_index>;
+
+// The input's singularities (those left in the map and the resolved stars) and the counts the
+// summary and the report show.
+struct Summary
+{
+  std::vector<std::pair<std::size_t, int>> singularities; // (vertex, 4·ind), by vertex
+  long index_quarters = 0;
+  int count[4] = {0, 0, 0, 0}; // by Singularity_class
+  std::size_t quads = 0, boundary_loops = 0, input_vertices = 0, input_faces = 0;
+  long chi = 0;
+};
+
+Summary summarize(const Result& result, std::size_t input_vertices, std::size_t input_faces, long chi)
+{
+  Summary S;
+  for(const auto& s : result.parameterization.singularities) S.singularities.emplace_back(std::size_t(s.vertex), s.quarter_index);
+  for(const auto& s : result.stars) S.singularities.emplace_back(s.vertex, 4 * s.index);
+  std::sort(S.singularities.begin(), S.singularities.end());
+  for(const auto& s : S.singularities)
+  {
+    S.index_quarters += s.second;
+    ++S.count[int(QC::singularity_class(s.second))];
+  }
+  for(const auto& s : result.stars) S.quads += s.valence;
+  S.boundary_loops = result.cut_graph.boundary_loops - result.stars.size(); // each star's hole is one loop
+  S.input_vertices = input_vertices;
+  S.input_faces = input_faces;
+  S.chi = chi;
+  return S;
+}
+
+std::string number(double x)
+{
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+// What the result claims and does not hold: the exit code is 5 when this is not empty.
+std::vector<std::string> failed_checks(const Result& result, const Options& o)
+{
+  std::vector<std::string> failed;
+  const auto& P = result.parameterization;
+  if(P.flipped_faces > 0)
+  {
+    std::ostringstream s;
+    s << P.flipped_faces << " flipped triangle(s), in input face(s)";
+    for(std::size_t i = 0; i < P.flipped_face_indices.size() && i < 8; ++i) s << ' ' << P.flipped_face_indices[i];
+    if(P.flipped_face_indices.size() > 8) s << " ...";
+    if(!P.singularities_near_flips.empty())
+    {
+      s << "; singular vertices nearby:";
+      for(std::size_t i = 0; i < P.singularities_near_flips.size() && i < 8; ++i) s << ' ' << std::size_t(P.singularities_near_flips[i]);
+      if(P.singularities_near_flips.size() > 8) s << " ...";
+    }
+    if(P.untangle.positive_index_vertices > 0) s << " (vertices of positive integral index left in the map: no fold-free map exists there)";
+    else if(!P.untangle.enabled) s << " (--no-untangle)";
+    failed.push_back(s.str());
+  }
+  if(!result.check.ok())
+    failed.push_back(std::to_string(result.check.failures.size()) + " quad star check(s) failed, first: " + result.check.failures[0].message);
+  if(!(P.seam_max_error <= 1e-9))
+    failed.push_back("seam error " + number(P.seam_max_error) + (o.rounding == QC::Rounding::none ? "" : " (gaps not integral)"));
+  return failed;
+}
+
+void print_summary(std::ostream& out, const Options& o, const std::string& source, const QC::Frame_field_report& field, int symmetry,
+                   const Summary& S, const Result& result)
+{
+  const auto& solved = result.parameterization;
+  const QC::Cut_graph_report& cut = result.cut_graph;
+  out << source << ": " << S.input_vertices << " vertices, " << S.input_faces << " faces, " << cut.components << " component(s), "
+      << S.boundary_loops << " boundary loop(s), Euler characteristic " << S.chi << "\n"
+      << "field " << o.field << " (symmetry " << symmetry << ", " << field.filled_faces << " faces filled from neighbours)\n"
+      << S.singularities.size() << " singularities: " << S.count[int(QC::Singularity_class::fractional)] << " fractional, "
+      << S.count[int(QC::Singularity_class::negative_integer)] << " negative integer, "
+      << S.count[int(QC::Singularity_class::positive_integer)] << " positive integer; index sum " << number(S.index_quarters / 4.0) << "\n";
+  if(o.classic) out << "classic QuadCover: positive-index vertices not resolved\n";
+  else
+    out << result.stars.size() << " quad star(s), " << S.quads << " quads (" << result.refined_stars << " refined first, "
+        << result.refinement_vertices << " vertices added), exact checks "
+        << (result.check.ok() ? "passed" : std::to_string(result.check.failures.size()) + " failed") << "\n";
+  out << "cut graph: " << cut.cut_edges << " edges, " << solved.cut_paths.size() << " cut paths\n";
+  const QC::Untangle_report& U = solved.untangle;
+  if(!U.enabled) out << "fold-over removal: off\n";
+  else if(U.positive_index_vertices > 0) out << "fold-over removal: not run (" << U.positive_index_vertices << " vertices of positive integral index in the map)\n";
+  else
+    out << "fold-over removal: " << U.inverted_before << " -> " << U.inverted_after << " inverted elements (min det J "
+        << number(U.min_det_before) << " -> " << number(U.min_det_after) << "), " << U.newton_steps << " Newton steps, "
+        << U.free_vertices << " free vertices, " << number(U.seconds) << " s" << (U.budget_spent ? " (work limit reached)" : "") << "\n";
+  out << "parameterization: density " << solved.density << ", energy " << solved.energy_first_pass << " (first pass) "
+      << solved.energy << " (returned), " << solved.flipped_faces << " flipped triangles";
+  if(solved.stiffening_rounds > 0)
+    out << " (" << solved.flipped_faces_before_stiffening << " before " << solved.stiffening_rounds << " stiffening rounds)";
+  out << ", seam error " << solved.seam_max_error << "\n";
+}
+
+template <class List, class Item>
+void json_list(std::ostream& out, const List& list, const Item& item, const char* indent = "\n    ")
+{
+  out << "[";
+  bool first = true;
+  for(const auto& x : list)
+  {
+    out << (first ? indent : std::string(",") + indent);
+    item(x);
+    first = false;
+  }
+  out << (list.empty() ? "" : "\n  ") << "]";
+}
+
+void write_report(const Options& o, const std::string& source, const QC::Frame_field_report& field, int symmetry, const Summary& S,
+                  const Result& result, std::size_t output_vertices, std::size_t output_faces,
+                  const std::vector<std::string>& failed, const std::vector<std::pair<std::string, double>>& stages)
+{
+  const auto& solved = result.parameterization;
+  const QC::Untangle_report& U = solved.untangle;
+  std::ofstream out(o.report);
+  if(!out) throw QC::Invalid_input("cannot write the report '" + o.report + "'");
+  out << "{\n  \"input\": " << json_string(source) << ",\n  \"field\": " << json_string(o.field)
+      << ",\n  \"symmetry_order\": " << symmetry << ",\n  \"filled_faces\": " << field.filled_faces
+      << ",\n  \"vertices\": " << S.input_vertices << ",\n  \"faces\": " << S.input_faces
+      << ",\n  \"components\": " << result.cut_graph.components << ",\n  \"boundary_loops\": " << S.boundary_loops
+      << ",\n  \"euler_characteristic\": " << S.chi << ",\n  \"singularities\": ";
+  json_list(out, S.singularities, [&](const auto& x) { out << "{\"vertex\": " << x.first << ", \"index\": " << x.second / 4.0 << "}"; });
+  out << ",\n  \"index_sum\": " << number(S.index_quarters / 4.0) << ",\n  \"index_sums\": ";
+  json_list(out, solved.index_sums, [&](const QC::Component_index_sum& c) {
+    out << "{\"faces\": " << c.faces << ", \"euler_characteristic\": " << c.euler_characteristic << ", \"boundary_loops\": "
+        << c.boundary_loops << ", \"index_sum\": " << c.quarter_index_sum / 4.0 << ", \"boundary_turning\": " << number(c.boundary_turning)
+        << ", \"holds\": " << (c.holds() ? "true" : "false") << "}";
+  });
+  out << ",\n  \"classic\": " << (o.classic ? "true" : "false") << ",\n  \"quad_stars\": ";
+  json_list(out, result.stars, [&](const QC::Quad_star& st) {
+    out << "{\"vertex\": " << st.vertex << ", \"index\": " << st.index << ", \"valence\": " << st.valence << ", \"period\": ["
+        << st.period[0] << ", " << st.period[1] << "], \"refined\": " << (st.refined ? "true" : "false") << "}";
+  });
+  out << ",\n  \"refined_stars\": " << result.refined_stars << ",\n  \"refinement_vertices\": " << result.refinement_vertices
+      << ",\n  \"quad_star_checks\": {\"stars\": " << result.check.stars << ", \"quads\": " << result.check.quads << ", \"failures\": ";
+  json_list(out, result.check.failures, [&](const QC::Quad_star_failure& f) { out << json_string(f.message); }, " ");
+  out << "},\n  \"output_vertices\": " << output_vertices << ",\n  \"output_faces\": " << output_faces
+      << ",\n  \"cut_edges\": " << result.cut_graph.cut_edges << ",\n  \"density\": " << solved.density
+      << ",\n  \"energy_first_pass\": " << solved.energy_first_pass << ",\n  \"energy\": " << solved.energy
+      << ",\n  \"flipped_faces\": " << solved.flipped_faces << ",\n  \"flipped_face_list\": ";
+  json_list(out, solved.flipped_face_indices, [&](std::size_t f) { out << f; }, " ");
+  out << ",\n  \"singularities_near_flips\": ";
+  json_list(out, solved.singularities_near_flips, [&](Mesh::Vertex_index v) { out << std::size_t(v); }, " ");
+  out << ",\n  \"flipped_faces_before_stiffening\": " << solved.flipped_faces_before_stiffening
+      << ",\n  \"stiffening_rounds\": " << solved.stiffening_rounds
+      << ",\n  \"untangle\": {\"enabled\": " << (U.enabled ? "true" : "false") << ", \"positive_index_vertices\": " << U.positive_index_vertices
+      << ", \"inverted_before\": " << U.inverted_before << ", \"inverted_after\": " << U.inverted_after
+      << ", \"min_det_before\": " << number(U.min_det_before) << ", \"min_det_after\": " << number(U.min_det_after)
+      << ", \"rounds\": " << U.rounds << ", \"iterations\": " << U.iterations << ", \"newton_steps\": " << U.newton_steps
+      << ", \"free_vertices\": " << U.free_vertices << ", \"budget_spent\": " << (U.budget_spent ? "true" : "false") << ", \"seconds\": " << number(U.seconds) << "}"
+      << ",\n  \"seam_max_error\": " << solved.seam_max_error << ",\n  \"gaps\": ";
+  json_list(out, solved.cut_paths, [&](const auto& P) {
+    out << "{\"edges\": " << P.halfedges.size() << ", \"matching\": " << P.matching << ", \"first_pass\": [" << P.gap_first_pass[0]
+        << ", " << P.gap_first_pass[1] << "], \"rounded\": [" << P.gap[0] << ", " << P.gap[1] << "]}";
+  });
+  out << ",\n  \"failed_checks\": ";
+  json_list(out, failed, [&](const std::string& f) { out << json_string(f); });
+  out << ",\n  \"timings\": {";
+  for(std::size_t i = 0; i < stages.size(); ++i) out << (i ? ", " : "") << json_string(stages[i].first) << ": " << stages[i].second;
+  out << "},\n  \"parameterization_timings\": {";
+  for(std::size_t i = 0; i < solved.timings.size(); ++i)
+    out << (i ? ", " : "") << json_string(solved.timings[i].first) << ": " << number(solved.timings[i].second);
+  out << "}\n}\n";
+  if(!out) throw QC::Invalid_input("cannot write the report '" + o.report + "'");
+}
+
 int run(const Options& o)
 {
   Stopwatch clock;
@@ -385,6 +561,7 @@ int run(const Options& o)
                                                QC::parameters::integer_singularities(o.integer_singularities),
                                                QC::parameters::rounding(o.rounding),
                                                QC::parameters::stiffening_rounds(o.stiffening),
+                                               QC::parameters::untangle(o.untangle),
                                                QC::parameters::positive_index_stars(!o.classic));
   progress.begin("parameterizing " + std::to_string(num_faces(mesh)) + " faces");
   const auto result = density > 0 ? QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::combine(options, QC::parameters::density(density)))
@@ -424,91 +601,14 @@ int run(const Options& o)
   }
   clock.stage("output");
 
-  // The input's singularities: those left in the map and the resolved stars, by input vertex.
-  std::vector<std::pair<std::size_t, int>> singularities; // (vertex, 4·ind)
-  for(const auto& s : solved.singularities) singularities.emplace_back(std::size_t(s.vertex), s.quarter_index);
-  for(const auto& s : result.stars) singularities.emplace_back(s.vertex, 4 * s.index);
-  std::sort(singularities.begin(), singularities.end());
-  long index_quarters = 0;
-  int count[4] = {0, 0, 0, 0};
-  for(const auto& s : singularities)
-  {
-    index_quarters += s.second;
-    ++count[int(QC::singularity_class(s.second))];
-  }
-  std::ostringstream index_sum;
-  index_sum << index_quarters / 4.0;
-  std::size_t quads = 0;
-  for(const auto& s : result.stars) quads += s.valence;
-  const std::size_t boundary_loops = cut.boundary_loops - result.stars.size(); // each star's hole is one loop
-
-  std::cout << source << ": " << input_vertices << " vertices, " << input_faces << " faces, "
-            << cut.components << " component(s), " << boundary_loops << " boundary loop(s), Euler characteristic "
-            << chi << "\n"
-            << "field " << o.field << " (symmetry " << symmetry << ", " << field.filled_faces
-            << " faces filled from neighbours)\n"
-            << singularities.size() << " singularities: " << count[int(QC::Singularity_class::fractional)]
-            << " fractional, " << count[int(QC::Singularity_class::negative_integer)] << " negative integer, "
-            << count[int(QC::Singularity_class::positive_integer)] << " positive integer; index sum "
-            << index_sum.str() << "\n"
-            << (o.classic ? std::string("classic QuadCover: positive-index vertices not resolved")
-                          : std::to_string(result.stars.size()) + " quad star(s), " + std::to_string(quads) + " quads, exact checks " +
-                              (result.check.ok() ? "passed" : std::to_string(result.check.failures.size()) + " failed"))
-            << "\n"
-            << "cut graph: " << cut.cut_edges << " edges, " << solved.cut_paths.size() << " cut paths\n"
-            << "parameterization: density " << solved.density << ", energy " << solved.energy_first_pass
-            << " (first pass) " << solved.energy << " (returned), " << solved.flipped_faces << " flipped triangles";
-  if(solved.stiffening_rounds > 0)
-    std::cout << " (" << solved.flipped_faces_before_stiffening << " before " << solved.stiffening_rounds
-              << " stiffening rounds)";
-  std::cout << ", seam error " << solved.seam_max_error << "\n";
+  const Summary summary = summarize(result, input_vertices, input_faces, chi);
+  print_summary(std::cout, o, source, field, symmetry, summary, result);
   for(const std::string* p : {&o.out, &o.tessellated, &o.svg, &o.png})
     if(!p->empty()) std::cout << "wrote " << *p << (p == &o.tessellated ? " (with its .mtl and _grid.png)" : "") << "\n";
-
+  const std::vector<std::string> failed = failed_checks(result, o);
   if(!o.report.empty())
   {
-    std::ofstream out(o.report);
-    if(!out) throw QC::Invalid_input("cannot write the report '" + o.report + "'");
-    out << "{\n  \"input\": " << json_string(source) << ",\n  \"field\": " << json_string(o.field)
-        << ",\n  \"symmetry_order\": " << symmetry << ",\n  \"filled_faces\": " << field.filled_faces
-        << ",\n  \"vertices\": " << input_vertices << ",\n  \"faces\": " << input_faces
-        << ",\n  \"components\": " << cut.components << ",\n  \"boundary_loops\": " << boundary_loops
-        << ",\n  \"euler_characteristic\": " << chi << ",\n  \"singularities\": [";
-    for(std::size_t i = 0; i < singularities.size(); ++i)
-      out << (i ? ",\n    " : "\n    ") << "{\"vertex\": " << singularities[i].first
-          << ", \"index\": " << singularities[i].second / 4.0 << "}";
-    out << (singularities.empty() ? "" : "\n  ") << "],\n  \"index_sum\": " << index_sum.str()
-        << ",\n  \"classic\": " << (o.classic ? "true" : "false") << ",\n  \"quad_stars\": [";
-    for(std::size_t i = 0; i < result.stars.size(); ++i)
-    {
-      const auto& st = result.stars[i];
-      out << (i ? ",\n    " : "\n    ") << "{\"vertex\": " << st.vertex << ", \"index\": " << st.index
-          << ", \"valence\": " << st.valence << ", \"period\": [" << st.period[0] << ", " << st.period[1] << "]}";
-    }
-    out << (result.stars.empty() ? "" : "\n  ") << "],\n  \"quad_star_checks\": {\"stars\": " << result.check.stars
-        << ", \"quads\": " << result.check.quads << ", \"failures\": [";
-    for(std::size_t i = 0; i < result.check.failures.size(); ++i)
-      out << (i ? ", " : "") << json_string(result.check.failures[i].message);
-    out << "]},\n  \"output_vertices\": " << num_vertices(mesh) << ",\n  \"output_faces\": " << num_faces(mesh)
-        << ",\n  \"cut_edges\": " << cut.cut_edges << ",\n  \"density\": " << solved.density
-        << ",\n  \"energy_first_pass\": " << solved.energy_first_pass << ",\n  \"energy\": " << solved.energy
-        << ",\n  \"flipped_faces\": " << solved.flipped_faces
-        << ",\n  \"flipped_faces_before_stiffening\": " << solved.flipped_faces_before_stiffening
-        << ",\n  \"stiffening_rounds\": " << solved.stiffening_rounds << ",\n  \"seam_max_error\": " << solved.seam_max_error
-        << ",\n  \"gaps\": [";
-    for(std::size_t i = 0; i < solved.cut_paths.size(); ++i)
-    {
-      const auto& P = solved.cut_paths[i];
-      out << (i ? ",\n    " : "\n    ") << "{\"edges\": " << P.halfedges.size() << ", \"matching\": " << P.matching
-          << ", \"first_pass\": [" << P.gap_first_pass[0] << ", " << P.gap_first_pass[1] << "], \"rounded\": ["
-          << P.gap[0] << ", " << P.gap[1] << "]}";
-    }
-    out << (solved.cut_paths.empty() ? "" : "\n  ") << "],\n  \"timings\": {";
-    const auto& st = clock.stages();
-    for(std::size_t i = 0; i < st.size(); ++i)
-      out << (i ? ", " : "") << json_string(st[i].first) << ": " << st[i].second;
-    out << "}\n}\n";
-    if(!out) throw QC::Invalid_input("cannot write the report '" + o.report + "'");
+    write_report(o, source, field, symmetry, summary, result, num_vertices(mesh), num_faces(mesh), failed, clock.stages());
     std::cout << "wrote " << o.report << "\n";
   }
   if(!o.output_folder.empty())
@@ -518,7 +618,8 @@ int run(const Options& o)
               << " (the built-in sphere: OBJ, tessellated OBJ, PNG, SVG, report; see --help for options)\n";
     std::free(here);
   }
-  return 0;
+  for(const std::string& f : failed) std::cerr << "quad_cover: check failed: " << f << "\n";
+  return failed.empty() ? 0 : 5;
 }
 
 } // namespace

@@ -28,9 +28,6 @@
 #include <string>
 #include <utility>
 #include <vector>
-#ifdef QC_UNTANGLE_DEBUG
-#include <iostream>
-#endif
 
 namespace CGAL {
 namespace Quad_cover {
@@ -82,6 +79,9 @@ struct Untangle_report
   int iterations = 0;               ///< steps of the regularisation `ε`
   int newton_steps = 0;             ///< Newton steps (one sparse factorization each)
   std::size_t free_vertices = 0;    ///< vertices of the widest free region
+  /// whether the stage stopped at its work limit (Newton steps over all movable unknowns, 40
+  /// times): where no fold-free map exists with the rounded transitions it gives up there
+  bool budget_spent = false;
   double seconds = 0;               ///< time of the stage
 };
 
@@ -610,13 +610,6 @@ private:
     internal::Untangler U(untangle_elements(s, w, extension), vertex_of_unknown_, M_->nv);
     internal::Untangle_options o;
     o.cholmod = solver_cholmod_;
-#ifdef QC_UNTANGLE_DEBUG
-    if(getenv("QC_EPS")) o.first_eps = atof(getenv("QC_EPS"));
-    if(getenv("QC_SIGMA")) o.sigma_floor = atof(getenv("QC_SIGMA"));
-    if(getenv("QC_NEWTON")) o.newton_steps = atoi(getenv("QC_NEWTON"));
-    if(getenv("QC_RADIUS")) o.first_radius = atof(getenv("QC_RADIUS"));
-    if(getenv("QC_PATIENCE")) o.patience = atoi(getenv("QC_PATIENCE"));
-#endif
     const internal::Untangle_result res = U.run(y, o);
     R.inverted_before = res.inverted_before;
     R.inverted_after = res.inverted_after;
@@ -626,6 +619,7 @@ private:
     R.iterations = res.iterations;
     R.newton_steps = res.newton_steps;
     R.free_vertices = res.free_vertices;
+    R.budget_spent = res.budget_spent;
     if(extension)
     {
       extension->inverted.clear();
@@ -1001,15 +995,7 @@ private:
     std::vector<int> quarter(std::size_t(M_->nv), 0);
     for(std::size_t i = 0; i < singularities_.size(); ++i) quarter[std::size_t(singular_index_[i])] = singularities_[i].quarter_index;
     const internal::Fixed_corner_checks checks(*M_, L_, forms_, vertex_of_unknown_, fixed_, quarter);
-#ifdef QC_UNTANGLE_DEBUG
-    std::cerr << "fixed-corner checks " << checks.size() << ", conflicts " << checks.conflicts(c) << "\n";
-#endif
-    const std::size_t left = checks.separate(c, yF);
-#ifdef QC_UNTANGLE_DEBUG
-    std::cerr << "conflicts after " << left << ", changed " << (c - yF.array().round().matrix()).cwiseAbs().sum() << "\n";
-#else
-    (void)left;
-#endif
+    checks.separate(c, yF);
   }
 
   // Largest violation of uv_R = J^r uv_L + d with one d per path (integral when rounded), over

@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -80,18 +81,19 @@ public:
   /// it lowers the number of conflicts. Returns the conflicts left.
   std::size_t separate(Eigen::VectorXd& c, const Eigen::VectorXd& yF) const
   {
-    std::vector<char> is_bad(checks_.size()), given_up(checks_.size(), 0);
+    std::vector<char> is_bad(checks_.size());
     std::size_t conflicts = 0;
-    for(std::size_t i = 0; i < checks_.size(); ++i) conflicts += (is_bad[i] = bad(checks_[i], c));
-    for(std::size_t i = 0; i < checks_.size() && conflicts > 0; ++i)
+    std::set<std::size_t> pending; // conflicts to try, the first one first
+    for(std::size_t i = 0; i < checks_.size(); ++i)
+      if((is_bad[i] = bad(checks_[i], c))) pending.insert(i), ++conflicts;
+    // Every move removes a conflict at least; a conflict without a move waits until a move
+    // near it (within the reach of its candidates) changes something.
+    while(!pending.empty() && conflicts > 0)
     {
-      if(!is_bad[i] || given_up[i]) continue;
+      const std::size_t i = *pending.begin();
+      pending.erase(pending.begin());
       std::vector<std::pair<int, int>> move;
-      if(!best_move(candidates(i, is_bad), c, yF, is_bad, move))
-      {
-        given_up[i] = 1;
-        continue;
-      }
+      if(!is_bad[i] || !best_move(candidates(i, is_bad), c, yF, is_bad, move)) continue;
       for(const auto& kd : move)
       {
         c[kd.first] += kd.second;
@@ -102,8 +104,11 @@ public:
           is_bad[j] = b;
         }
       }
-      std::fill(given_up.begin(), given_up.end(), 0); // what failed before may work now
-      i = std::size_t(-1);
+      for(const auto& kd : move)
+        for(std::size_t j : checks_of_[std::size_t(kd.first)])
+          for(int u : unknowns_of(j))
+            for(std::size_t k : checks_of_[std::size_t(u)])
+              if(is_bad[k]) pending.insert(k);
     }
     return conflicts;
   }

@@ -33,9 +33,6 @@
 #include <queue>
 #include <utility>
 #include <vector>
-#ifdef QC_UNTANGLE_DEBUG
-#include <iostream>
-#endif
 
 namespace CGAL {
 namespace Quad_cover {
@@ -76,7 +73,11 @@ struct Untangle_options
   int newton_steps = 2;     // Newton steps per ε
   double first_eps = 0.1;   // J is normalised (J = I is the ideal), and most of the map is untangled already
   double sigma_floor = 0.3; // the least relative decrease of ε per step
+  int distortion_steps = 4; // ε steps once nothing is inverted, for distortion
+  double relief_radius = 8; // extent of the distortion relief around the first inverted elements (0: none)
+  int relief_steps = 6;     // its barrier steps
   int patience = 12;        // steps without fewer inverted elements before a region is given up
+  double work_budget = 40;  // Newton steps over all movable unknowns, at most (the relief pass apart)
   bool cholmod = false;
 };
 
@@ -86,6 +87,7 @@ struct Untangle_result
   double min_det_before = 0, min_det_after = 0; // smallest det J (J = I is the ideal)
   int rounds = 0, iterations = 0, newton_steps = 0;
   std::size_t free_vertices = 0; // in the widest region
+  bool budget_spent = false;     // stopped by Untangle_options::work_budget
   std::vector<std::size_t> inverted; // the elements still inverted
 };
 
@@ -142,6 +144,7 @@ public:
   {
     Untangle_result R;
     std::vector<std::size_t> bad = inverted_elements(y);
+    const std::vector<std::size_t> first_bad = bad;
     R.inverted_before = bad.size();
     R.min_det_before = elements_.empty() ? 1 : min_det(y);
     // Rounds of wider regions while they lower the number of inverted elements; the best map
@@ -149,6 +152,8 @@ public:
     double radius = options.first_radius;
     Eigen::VectorXd best = y;
     std::size_t fewest = bad.size();
+    work_left_ = options.work_budget * double(std::count_if(vertex_of_unknown_.begin(), vertex_of_unknown_.end(),
+                                                            [](int v) { return v >= 0; }));
     for(int round = 0; round < options.rounds && !bad.empty(); ++round, radius *= 2)
     {
       const std::vector<int> region = grow(bad, radius);
@@ -156,29 +161,18 @@ public:
       ++R.rounds;
       for(const std::vector<int>& part : components(region)) minimize(y, part, options, R);
       bad = inverted_elements(y);
-#ifdef QC_UNTANGLE_DEBUG
-      std::cerr << "round " << round << " radius " << radius << " region " << region.size() << " inverted -> " << bad.size() << "\n";
-#endif
       const bool progress = bad.size() < fewest;
       if(progress)
       {
         best = y;
         fewest = bad.size();
       }
-      if(!progress || int(region.size()) >= nv_) break; // wider regions do not help, or everything was free
+      if(!progress || int(region.size()) >= nv_ || R.budget_spent) break; // wider regions do not help, or everything was free
     }
     y = best;
+    work_left_ = std::numeric_limits<double>::infinity(); // the relief pass is bounded by its steps
+    if(options.relief_radius > 0 && R.inverted_before > 0) relieve(y, first_bad, options, R);
     R.inverted = inverted_elements(y);
-#ifdef QC_UNTANGLE_DEBUG
-    for(std::size_t e : R.inverted)
-    {
-      std::cerr << "inverted " << e << " free terms:";
-      for(const Term& t : terms_[e]) std::cerr << " " << t.first << (vertex_of_unknown_[std::size_t(t.first)] >= 0 ? "v" : "i");
-      std::cerr << " corners:";
-      for(int i = 0; i < 3; ++i) std::cerr << " (" << value(elements_[e].corner[std::size_t(i)], y).transpose() << ")";
-      std::cerr << " det " << jacobian(e, y).determinant() << "\n";
-    }
-#endif
     R.inverted_after = R.inverted.size();
     R.min_det_after = elements_.empty() ? 1 : min_det(y);
     return R;
@@ -259,6 +253,25 @@ private:
     Vec4 j = Vec4::Zero();
     for(const Term& t : terms_[e]) j += y[t.first] * t.second;
     return j;
+  }
+
+  // Distortion relief: the untangled regions are small (the fold is undone where it is), so the
+  // map is squeezed there. A few barrier steps (ε tiny, nothing inverted in the energy, so that
+  // nothing inverts) over a wider region around the first inverted elements spread that out.
+  // The vertices of elements still inverted stay where they are.
+  void relieve(Eigen::VectorXd& y, const std::vector<std::size_t>& seeds, const Untangle_options& o, Untangle_result& R) const
+  {
+    std::vector<char> stuck(std::size_t(nv_), 0);
+    for(std::size_t e : inverted_elements(y))
+      for(int v : elements_[e].vertices) stuck[std::size_t(v)] = 1;
+    std::vector<int> region;
+    for(int v : grow(seeds, o.relief_radius))
+      if(!stuck[std::size_t(v)]) region.push_back(v);
+    Untangle_options relief = o;
+    relief.first_eps = 1e-9;
+    relief.max_iterations = o.relief_steps;
+    relief.distortion_steps = o.relief_steps;
+    for(const std::vector<int>& part : components(region)) minimize(y, part, relief, R);
   }
 
   // The vertices within `radius` (in the frame metric: about `radius` grid cells) of the
@@ -456,9 +469,16 @@ private:
     double eps = o.first_eps;
     int clean_iterations = 0, stalled = 0;
     std::size_t fewest = std::numeric_limits<std::size_t>::max();
+    Eigen::VectorXd best(Eigen::Index(P.unknown.size()));
     double mean_diag = 1;
     for(int it = 0; it < o.max_iterations; ++it)
     {
+      if(R.budget_spent)
+      {
+        if(fewest != std::numeric_limits<std::size_t>::max())
+          for(std::size_t i = 0; i < P.unknown.size(); ++i) y[P.unknown[i]] = best[Eigen::Index(i)];
+        break;
+      }
       ++R.iterations;
       const double E_prev = evaluate(P, y, eps, o.theta).F;
       for(int s = 0; s < o.newton_steps; ++s)
@@ -471,6 +491,12 @@ private:
           mean_diag = mean_diag > 0 ? mean_diag / double(P.H.rows()) : 1;
         }
         for(int i = 0; i < P.H.rows(); ++i) P.H.coeffRef(i, i) += 1e-9 * mean_diag;
+        if(work_left_ < double(P.unknown.size()))
+        {
+          R.budget_spent = true;
+          break;
+        }
+        work_left_ -= double(P.unknown.size());
         if(!solver.factorize(P.H, 0, analysed, {})) break;
         analysed = true;
         ++R.newton_steps;
@@ -495,24 +521,27 @@ private:
         if(!moved || alpha * step.cwiseAbs().maxCoeff() < 1e-12 * (1 + y.cwiseAbs().maxCoeff())) break;
       }
       const Sums S = evaluate(P, y, eps, o.theta);
-#ifdef QC_UNTANGLE_DEBUG
-      {
-        std::size_t ninv = 0;
-        for(std::size_t e : P.active) ninv += inverted(e, y);
-        std::cerr << "  it " << it << " eps " << eps << " E " << S.F << " detmin " << S.det_min << " inverted " << ninv
-                  << " free " << P.unknown.size() << " active " << P.active.size() << "\n";
-      }
-#endif
       // Done when nothing near the region is inverted (exactly) with some margin, after a few
       // steps for distortion.
       std::size_t now = 0;
       for(std::size_t e : P.active) now += inverted(e, y);
       const bool clean = now == 0 && S.det_min > 1e-6;
-      if(clean && (++clean_iterations >= 4 || std::abs(E_prev - S.F) <= 1e-4 * S.F)) break;
+      if(clean && (++clean_iterations >= o.distortion_steps || std::abs(E_prev - S.F) <= 1e-4 * S.F)) break;
       // Where no flip-free map exists with these transitions (cones too close for the grid), the
       // inverted elements stay and det J creeps to 0 with ε: the region is given up after a while.
-      if(now < fewest) { fewest = now; stalled = 0; }
-      else if(++stalled >= o.patience && eps < 1e-3) break;
+      if(now < fewest)
+      {
+        fewest = now;
+        stalled = 0;
+        for(std::size_t i = 0; i < P.unknown.size(); ++i) best[Eigen::Index(i)] = y[P.unknown[i]];
+      }
+      else if(++stalled >= o.patience && eps < 1e-3)
+      {
+        // back to the first iterate with the fewest inverted elements: the later ones only
+        // squeeze their neighbours harder
+        for(std::size_t i = 0; i < P.unknown.size(); ++i) y[P.unknown[i]] = best[Eigen::Index(i)];
+        break;
+      }
       // ε update (the paper's Algorithm 1)
       const double sigma = (std::max)(1 - S.F / E_prev, o.sigma_floor);
       const double mu = (1 - sigma) * chi(S.det_min, eps);
@@ -525,6 +554,7 @@ private:
   std::vector<int> vertex_of_unknown_;
   int nv_ = 0;
   std::vector<std::size_t> first_, incident_;
+  mutable double work_left_ = std::numeric_limits<double>::infinity(); // Untangle_options::work_budget
 };
 
 } // namespace internal

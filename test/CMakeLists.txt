@@ -27,10 +27,14 @@ if(TARGET quad_cover)
   cli_test(default_sphere 0 "2 singularities: 0 fractional, 0 negative integer, 2 positive integer; index sum 2"
            ARGS --report ${rep}/sphere.json REPORT ${rep}/sphere.json
            REPORT_REGEX "\"singularities\": \\[\n    {\"vertex\": 0, \"index\": 1},\n    {\"vertex\": 11, \"index\": 1}\n  \\],\n  \"index_sum\": 2,")
-  cli_test(sphere_quad_stars 0 "2 quad star\\(s\\), 10 quads, exact checks passed.*0 flipped triangles"
+  cli_test(sphere_quad_stars 0 "2 quad star\\(s\\), 10 quads \\(0 refined first, 0 vertices added\\), exact checks passed.*0 flipped triangles"
            ARGS --report ${rep}/stars.json REPORT ${rep}/stars.json
-           REPORT_REGEX "\"classic\": false,\n  \"quad_stars\": \\[\n    {\"vertex\": 0, \"index\": 1, \"valence\": 5, \"period\": \\[0, -?[1-9][0-9]*\\]},.*\"failures\": \\[\\]")
-  cli_test(sphere_classic 0 "classic QuadCover: positive-index vertices not resolved.*2544 flipped triangles" ARGS --classic)
+           REPORT_REGEX "\"classic\": false,\n  \"quad_stars\": \\[\n    {\"vertex\": 0, \"index\": 1, \"valence\": 5, \"period\": \\[0, -?[1-9][0-9]*\\], \"refined\": false},.*\"failures\": \\[\\].*\"failed_checks\": \\[\\]")
+  cli_test(sphere_classic 5 "classic QuadCover: positive-index vertices not resolved.*fold-over removal: not run.*2544 flipped triangles.*check failed: 2544 flipped triangle\\(s\\)" ARGS --classic)
+  cli_test(fold_overs_removed 0 "fold-over removal: [1-9][0-9]* -> 0 inverted elements.* 0 flipped triangles"
+           ARGS ${data}/skull_lowres.off --field curvature)
+  cli_test(no_untangle 5 "fold-over removal: off.* [1-9][0-9]* flipped triangles.*check failed: [1-9][0-9]* flipped triangle"
+           ARGS ${data}/skull_lowres.off --field curvature --no-untangle)
   cli_test(geodesic_field 0 "2 singularities: 0 fractional, 0 negative integer, 2 positive integer.*2 quad star\\(s\\).*exact checks passed"
            ARGS --field geodesic:0)
   cli_test(geodesic_bad_vertex 3 "vertex 99999 does not exist" ARGS --field geodesic:99999)

@@ -331,30 +331,166 @@ BOOST_AUTO_TEST_CASE(checker_rejects_broken_stars)
   BOOST_CHECK(has(collinear, QC::Quad_star_defect::collinear_corners));
 }
 
-// DESIGN §4.6: stars that share a face are refused, naming both vertices; the mesh is untouched.
-BOOST_AUTO_TEST_CASE(adjacent_stars_refused)
+namespace {
+
+// The planar direction field at angle Σ_i sign_i · atan2(p − c_i): index sign_i at each c_i.
+Mesh::Property_map<face_descriptor, Frame> field_with_indices(Mesh& m, const std::vector<std::pair<K::Point_3, int>>& centres)
 {
+  auto frames = frame_map(m);
+  for(auto f : faces(m))
   {
-    Mesh m = make_grid(20);
-    auto frames = field_with_extrema(m, K::Point_3(0, 0, 0), K::Point_3(0.1, 0, 0));
-    const Analysis a = analyze(m, 1);
-    BOOST_REQUIRE_EQUAL(count_positive(a.singularities), 2u);
+    const auto h = halfedge(f, m);
+    const K::Point_3 c = CGAL::centroid(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
+    double a = 0;
+    for(const auto& [p, sign] : centres) a += sign * std::atan2(c.y() - p.y(), c.x() - p.x());
+    frames[f] = Frame{K::Vector_3(std::cos(a), std::sin(a), 0), K::Vector_3(-std::sin(a), std::cos(a), 0)};
+  }
+  return frames;
+}
+
+// 4 · index per vertex index, for the singular vertices only.
+using Indices = std::map<std::size_t, int>;
+
+Indices field_indices(Mesh& m, int symmetry)
+{
+  Indices out;
+  for(const auto& s : analyze(m, symmetry).singularities) out[std::size_t(s.vertex)] = s.quarter_index;
+  return out;
+}
+
+Indices solved_indices(const Star_report& r)
+{
+  Indices out;
+  for(const auto& s : r.stars) out[std::size_t(s.vertex)] = 4 * s.index;
+  for(const auto& s : r.parameterization.singularities) out[std::size_t(s.vertex)] = s.quarter_index;
+  return out;
+}
+
+std::size_t vertex_at(const Mesh& m, const K::Point_3& p)
+{
+  for(auto v : vertices(m))
+    if(CGAL::squared_distance(m.point(v), p) < 1e-18) return std::size_t(v);
+  return std::size_t(-1);
+}
+
+// Solves `m` (untouched: the copying variant) and checks everything a resolved map must
+// satisfy, with the field's index at every input vertex kept and Poincaré–Hopf on every
+// component; returns the report.
+Star_report solve_and_check(Mesh& m, std::size_t stars, const std::string& what, int symmetry = 1)
+{
+  Star_report r;
+  BOOST_TEST_CONTEXT(what)
+  {
+    const Indices expected = field_indices(m, symmetry);
     const Mesh before = m;
-    UV uv = uv_map(m);
-    try
-    {
-      QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::symmetry_order(1));
-      BOOST_ERROR("adjacent stars accepted");
-    }
-    catch(const QC::Invalid_input& e)
-    {
-      BOOST_TEST_MESSAGE(e.what());
-      BOOST_CHECK(std::string(e.what()).find("share a face") != std::string::npos);
-      BOOST_CHECK(std::string(e.what()).find("(0 0 0)") != std::string::npos);
-      BOOST_CHECK(std::string(e.what()).find("(0.1 0 0)") != std::string::npos);
-    }
-    BOOST_CHECK_EQUAL(num_faces(m), num_faces(before));
+    Mesh out;
+    UV uv = uv_map(out);
+    r = QC::parameterize_with_quad_stars_into(m, m.property_map<face_descriptor, Frame>("f:frame").first, out, uv,
+                                              QC::parameters::symmetry_order(symmetry));
+    check_resolved(out, r, stars);
+    BOOST_CHECK(solved_indices(r) == expected);
+    BOOST_CHECK(!r.parameterization.index_sums.empty());
+    for(const auto& sum : r.parameterization.index_sums) BOOST_CHECK(sum.holds());
+    BOOST_CHECK_EQUAL(r.parameterization.flipped_faces, 0u);
+    BOOST_CHECK(CGAL::is_valid_polygon_mesh(out));
     BOOST_CHECK_EQUAL(num_vertices(m), num_vertices(before));
+    BOOST_CHECK_EQUAL(num_faces(m), num_faces(before));
+    BOOST_TEST_MESSAGE(what << ": " << r.stars.size() << " stars, " << r.refined_stars << " refined (" << r.refinement_vertices
+                            << " vertices added), " << r.parameterization.flipped_faces << " flipped");
+  }
+  return r;
+}
+
+} // namespace
+
+// DESIGN §4.6: stars that share a face are refined around them until each is a clean disk;
+// both indices are kept and both stars resolved; the input is untouched.
+BOOST_AUTO_TEST_CASE(adjacent_stars_are_refined_and_keep_their_indices)
+{
+  Mesh m = make_grid(20);
+  field_with_extrema(m, K::Point_3(0, 0, 0), K::Point_3(0.1, 0, 0)); // joined by an edge
+  const Indices f = field_indices(m, 1);
+  BOOST_REQUIRE_EQUAL(f.size(), 2u);
+  BOOST_REQUIRE_EQUAL(f.at(vertex_at(m, K::Point_3(0, 0, 0))), 4);
+  BOOST_REQUIRE_EQUAL(f.at(vertex_at(m, K::Point_3(0.1, 0, 0))), 4);
+  const Star_report r = solve_and_check(m, 2, "two +1 joined by an edge");
+  BOOST_CHECK_GE(r.refined_stars, 1u);
+  BOOST_CHECK_GT(r.refinement_vertices, 0u);
+}
+
+// A +1 whose ring holds a saddle (−1): the saddle stays a singularity of the map, reported at
+// its input vertex, instead of becoming a border vertex of the cut-open star.
+BOOST_AUTO_TEST_CASE(positive_star_with_a_saddle_on_its_ring)
+{
+  Mesh m = make_grid(20);
+  field_with_indices(m, {{K::Point_3(0, 0, 0), 1}, {K::Point_3(0.1, 0, 0), -1}});
+  const Indices f = field_indices(m, 1);
+  BOOST_REQUIRE_EQUAL(f.size(), 2u);
+  BOOST_REQUIRE_EQUAL(f.at(vertex_at(m, K::Point_3(0, 0, 0))), 4);
+  BOOST_REQUIRE_EQUAL(f.at(vertex_at(m, K::Point_3(0.1, 0, 0))), -4);
+  const Star_report r = solve_and_check(m, 1, "+1 with -1 on its ring");
+  BOOST_CHECK_EQUAL(r.refined_stars, 1u);
+  BOOST_REQUIRE_EQUAL(r.parameterization.singularities.size(), 1u);
+  BOOST_CHECK_EQUAL(std::size_t(r.parameterization.singularities[0].vertex), vertex_at(m, K::Point_3(0.1, 0, 0)));
+}
+
+// Five bumps two grid edges apart on a gentle bowl (the gradient of Σ exp(−|p − c_i|² / σ²)
+// − 0.01 |p|²): five +1 vertices with saddles between them, on each other's rings. Every star
+// is refined, all resolved, the saddles kept.
+BOOST_AUTO_TEST_CASE(cluster_of_five_positive_stars)
+{
+  Mesh m = make_grid(40);
+  const double d = 0.1;
+  const std::vector<K::Point_3> c{{0, 0, 0}, {d, 0, 0}, {-d, 0, 0}, {0, d, 0}, {0, -d, 0}};
+  auto frames = frame_map(m);
+  auto height = m.add_property_map<vertex_descriptor, double>("v:f", 0).first;
+  for(auto v : vertices(m))
+  {
+    const K::Point_3& p = m.point(v);
+    height[v] = -0.01 * (p.x() * p.x() + p.y() * p.y());
+    for(const auto& q : c) height[v] += std::exp(-CGAL::squared_distance(p, q) / 0.0016);
+  }
+  QC::frames_from_gradient(m, height, frames);
+  const Indices f = field_indices(m, 1);
+  std::size_t positive = 0, saddles = 0;
+  for(const auto& x : f) (x.second == 4 ? positive : saddles) += 1;
+  for(const auto& p : c) BOOST_REQUIRE_EQUAL(f.count(vertex_at(m, p)) ? f.at(vertex_at(m, p)) : 0, 4);
+  // the grid's diagonals add a +1/−1 pair on each side of the centre bump
+  BOOST_REQUIRE_GE(saddles, 4u);
+  BOOST_REQUIRE_EQUAL(positive, saddles + 1); // Σ ind = 1 inside the bowl
+  const Star_report r = solve_and_check(m, positive, "cluster of five +1");
+  BOOST_CHECK_EQUAL(r.refined_stars, positive);
+  BOOST_CHECK_EQUAL(r.parameterization.singularities.size(), saddles);
+}
+
+// The height fields of real meshes (issue of record: sums wrong, refusals, failed checks,
+// folds): every +1 resolved, every other index kept at its vertex, Poincaré–Hopf, no flip.
+BOOST_AUTO_TEST_CASE(height_fields_on_real_meshes)
+{
+  for(const std::string name : {"3holes.off", "torus.off", "fandisk.off", "spot.off", "demosthenes_lowres.off"})
+    for(const QC::Axis axis : {QC::Axis::x, QC::Axis::y, QC::Axis::z})
+    {
+      Mesh m = read_mesh(name);
+      auto frames = frame_map(m);
+      QC::height_frame_field(m, axis, frames);
+      std::size_t positive = 0;
+      for(const auto& x : field_indices(m, 1)) positive += x.second > 0;
+      solve_and_check(m, positive, name + " height:" + "xyz"[int(axis)]);
+    }
+}
+
+// The geodesic polar field (polar coordinates around a vertex) on a real mesh.
+BOOST_AUTO_TEST_CASE(geodesic_polar_field_on_real_meshes)
+{
+  for(const std::string name : {"spot.off", "skull_lowres.off"})
+  {
+    Mesh m = read_mesh(name);
+    auto frames = frame_map(m);
+    QC::geodesic_polar_frame_field(m, *vertices(m).begin(), frames);
+    std::size_t positive = 0;
+    for(const auto& x : field_indices(m, 1)) positive += x.second > 0;
+    BOOST_CHECK_GE(positive, 2u);
+    solve_and_check(m, positive, name + " geodesic:0");
   }
 }
 

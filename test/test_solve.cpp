@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <set>
 
 using UV = Mesh::Property_map<halfedge_descriptor, K::Point_2>;
 using Report = QC::Seamless_parameterizer<Mesh>::Report;
@@ -338,7 +339,9 @@ BOOST_AUTO_TEST_CASE(stiffening_does_not_add_flips_and_keeps_the_map_seamless)
 BOOST_AUTO_TEST_CASE(the_map_does_not_depend_on_the_vertex_order)
 {
   // The same surface with its vertices listed in reverse order (faces in the same order, each
-  // with the same first corner) gives the same texture coordinates at every face corner.
+  // with the same first corner) gives the same texture coordinates at every face corner, up to
+  // the fold-over removal (a nonconvex minimisation that floating-point rounding in the sparse
+  // solves can steer to another local minimum; it is off here).
   for(const std::string name : {"3holes.off", "demosthenes_lowres.off", "skull_lowres.off"})
   {
     const bool cross = name == "skull_lowres.off"; // N = 4 with many cones and cut-graph junctions
@@ -365,7 +368,8 @@ BOOST_AUTO_TEST_CASE(the_map_does_not_depend_on_the_vertex_order)
       else
         QC::height_frame_field(m, QC::Axis::y, frames);
       UV uv = uv_map(m);
-      reports.push_back(QC::parameterize(m, frames, uv, QC::parameters::symmetry_order(cross ? 4 : 1)));
+      reports.push_back(QC::parameterize(m, frames, uv, QC::parameters::combine(QC::parameters::symmetry_order(cross ? 4 : 1),
+                                                                                QC::parameters::untangle(false))));
       for(auto h : halfedges(m))
         if(!is_border(h, m))
         {
@@ -382,6 +386,105 @@ BOOST_AUTO_TEST_CASE(the_map_does_not_depend_on_the_vertex_order)
     }
     BOOST_TEST_CONTEXT(name) { BOOST_CHECK_LT(diff, 1e-9); }
   }
+}
+
+namespace {
+
+std::size_t independent_flips(const Mesh& m, const UV& uv)
+{
+  std::size_t n = 0;
+  for(auto f : faces(m))
+  {
+    const auto h = halfedge(f, m);
+    n += CGAL::orientation(uv[prev(h, m)], uv[h], uv[next(h, m)]) != CGAL::LEFT_TURN;
+  }
+  return n;
+}
+
+} // namespace
+
+// The fold-over removal stage on real meshes whose rounded maps fold: no flipped triangle left,
+// the map still seamless with the same gaps and singularities, the energy above the first pass.
+BOOST_AUTO_TEST_CASE(fold_overs_of_real_meshes_are_removed)
+{
+  for(const std::string name : {"skull_lowres.off", "fandisk.off", "bamboo_pen.off"})
+    BOOST_TEST_CONTEXT(name)
+    {
+      Mesh m = read_mesh(name);
+      auto frames = frame_map(m);
+      QC::curvature_frame_field(m, frames);
+      UV folded = m.add_property_map<halfedge_descriptor, K::Point_2>("h:folded").first;
+      UV uv = uv_map(m);
+      QC::Seamless_parameterizer<Mesh> p(m, frames);
+      const Report before = p.solve(folded, QC::parameters::untangle(false));
+      BOOST_REQUIRE_GT(before.flipped_faces, 0u); // otherwise this case tests nothing
+      const Report r = p.solve(uv);
+      BOOST_TEST_MESSAGE(name << ": " << before.flipped_faces << " -> " << r.flipped_faces << " flipped, energy "
+                              << before.energy << " -> " << r.energy << ", " << r.untangle.newton_steps << " Newton steps");
+      BOOST_CHECK(r.untangle.enabled);
+      BOOST_CHECK_EQUAL(r.untangle.inverted_after, 0u);
+      BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
+      BOOST_CHECK_EQUAL(independent_flips(m, uv), 0u);
+      BOOST_CHECK_GT(r.untangle.min_det_after, 0);
+      BOOST_CHECK(!r.untangle.budget_spent);
+      check_map(m, uv, r, true, name);
+      BOOST_REQUIRE_EQUAL(r.cut_paths.size(), before.cut_paths.size());
+      for(std::size_t i = 0; i < r.cut_paths.size(); ++i)
+        for(int c = 0; c < 2; ++c) BOOST_CHECK_EQUAL(r.cut_paths[i].gap[c], before.cut_paths[i].gap[c]);
+      BOOST_CHECK_EQUAL(r.singularities.size(), before.singularities.size());
+      for(const auto& sum : r.index_sums) BOOST_CHECK(sum.holds());
+    }
+}
+
+// Flips put into a good map by hand are removed by Seamless_parameterizer::untangle(), with the
+// transitions, the gaps and the cones (on integer points) of the solve kept.
+BOOST_AUTO_TEST_CASE(untangle_removes_injected_flips)
+{
+  Mesh m;
+  QC::make_icosphere(m, 4);
+  auto frames = frame_map(m);
+  QC::cube_projection_frame_field(m, frames);
+  UV uv = uv_map(m);
+  QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::integer_singularities(true));
+  const Report solved = p.solve(uv, QC::parameters::density(4.0));
+  BOOST_REQUIRE_EQUAL(solved.flipped_faces, 0u);
+  std::set<vertex_descriptor> cones;
+  for(const auto& s : solved.singularities) cones.insert(s.vertex);
+  // move the corners of a few vertices away from the cones by 1.5 grid cells
+  std::size_t moved = 0;
+  for(auto v : vertices(m))
+  {
+    if(std::size_t(v) % 397 != 5 || cones.count(v)) continue;
+    for(auto h : CGAL::halfedges_around_target(v, m))
+      if(!is_border(h, m)) uv[h] = K::Point_2(uv[h].x() + 1.5, uv[h].y() - 1.0);
+    ++moved;
+  }
+  BOOST_REQUIRE_GE(moved, 5u);
+  const std::size_t injected = independent_flips(m, uv);
+  BOOST_REQUIRE_GT(injected, 0u);
+  const Report r = p.untangle(uv);
+  BOOST_TEST_MESSAGE("injected " << injected << " flips at " << moved << " vertices -> " << r.flipped_faces);
+  BOOST_CHECK_GT(r.untangle.inverted_before, 0u);
+  BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
+  BOOST_CHECK_EQUAL(independent_flips(m, uv), 0u);
+  BOOST_CHECK_LT(r.seam_max_error, 1e-9);
+  BOOST_CHECK_LT(independent_seam_error(m, uv, r), 1e-9);
+  BOOST_REQUIRE_EQUAL(r.cut_paths.size(), solved.cut_paths.size());
+  for(std::size_t i = 0; i < r.cut_paths.size(); ++i)
+    for(int c = 0; c < 2; ++c) BOOST_CHECK_EQUAL(r.cut_paths[i].gap[c], solved.cut_paths[i].gap[c]);
+  for(auto v : cones)
+    for(auto h : CGAL::halfedges_around_target(v, m))
+    {
+      BOOST_CHECK_SMALL(uv[h].x() - std::round(uv[h].x()), 1e-9);
+      BOOST_CHECK_SMALL(uv[h].y() - std::round(uv[h].y()), 1e-9);
+    }
+  Mesh other;
+  QC::make_icosphere(other, 2);
+  auto other_frames = frame_map(other);
+  QC::cube_projection_frame_field(other, other_frames);
+  QC::Seamless_parameterizer<Mesh> fresh(other, other_frames);
+  UV other_uv = uv_map(other);
+  BOOST_CHECK_THROW(fresh.untangle(other_uv), QC::Invalid_input); // no solve() yet
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_to_the_solve_is_an_error_and_leaves_the_map)

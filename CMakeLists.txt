@@ -47,7 +47,8 @@ if(QUAD_COVER_WITH_CHOLMOD)
 endif()
 
 if(QUAD_COVER_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1: the numerical tests run several times faster than at -O0, and the checks stay exact
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -53,6 +53,18 @@ if(TARGET quad_cover)
   cli_test(quads 3 "face 0 of .* is not a triangle" ARGS ${data}/bamboo_pen_quads.off)
   cli_test(degenerate 3 "face [0-9]+ is degenerate" ARGS ${data}/capsule.off)
   cli_test(missing_file 3 "cannot open the mesh file" ARGS ${data}/no_such_mesh.off)
+  # Malformed mesh files (test/data/bad/README.md): one-line errors naming the line, exit code 3.
+  cli_test(bad_huge_count 3 "huge_count_1e9f.off, line 2: the header declares 1000000000 faces, but the file \\(122 bytes\\) can hold at most 10"
+           ARGS ${data}/bad/huge_count_1e9f.off)
+  cli_test(bad_polygon_size 3 "huge_polygon_size.off, line 9: a polygon of 1000000000000 corners" ARGS ${data}/bad/huge_polygon_size.off)
+  cli_test(bad_obj_index 3 "obj_index_huge.obj, line 14: vertex index 99999999999999999999999 out of range"
+           ARGS ${data}/bad/obj_index_huge.obj)
+  cli_test(bad_ply_header 3 "ply_property_before_element.ply, line 3: property before any element"
+           ARGS ${data}/bad/ply_property_before_element.ply)
+  cli_test(same_output 2 "--report and --out name the same file" ARGS --out ${rep}/same.obj --report ${rep}/same.obj)
+  cli_test(output_is_directory 3 "cannot write '.*': it is a directory" ARGS --out ${rep})
+  cli_test(density_beyond_double 3 "grid cells across the mesh; at most 1e12" ARGS --density 1e19 --svg ${rep}/never.svg)
+  cli_test(tessellation_too_large 3 "tessellation level 1024 would write about [0-9]+ MiB" ARGS --tessellated ${rep}/never.obj --tessellation 1024)
   cli_test(bad_field_file 3 "bad_field.txt, line 3: expected 3 or 6 numbers, found 4" ARGS ${data}/torus.off --field file:${data}/bad_field.txt)
   cli_test(short_field_file 3 "the field has 1 vectors for a mesh of 4608 faces" ARGS ${data}/torus.off --field file:${data}/one_vector.txt)
   cli_test(bad_symmetry 2 "--symmetry takes 1, 2 or 4" ARGS --symmetry 3)

@@ -8,6 +8,8 @@
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
@@ -425,4 +427,119 @@ BOOST_AUTO_TEST_CASE(reading_meshes_names_what_is_wrong)
   BOOST_CHECK_EQUAL(num_faces(m), n); // unchanged on failure
   QC::read_triangle_mesh(data_path("torus.off"), m);
   BOOST_CHECK_EQUAL(num_faces(m), 4608u);
+}
+
+namespace {
+
+// Writes `text` (bytes as given: CRLF and binary survive) to a file in the temporary folder.
+std::string temporary_file(const std::string& name, const std::string& text)
+{
+  const std::string path = (std::filesystem::temp_directory_path() / ("quad_cover_io_" + name)).string();
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// The octahedron of test/data/bad/, as lines "x y z" and "3 i j k" (0-based indices).
+const char* const octa_vertices[] = {"1 0 0", "-1 0 0", "0 1 0", "0 -1 0", "0 0 1", "0 0 -1"};
+const int octa_faces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+
+// Same vertex points and the same face cycles, in the same order.
+bool same_mesh(const Mesh& a, const Mesh& b)
+{
+  if(num_vertices(a) != num_vertices(b) || num_faces(a) != num_faces(b)) return false;
+  for(auto v : vertices(a))
+    if(a.point(v) != b.point(v)) return false;
+  for(auto f : faces(a))
+  {
+    std::vector<vertex_descriptor> ca, cb;
+    for(auto v : vertices_around_face(halfedge(f, a), a)) ca.push_back(v);
+    for(auto v : vertices_around_face(halfedge(f, b), b)) cb.push_back(v);
+    if(ca != cb) return false;
+  }
+  return true;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(malformed_mesh_files_name_the_line)
+{
+  // test/data/bad/ and its README: the file and the fragment of the expected message
+  const std::pair<const char*, const char*> bad[] = {
+    {"coord_letters.off", "line 8: '-1abc' is not a number"},
+    {"huge_count_1e8f.off", "line 2: the header declares 100000000 faces, but the file (65 bytes) can hold at most 3"},
+    {"huge_count_1e9f.off", "line 2: the header declares 1000000000 faces, but the file (122 bytes) can hold at most 10"},
+    {"huge_polygon_2e9.off", "line 9: a polygon of 2000000000 corners, but the line has 3 numbers"},
+    {"huge_polygon_neg.off", "line 9: the polygon size '-3' is not a positive integer"},
+    {"huge_polygon_size.off", "line 9: a polygon of 1000000000000 corners"},
+    {"index_float.off", "line 16: the vertex index '5.5' is not an integer"},
+    {"more_faces_than_declared.off", "line 16: more faces than the header declares (7)"},
+    {"obj_index_huge.obj", "line 14: vertex index 99999999999999999999999 out of range"},
+    {"ply_property_before_element.ply", "line 3: property before any element"},
+    {"ply_typo_element.ply", "line 3: 'elemnt' is not a PLY header line"},
+    {"plymut_m0022.ply", "line 2: expected 'format ascii|binary_little_endian|binary_big_endian 1.0'"},
+  };
+  Mesh m;
+  QC::make_icosphere(m, 1);
+  const std::size_t n = num_faces(m);
+  for(const auto& b : bad)
+  {
+    const std::string path = data_path(std::string("bad/") + b.first);
+    const std::string what = error_of([&] { QC::read_triangle_mesh(path, m); });
+    BOOST_CHECK_MESSAGE(what.find(path + ", " + b.second) != std::string::npos,
+                        b.first << ": message '" << what << "' lacks '" << b.second << "'");
+  }
+  BOOST_CHECK_EQUAL(num_faces(m), n); // unchanged on failure
+
+  std::string vertices, faces, obj;
+  for(const char* v : octa_vertices) vertices += std::string(v) + "\n";
+  for(const auto& f : octa_faces)
+    faces += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+  // truncated: the last face line is missing (long coordinates pass the size check)
+  std::string long_vertices;
+  for(const char* v : octa_vertices) long_vertices += std::string(v) + " # 0.000000000000000000000000000\n";
+  const std::string truncated = "OFF\n6 8 0\n" + long_vertices + faces.substr(0, faces.size() - 8);
+  BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(temporary_file("truncated.off", truncated), m); })
+                   .find("line 15: the file ends after 7 of the 8 faces the header declares"), std::string::npos);
+  std::string garbage;
+  for(int i = 0; i < 1024; ++i) garbage += char((i * 37) & 255);
+  BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(temporary_file("garbage.off", garbage), m); })
+                   .find("line 1: '\\x00%J"), std::string::npos);
+  BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(temporary_file("garbage.obj", garbage), m); })
+                   .find("line 1: '\\x00%J"), std::string::npos);
+  BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(temporary_file("garbage.ply", garbage), m); })
+                   .find("line 1: expected 'ply'"), std::string::npos);
+  BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(temporary_file("index.off", "OFF\n6 8 0\n" + vertices + "3 0 1 6\n" + faces), m); })
+                   .find("line 9: vertex index 6 out of range (the file has 6 vertices)"), std::string::npos);
+  BOOST_CHECK_EQUAL(num_faces(m), n);
+
+  // valid files: plain, CRLF with comments and blank lines, OBJ with i/j/k and negative indices
+  Mesh plain, crlf, commented, from_obj;
+  QC::read_triangle_mesh(temporary_file("plain.off", "OFF\n6 8 0\n" + vertices + faces), plain);
+  BOOST_CHECK_EQUAL(num_faces(plain), 8u);
+  std::string crlf_text = "OFF\n6 8 0\n" + vertices + faces;
+  for(std::size_t i = crlf_text.find('\n'); i != std::string::npos; i = crlf_text.find('\n', i + 2))
+    crlf_text.replace(i, 1, "\r\n");
+  QC::read_triangle_mesh(temporary_file("crlf.off", crlf_text), crlf);
+  BOOST_CHECK(same_mesh(plain, crlf));
+  QC::read_triangle_mesh(temporary_file("commented.off", "# an octahedron\nOFF # header\n\n6 8 0\n# vertices\n" + vertices +
+                                                           "\n# faces\n" + faces + "# end\n"), commented);
+  BOOST_CHECK(same_mesh(plain, commented));
+  obj = "# octahedron\r\nv 1 0 0\r\nv -1 0 0\r\nv 0 1 0\r\nvt 0 0\nvn 0 0 1\ng part\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n";
+  for(std::size_t i = 0; i < 8; ++i)
+  {
+    const int* f = octa_faces[i];
+    if(i == 0) obj += "f 1/1/1 3/1/1 5/1/1\n";
+    else if(i < 4) obj += "f " + std::to_string(f[0] + 1) + "//1 " + std::to_string(f[1] + 1) + "/1 " +
+                          std::to_string(f[2] + 1) + "\n";
+    else obj += "f " + std::to_string(f[0] - 6) + " " + std::to_string(f[1] - 6) + " " + std::to_string(f[2] - 6) + "\n";
+  }
+  QC::read_triangle_mesh(temporary_file("octa.obj", obj), from_obj);
+  BOOST_CHECK(same_mesh(plain, from_obj));
+  Mesh triangle_off, triangle_obj;
+  QC::read_triangle_mesh(temporary_file("triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), triangle_off);
+  QC::read_triangle_mesh(temporary_file("triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                                        "vn 0 0 1\nvn 0 0 1\nvn 0 0 1\nf 1/1/1 2/2/2 3/3/3\n"), triangle_obj);
+  BOOST_CHECK(same_mesh(triangle_off, triangle_obj));
+  BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(temporary_file("zero.obj", obj + "f 0 1 2\n"), m); })
+                   .find("line 19: vertex index 0 out of range"), std::string::npos);
 }

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -335,6 +336,46 @@ BOOST_AUTO_TEST_CASE(output_errors)
   Mesh empty;
   UV euv = empty.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
   BOOST_CHECK_THROW(QC::render_png(p, empty, euv), QC::Invalid_input);
+}
+
+// One policy for every output file: written through symbolic links (the link stays), never
+// replacing a special file, a directory refused, nothing partial left when a write fails, and
+// sizes bounded before writing.
+BOOST_AUTO_TEST_CASE(output_file_policy)
+{
+  namespace fs = std::filesystem;
+  const Solved_sphere& S = extended_sphere();
+  const fs::path dir = fs::path(out_path("policy"));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // through a link to an existing file, and to one that does not exist yet
+  const fs::path target = dir / "target.obj", link = dir / "link.obj", fresh = dir / "fresh.obj", fresh_link = dir / "fresh_link.obj";
+  { std::ofstream(target) << "old\n"; }
+  fs::create_symlink("target.obj", link);
+  fs::create_symlink("fresh.obj", fresh_link);
+  QC::write_obj(link.string(), S.m, S.uv);
+  QC::write_obj(fresh_link.string(), S.m, S.uv);
+  BOOST_CHECK(fs::is_symlink(fs::symlink_status(link)));
+  BOOST_CHECK(fs::is_symlink(fs::symlink_status(fresh_link)));
+  BOOST_CHECK_GT(fs::file_size(target), 100u);
+  BOOST_CHECK_GT(fs::file_size(fresh), 100u);
+  BOOST_CHECK(!fs::exists(dir / "target.obj.part"));
+  // a directory is refused; a link to a link to nothing cannot be resolved
+  BOOST_CHECK_THROW(QC::write_obj(dir.string(), S.m, S.uv), QC::Invalid_input);
+  fs::create_symlink("nothing.obj", dir / "second.obj");
+  fs::create_symlink("second.obj", dir / "first.obj");
+  BOOST_CHECK_THROW(QC::write_obj((dir / "first.obj").string(), S.m, S.uv), QC::Invalid_input);
+  // a device is written, not replaced: /dev/full fails every write
+  if(fs::exists("/dev/full"))
+  {
+    BOOST_CHECK_THROW(QC::write_obj("/dev/full", S.m, S.uv), QC::Invalid_input);
+    BOOST_CHECK_THROW(QC::render_png("/dev/full", S.m, S.uv), QC::Invalid_input);
+    BOOST_CHECK(fs::is_character_file("/dev/full"));
+  }
+  // a tessellation that would write more than 1 GiB is refused before writing
+  const fs::path big = dir / "big.obj";
+  BOOST_CHECK_THROW(QC::write_tessellated_obj(big.string(), S.m, S.uv, QC::parameters::tessellation_level(1024)), QC::Invalid_input);
+  BOOST_CHECK(!fs::exists(big) && !fs::exists(dir / "big.obj.part"));
 }
 
 // Genericity: a mesh with a vertex point map given explicitly (here the mesh's own, scaled

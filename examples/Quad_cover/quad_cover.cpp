@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -96,6 +97,8 @@ struct Options
   bool integer_singularities = false, classic = false, untangle = true;
   int stiffening = 0;
 };
+
+void check_distinct_outputs(const Options& o);
 
 Options parse(int argc, char** argv)
 {
@@ -257,19 +260,34 @@ Options parse(int argc, char** argv)
   else
     throw Usage_error("unknown field '" + o.field +
                       "' (height:AXIS, around:AXIS, geodesic:VERTEX, curvature, smooth[:W], file:PATH)");
+  check_distinct_outputs(o);
   return o;
 }
 
-// Fails early, before the solve, if an output file cannot be created (its folder is missing or
-// not writable); the writers themselves also check, and write through a temporary file.
+// Fails early, before the solve, if an output file cannot be written (a missing or read-only
+// folder, a directory, a broken link); the writers follow the same policy
+// (internal/output_file.h).
 void check_writable(const std::string& path)
 {
-  if(path.empty()) return;
-  const std::string probe = path + ".part";
-  std::ofstream test(probe);
-  if(!test) throw QC::Invalid_input("cannot write '" + path + "'");
-  test.close();
-  std::remove(probe.c_str());
+  if(!path.empty()) QC::internal::check_output_path(path);
+}
+
+// Two outputs that name the same file (after links and "..") would overwrite each other.
+void check_distinct_outputs(const Options& o)
+{
+  std::vector<std::pair<std::string, std::string>> files{{"--report", o.report}, {"--out", o.out}, {"--svg", o.svg}, {"--png", o.png}};
+  if(!o.tessellated.empty())
+  {
+    const auto companions = QC::internal::tessellated_companions(o.tessellated);
+    files.insert(files.end(), {{"--tessellated", o.tessellated}, {"--tessellated (its .mtl)", companions.first},
+                               {"--tessellated (its _grid.png)", companions.second}});
+  }
+  std::error_code ec;
+  for(std::size_t i = 0; i < files.size(); ++i)
+    for(std::size_t j = i + 1; j < files.size(); ++j)
+      if(!files[i].second.empty() && !files[j].second.empty() &&
+         std::filesystem::weakly_canonical(files[i].second, ec) == std::filesystem::weakly_canonical(files[j].second, ec))
+        throw Usage_error(files[i].first + " and " + files[j].first + " name the same file '" + files[j].second + "'");
 }
 
 // Progress on stderr for the stages that take more than about a second: those on meshes of
@@ -355,8 +373,10 @@ Summary summarize(const Result& result, std::size_t input_vertices, std::size_t 
   return S;
 }
 
+// A JSON number (null when not finite, which JSON cannot say).
 std::string number(double x)
 {
+  if(!std::isfinite(x)) return "null";
   std::ostringstream s;
   s << x;
   return s.str();
@@ -387,6 +407,7 @@ std::vector<std::string> failed_checks(const Result& result, const Options& o)
     failed.push_back(std::to_string(result.check.failures.size()) + " quad star check(s) failed, first: " + result.check.failures[0].message);
   if(!(P.seam_max_error <= 1e-9))
     failed.push_back("seam error " + number(P.seam_max_error) + (o.rounding == QC::Rounding::none ? "" : " (gaps not integral)"));
+  if(!std::isfinite(P.energy)) failed.push_back("the energy is not finite (the map's values overflow)");
   return failed;
 }
 
@@ -441,8 +462,8 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
 {
   const auto& solved = result.parameterization;
   const QC::Untangle_report& U = solved.untangle;
-  std::ofstream out(o.report);
-  if(!out) throw QC::Invalid_input("cannot write the report '" + o.report + "'");
+  QC::internal::Output_file file(o.report, "the report");
+  std::ostream& out = file.stream();
   out << "{\n  \"input\": " << json_string(source) << ",\n  \"field\": " << json_string(o.field)
       << ",\n  \"symmetry_order\": " << symmetry << ",\n  \"filled_faces\": " << field.filled_faces
       << ",\n  \"vertices\": " << S.input_vertices << ",\n  \"faces\": " << S.input_faces
@@ -464,8 +485,8 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
       << ",\n  \"quad_star_checks\": {\"stars\": " << result.check.stars << ", \"quads\": " << result.check.quads << ", \"failures\": ";
   json_list(out, result.check.failures, [&](const QC::Quad_star_failure& f) { out << json_string(f.message); }, " ");
   out << "},\n  \"output_vertices\": " << output_vertices << ",\n  \"output_faces\": " << output_faces
-      << ",\n  \"cut_edges\": " << result.cut_graph.cut_edges << ",\n  \"density\": " << solved.density
-      << ",\n  \"energy_first_pass\": " << solved.energy_first_pass << ",\n  \"energy\": " << solved.energy
+      << ",\n  \"cut_edges\": " << result.cut_graph.cut_edges << ",\n  \"density\": " << number(solved.density)
+      << ",\n  \"energy_first_pass\": " << number(solved.energy_first_pass) << ",\n  \"energy\": " << number(solved.energy)
       << ",\n  \"flipped_faces\": " << solved.flipped_faces << ",\n  \"flipped_face_list\": ";
   json_list(out, solved.flipped_face_indices, [&](std::size_t f) { out << f; }, " ");
   out << ",\n  \"singularities_near_flips\": ";
@@ -477,20 +498,20 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
       << ", \"min_det_before\": " << number(U.min_det_before) << ", \"min_det_after\": " << number(U.min_det_after)
       << ", \"rounds\": " << U.rounds << ", \"iterations\": " << U.iterations << ", \"newton_steps\": " << U.newton_steps
       << ", \"free_vertices\": " << U.free_vertices << ", \"budget_spent\": " << (U.budget_spent ? "true" : "false") << ", \"seconds\": " << number(U.seconds) << "}"
-      << ",\n  \"seam_max_error\": " << solved.seam_max_error << ",\n  \"gaps\": ";
+      << ",\n  \"seam_max_error\": " << number(solved.seam_max_error) << ",\n  \"gaps\": ";
   json_list(out, solved.cut_paths, [&](const auto& P) {
-    out << "{\"edges\": " << P.halfedges.size() << ", \"matching\": " << P.matching << ", \"first_pass\": [" << P.gap_first_pass[0]
-        << ", " << P.gap_first_pass[1] << "], \"rounded\": [" << P.gap[0] << ", " << P.gap[1] << "]}";
+    out << "{\"edges\": " << P.halfedges.size() << ", \"matching\": " << P.matching << ", \"first_pass\": [" << number(P.gap_first_pass[0])
+        << ", " << number(P.gap_first_pass[1]) << "], \"rounded\": [" << number(P.gap[0]) << ", " << number(P.gap[1]) << "]}";
   });
   out << ",\n  \"failed_checks\": ";
   json_list(out, failed, [&](const std::string& f) { out << json_string(f); });
   out << ",\n  \"timings\": {";
-  for(std::size_t i = 0; i < stages.size(); ++i) out << (i ? ", " : "") << json_string(stages[i].first) << ": " << stages[i].second;
+  for(std::size_t i = 0; i < stages.size(); ++i) out << (i ? ", " : "") << json_string(stages[i].first) << ": " << number(stages[i].second);
   out << "},\n  \"parameterization_timings\": {";
   for(std::size_t i = 0; i < solved.timings.size(); ++i)
     out << (i ? ", " : "") << json_string(solved.timings[i].first) << ": " << number(solved.timings[i].second);
   out << "}\n}\n";
-  if(!out) throw QC::Invalid_input("cannot write the report '" + o.report + "'");
+  file.commit();
 }
 
 int run(const Options& o)
@@ -632,7 +653,7 @@ int main(int argc, char** argv)
   }
   catch(const Usage_error& e)
   {
-    std::cerr << "quad_cover: " << e.what() << "\n" << usage;
+    std::cerr << "quad_cover: " << e.what() << " (quad_cover --help lists the options)\n";
     return 2;
   }
   catch(const QC::Invalid_input& e)

@@ -25,6 +25,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -79,8 +80,9 @@ struct Untangle_report
   int iterations = 0;               ///< steps of the regularisation `ε`
   int newton_steps = 0;             ///< Newton steps (one sparse factorization each)
   std::size_t free_vertices = 0;    ///< vertices of the widest free region
-  /// whether the stage stopped at its work limit (Newton steps over all movable unknowns, 40
-  /// times): where no fold-free map exists with the rounded transitions it gives up there
+  /// whether the stage stopped at its work limit (40 Newton steps over all movable unknowns, and
+  /// at least 2·10⁶ unknowns over all steps): where no fold-free map exists with the rounded
+  /// transitions it gives up there
   bool budget_spent = false;
   double seconds = 0;               ///< time of the stage
 };
@@ -176,6 +178,15 @@ double density_of(const NP& np, double diagonal)
     throw Invalid_input("the density and the target edge length must be positive and finite");
   const double s = has_length ? 1 / given_h : (has_density ? given_s : 50 / diagonal);
   if(!(s > 0) || !std::isfinite(s)) throw Invalid_input("the density (or target edge length) must be positive and finite");
+  // Integer grid points are exact in double precision up to 2^53; 1e12 cells across the mesh
+  // leave the map's values several digits of resolution below one cell.
+  if(s * diagonal > 1e12)
+  {
+    std::ostringstream m;
+    m << "the density " << s << " gives " << s * diagonal
+      << " grid cells across the mesh; at most 1e12 keep the integer grid exact in double precision";
+    throw Invalid_input(m.str());
+  }
   return s;
 }
 

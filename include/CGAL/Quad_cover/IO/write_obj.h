@@ -6,6 +6,7 @@
 /// Wavefront OBJ output of a mesh with per-corner texture coordinates.
 
 #include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/output_file.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -75,10 +76,9 @@ template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::paramete
 void write_obj(const std::string& path, const PolygonMesh& pm, const UVMap& uv,
                const NamedParameters& np = CGAL::parameters::default_values())
 {
-  std::ofstream out(path);
-  if(!out) throw Invalid_input("cannot write '" + path + "'");
-  write_obj(out, pm, uv, np);
-  if(!out) throw Invalid_input("cannot write '" + path + "'");
+  internal::Output_file file(path, "write_obj()");
+  write_obj(file.stream(), pm, uv, np);
+  file.commit();
 }
 
 } // namespace Quad_cover

@@ -18,6 +18,7 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -69,6 +70,19 @@ inline std::string file_name_of(const std::string& path)
 
 } // namespace internal
 
+namespace internal {
+
+// The material file and the grid texture written beside a tessellated OBJ: FILE.mtl, FILE_grid.png.
+inline std::pair<std::string, std::string> tessellated_companions(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  const auto slash = path.find_last_of("/\\");
+  const std::string stem = (dot == std::string::npos || (slash != std::string::npos && dot < slash)) ? path : path.substr(0, dot);
+  return {stem + ".mtl", stem + "_grid.png"};
+}
+
+} // namespace internal
+
 /// \ingroup PkgQuadCoverRef
 /// Writes the mesh with its texture as triangles only, so that any triangle renderer (MeshLab,
 /// Blender, a web viewer) shows the true map: every triangle as it is, and every degenerate quad
@@ -96,7 +110,8 @@ inline std::string file_name_of(const std::string& path)
 /// \param uv the corner texture coordinates of every face
 /// \param np `vertex_point_map`, `vertex_index_map`, `parameters::tessellation_level()` (default 8)
 /// \returns the paths and sizes written
-/// \throws Invalid_input for a tessellation level outside 1..1024, a face that is neither a
+/// \throws Invalid_input for a tessellation level outside 1..1024 or one that would write more
+///         than 1 GiB (estimated before writing), a face that is neither a
 ///         triangle nor a degenerate quad, a texture coordinate that is not finite, or a file
 ///         that cannot be written
 template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -111,18 +126,25 @@ Tessellated_obj_report write_tessellated_obj(const std::string& path, const Poly
   const int k = choose_parameter(get_parameter(np, internal_np::tessellation_level), 8);
   if(k < 1 || k > 1024) throw Invalid_input(std::string(who) + ": the tessellation level must be 1 to 1024, not " + std::to_string(k));
   internal::check_faces_and_uv(pm, uv, who);
+  // The file's size, estimated before writing (a quad: (k+1)² v and vt lines of about 130 bytes
+  // together, 2k² faces of about 45): at most 1 GiB.
+  {
+    double quads = 0;
+    for(auto f : faces(pm)) quads += CGAL::halfedges_around_face(halfedge(f, pm), pm).size() == 4;
+    const double bytes = 200.0 * double(num_faces(pm)) + quads * (130.0 * (k + 1.0) * (k + 1.0) + 90.0 * k * k);
+    if(bytes > 1024.0 * 1024.0 * 1024.0)
+      throw Invalid_input(std::string(who) + ": tessellation level " + std::to_string(k) + " would write about " +
+                          std::to_string(long(bytes / (1024.0 * 1024.0))) + " MiB for " + std::to_string(long(quads)) +
+                          " quads; the limit is 1024 MiB (use a lower level)");
+  }
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pm));
   const auto vim = CGAL::get_initialized_vertex_index_map(pm, np);
 
   Tessellated_obj_report report;
   report.obj = path;
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of("/\\");
-  const std::string stem = (dot == std::string::npos || (slash != std::string::npos && dot < slash)) ? path : path.substr(0, dot);
-  report.mtl = stem + ".mtl";
-  report.texture = stem + "_grid.png";
+  std::tie(report.mtl, report.texture) = internal::tessellated_companions(path);
 
-  internal::Atomic_file obj(path, who);
+  internal::Output_file obj(path, who);
   std::ostream& out = obj.stream();
   out.precision(17);
   out << "# QuadCover parameterization: triangles, and each degenerate quad as " << k << " x " << k
@@ -201,7 +223,7 @@ Tessellated_obj_report write_tessellated_obj(const std::string& path, const Poly
     out << "f " << v_list[i] << '/' << vt_list[i] << ' ' << v_list[i + 1] << '/' << vt_list[i + 1] << ' ' << v_list[i + 2] << '/'
         << vt_list[i + 2] << '\n';
 
-  internal::Atomic_file mtl(report.mtl, who);
+  internal::Output_file mtl(report.mtl, who);
   mtl.stream() << "# QuadCover parameterization: the unit grid as a repeated texture\nnewmtl quad_cover_grid\n"
                << "Ka 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd " << internal::file_name_of(report.texture) << '\n';
   internal::write_grid_texture(report.texture, 256, who);

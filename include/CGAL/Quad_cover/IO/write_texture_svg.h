@@ -32,7 +32,7 @@ struct Texture_svg_report
   std::size_t cut_edges = 0;      ///< halfedges drawn as cut (each side of a seam once)
   std::size_t singularities = 0;  ///< singularities marked
   std::size_t grid_lines = 0;     ///< integer grid lines drawn (every `grid_step`-th)
-  long grid_step = 1;             ///< 1, or larger when the domain spans more than 400 units
+  double grid_step = 1;           ///< 1, or a larger integer when the domain spans more than 400 units
 };
 
 /// \ingroup PkgQuadCoverRef
@@ -98,7 +98,7 @@ Texture_svg_report write_texture_svg(const std::string& path, const PolygonMesh&
   report.height = dv * scale;
   const double line = std::max(0.3, std::min(1.0, 2000.0 / std::sqrt(double(num_faces(pm)) + 1) / 40)); // stroke width
 
-  internal::Atomic_file file(path, who);
+  internal::Output_file file(path, who);
   std::ostream& out = file.stream();
   out.setf(std::ios::fixed);
   out.precision(3);
@@ -130,12 +130,15 @@ Texture_svg_report write_texture_svg(const std::string& path, const PolygonMesh&
   }
   out << "</g>\n<g id=\"grid\" class=\"grid\">\n";
   const double range = std::max(umax - umin, vmax - vmin);
-  report.grid_step = std::max(1L, long(std::ceil(range / 400)));
-  const long s = report.grid_step;
-  for(long i = long(std::ceil(umin / s)) * s; i <= umax; i += s, ++report.grid_lines)
-    out << "<line x1=\"" << X(double(i)) << "\" y1=\"0\" x2=\"" << X(double(i)) << "\" y2=\"" << report.height << "\"/>\n";
-  for(long j = long(std::ceil(vmin / s)) * s; j <= vmax; j += s, ++report.grid_lines)
-    out << "<line x1=\"0\" y1=\"" << Y(double(j)) << "\" x2=\"" << report.width << "\" y2=\"" << Y(double(j)) << "\"/>\n";
+  // At most about 400 lines per direction, whatever the range (steps and positions in double:
+  // the coordinates may exceed any integer type).
+  report.grid_step = std::max(1.0, std::ceil(range / 400));
+  const double s = report.grid_step;
+  const double u0 = std::ceil(umin / s), v0 = std::ceil(vmin / s);
+  for(double k = 0; k <= 401 && (u0 + k) * s <= umax; ++k, ++report.grid_lines)
+    out << "<line x1=\"" << X((u0 + k) * s) << "\" y1=\"0\" x2=\"" << X((u0 + k) * s) << "\" y2=\"" << report.height << "\"/>\n";
+  for(double k = 0; k <= 401 && (v0 + k) * s <= vmax; ++k, ++report.grid_lines)
+    out << "<line x1=\"0\" y1=\"" << Y((v0 + k) * s) << "\" x2=\"" << report.width << "\" y2=\"" << Y((v0 + k) * s) << "\"/>\n";
   out << "</g>\n<g id=\"cut\">\n";
   for(auto h : halfedges(pm))
   {

@@ -8,6 +8,7 @@
 // read off its texture coordinates.
 
 #include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/output_file.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -196,39 +197,6 @@ inline std::string index_label(int quarters)
   if(den > 1) s += "/" + std::to_string(den);
   return s;
 }
-
-// Writes a file through a temporary next to it, renamed into place once complete, so that a
-// failure never leaves a partial file under the final name.
-class Atomic_file
-{
-public:
-  Atomic_file(const std::string& path, const char* who, std::ios::openmode mode = std::ios::out)
-    : path_(path), tmp_(path + ".part"), who_(who), out_(tmp_, mode)
-  {
-    if(!out_) throw Invalid_input(std::string(who_) + ": cannot write '" + path_ + "'");
-  }
-  ~Atomic_file()
-  {
-    if(!done_) { out_.close(); std::remove(tmp_.c_str()); }
-  }
-  std::ostream& stream() { return out_; }
-  void commit()
-  {
-    out_.close();
-    if(!out_ || std::rename(tmp_.c_str(), path_.c_str()) != 0)
-    {
-      std::remove(tmp_.c_str());
-      throw Invalid_input(std::string(who_) + ": cannot write '" + path_ + "'");
-    }
-    done_ = true;
-  }
-
-private:
-  std::string path_, tmp_;
-  const char* who_;
-  std::ofstream out_;
-  bool done_ = false;
-};
 
 } // namespace internal
 } // namespace Quad_cover

@@ -28,7 +28,7 @@ struct Rgb_image
 
 inline void write_png(const std::string& path, Rgb_image& image, const char* who)
 {
-  Atomic_file file(path, who, std::ios::out | std::ios::binary);
+  Output_file file(path, who, std::ios::out | std::ios::binary);
   try
   {
     auto view = boost::gil::interleaved_view(std::size_t(image.width), std::size_t(image.height),

@@ -77,7 +77,8 @@ struct Untangle_options
   double relief_radius = 8; // extent of the distortion relief around the first inverted elements (0: none)
   int relief_steps = 6;     // its barrier steps
   int patience = 12;        // steps without fewer inverted elements before a region is given up
-  double work_budget = 40;  // Newton steps over all movable unknowns, at most (the relief pass apart)
+  double work_budget = 40;  // Newton steps over all movable unknowns, at most (the relief pass apart),
+  double least_work = 2e6;  // but never less than this many unknowns over all Newton steps (small meshes)
   bool cholmod = false;
 };
 
@@ -152,8 +153,9 @@ public:
     double radius = options.first_radius;
     Eigen::VectorXd best = y;
     std::size_t fewest = bad.size();
-    work_left_ = options.work_budget * double(std::count_if(vertex_of_unknown_.begin(), vertex_of_unknown_.end(),
-                                                            [](int v) { return v >= 0; }));
+    work_left_ = (std::max)(options.least_work,
+                            options.work_budget * double(std::count_if(vertex_of_unknown_.begin(), vertex_of_unknown_.end(),
+                                                                       [](int v) { return v >= 0; })));
     for(int round = 0; round < options.rounds && !bad.empty(); ++round, radius *= 2)
     {
       const std::vector<int> region = grow(bad, radius);

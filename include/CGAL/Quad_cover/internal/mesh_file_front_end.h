@@ -1,0 +1,603 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_INTERNAL_MESH_FILE_FRONT_END_H
+#define CGAL_QUAD_COVER_INTERNAL_MESH_FILE_FRONT_END_H
+
+// Strict readers for ASCII OFF and OBJ polygon soups, and a check of PLY headers before CGAL's
+// PLY reader sees them. Every fault is an Invalid_input "PATH, line N: what is wrong", and no
+// count declared in a file is used to allocate more than the file can hold.
+
+#include <CGAL/Quad_cover/errors.h>
+
+#include <cctype>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+namespace internal {
+
+// The smallest records of an ASCII OFF file, "0 0 0\n" and "3 0 1 2\n": a declared count is
+// checked against the file size with them before anything is allocated.
+constexpr std::uintmax_t min_OFF_vertex_bytes = 6;
+constexpr std::uintmax_t min_OFF_face_bytes = 8;
+// Numbers tolerated after the coordinates of a vertex or the indices of a face: a color (1, 3
+// or 4 numbers, as in COFF files, which CGAL's OFF reader also accepts).
+constexpr std::size_t max_OFF_color_numbers = 4;
+
+/// The extension of `path` in lower case ("" if it has none), as CGAL's readers dispatch on it.
+inline std::string lower_case_extension(const std::string& path)
+{
+  const std::size_t dot = path.rfind('.');
+  if(dot == std::string::npos || path.find('/', dot) != std::string::npos) return std::string();
+  std::string ext = path.substr(dot + 1);
+  for(char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+/// The size of the file in bytes (0 if it is not a regular, seekable file).
+inline std::uintmax_t file_size(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  const std::streamoff n = in ? std::streamoff(in.tellg()) : std::streamoff(-1);
+  return n < 0 ? 0 : std::uintmax_t(n);
+}
+
+/// A token of the file as a message shows it: at most 40 bytes, bytes that are not printable
+/// ASCII (and the backslash) escaped as \xHH, so that the message stays one readable line.
+inline std::string shown(const std::string& token)
+{
+  static const char* hex = "0123456789abcdef";
+  std::string s;
+  for(std::size_t i = 0; i < token.size() && i < 40; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    if(c >= 0x20 && c < 0x7f && c != '\\') s += char(c);
+    else { s += "\\x"; s += hex[c >> 4]; s += hex[c & 15]; }
+  }
+  if(token.size() > 40) s += "...";
+  return s;
+}
+
+/// Parses the whole token as a real number with strtod (which accepts inf and nan: non-finite
+/// points are left to the checks of the algorithms).
+inline bool parse_real(const std::string& token, double& x)
+{
+  const char* begin = token.c_str();
+  char* end = nullptr;
+  x = std::strtod(begin, &end);
+  return !token.empty() && end == begin + token.size();
+}
+
+enum class Integer_token { ok, not_integer, too_large };
+
+/// Parses the whole token as a decimal integer with an optional sign; `too_large` when its
+/// magnitude exceeds 10^18 (more than any file can count).
+inline Integer_token parse_integer(const std::string& token, long long& value)
+{
+  std::size_t i = (!token.empty() && (token[0] == '-' || token[0] == '+')) ? 1 : 0;
+  if(i == token.size()) return Integer_token::not_integer;
+  const bool negative = token[0] == '-';
+  unsigned long long magnitude = 0;
+  bool too_large = false;
+  for(; i < token.size(); ++i)
+  {
+    if(token[i] < '0' || token[i] > '9') return Integer_token::not_integer;
+    if(magnitude > 100000000000000000ULL) too_large = true; // stays above 10^18 from here on
+    else magnitude = 10 * magnitude + unsigned(token[i] - '0');
+  }
+  if(too_large || magnitude > 1000000000000000000ULL) return Integer_token::too_large;
+  value = negative ? -static_cast<long long>(magnitude) : static_cast<long long>(magnitude);
+  return Integer_token::ok;
+}
+
+/// The lines of a text file, numbered from 1, split into whitespace-separated tokens. The line
+/// end (LF or CRLF) is dropped, and so is everything after `#` when `hash_comments` is set.
+class Text_lines
+{
+public:
+  Text_lines(const std::string& path, bool hash_comments)
+    : path_(path), in_(path, std::ios::binary), hash_comments_(hash_comments)
+  {}
+
+  /// Reads the next line; false at the end of the file.
+  bool next_line()
+  {
+    tokens_.clear();
+    if(!std::getline(in_, line_)) return false;
+    ++number_;
+    split();
+    return true;
+  }
+
+  /// Reads the next line that has a token (skipping blank and comment lines); false at the end.
+  bool next_content_line()
+  {
+    while(next_line())
+      if(!tokens_.empty()) return true;
+    return false;
+  }
+
+  const std::vector<std::string>& tokens() const { return tokens_; }
+  std::size_t number() const { return number_; }
+  /// The byte offset after the last line read.
+  std::uintmax_t offset() { return std::uintmax_t(std::streamoff(in_.tellg())); }
+  /// The error "PATH, line N: what" for the last line read.
+  Invalid_input error(const std::string& what) const { return error_at(number_, what); }
+  Invalid_input error_at(std::size_t line, const std::string& what) const
+  { return Invalid_input(path_ + ", line " + std::to_string(line) + ": " + what); }
+
+private:
+  void split()
+  {
+    std::string token;
+    for(char c : line_)
+    {
+      if(hash_comments_ && c == '#') break;
+      if(std::isspace(static_cast<unsigned char>(c)))
+      {
+        if(!token.empty()) tokens_.push_back(token);
+        token.clear();
+      }
+      else token += c;
+    }
+    if(!token.empty()) tokens_.push_back(token);
+  }
+
+  std::string path_;
+  std::ifstream in_;
+  bool hash_comments_;
+  std::string line_;
+  std::vector<std::string> tokens_;
+  std::size_t number_ = 0;
+};
+
+// ------------------------------------------------------------------------------------------
+// OFF
+
+/// The numbers a vertex line may hold after its coordinates, from the header keyword
+/// `[ST][C][N]OFF`: a color always (CGAL ignores it unless the header says C), 3 more for
+/// normals (N) and 3 more for texture coordinates (ST). Returns false for the variants left to
+/// CGAL's reader (homogeneous `4OFF`, `nOFF`, `SKEL`); throws if it is no OFF header at all.
+inline bool OFF_vertex_extras(const Text_lines& lines, const std::string& keyword, std::size_t& extras)
+{
+  std::size_t j = 0;
+  extras = max_OFF_color_numbers;
+  if(keyword.compare(0, 2, "ST") == 0) { extras += 3; j += 2; }
+  if(j < keyword.size() && keyword[j] == 'C') ++j;
+  if(j < keyword.size() && keyword[j] == 'N') { extras += 3; ++j; }
+  bool ours = true;
+  if(j < keyword.size() && keyword[j] == '4') { ours = false; ++j; }
+  if(j < keyword.size() && keyword[j] == 'n') { ours = false; ++j; }
+  const std::string rest = keyword.substr(j);
+  if(rest == "SKEL") return false;
+  if(rest != "OFF")
+    throw lines.error("'" + shown(keyword) + "' is not an OFF header (OFF, COFF, NOFF, CNOFF, STOFF, ...)");
+  return ours;
+}
+
+/// Reads a count of the OFF counts line: a non-negative integer; one too large to fit is
+/// returned as UINTMAX_MAX for the size check to refuse.
+inline std::uintmax_t OFF_count(const Text_lines& lines, const std::string& token, const std::string& what)
+{
+  long long n = 0;
+  const Integer_token r = parse_integer(token, n);
+  if(r == Integer_token::too_large && token[0] != '-') return UINTMAX_MAX;
+  if(r != Integer_token::ok || n < 0)
+    throw lines.error("the " + what + " count '" + shown(token) + "' is not a non-negative integer");
+  return std::uintmax_t(n);
+}
+
+/// Refuses declared counts of vertices and faces that a file of `bytes` bytes cannot hold.
+inline void check_OFF_counts(const Text_lines& lines, std::uintmax_t nv, std::uintmax_t nf, std::uintmax_t bytes)
+{
+  const std::uintmax_t max_vertices = bytes / min_OFF_vertex_bytes;
+  if(nv > max_vertices)
+    throw lines.error("the header declares " + (nv == UINTMAX_MAX ? std::string("more than 10^18") : std::to_string(nv)) +
+                      " vertices, but the file (" + std::to_string(bytes) + " bytes) can hold at most " +
+                      std::to_string(max_vertices));
+  const std::uintmax_t max_faces = (bytes - nv * min_OFF_vertex_bytes) / min_OFF_face_bytes;
+  if(nf > max_faces)
+    throw lines.error("the header declares " + (nf == UINTMAX_MAX ? std::string("more than 10^18") : std::to_string(nf)) +
+                      " faces, but the file (" + std::to_string(bytes) + " bytes) can hold at most " +
+                      std::to_string(max_faces) + " after its " + std::to_string(nv) + " vertices");
+}
+
+/// Parses the vertex line just read: 3 coordinates, then at most `extras` numbers.
+template <class Point>
+Point OFF_vertex(const Text_lines& lines, std::size_t extras)
+{
+  const std::vector<std::string>& t = lines.tokens();
+  if(t.size() < 3 || t.size() > 3 + extras)
+    throw lines.error("expected a vertex (3 coordinates and at most " + std::to_string(extras) +
+                      " more numbers), found " + std::to_string(t.size()) + " tokens");
+  double x[3] = {0, 0, 0};
+  for(std::size_t i = 0; i < t.size(); ++i)
+  {
+    double d = 0;
+    if(!parse_real(t[i], d)) throw lines.error("'" + shown(t[i]) + "' is not a number");
+    if(i < 3) x[i] = d;
+  }
+  return Point(x[0], x[1], x[2]);
+}
+
+/// Parses the face line just read: its size k, k vertex indices in [0, nv), then at most a
+/// color. The size is bounded by the tokens of the line, so it never drives an allocation.
+inline std::vector<std::size_t> OFF_face(const Text_lines& lines, std::size_t nv)
+{
+  const std::vector<std::string>& t = lines.tokens();
+  long long k = 0;
+  const Integer_token r = parse_integer(t[0], k);
+  if(r == Integer_token::not_integer || (r == Integer_token::ok && k <= 0) || t[0][0] == '-')
+    throw lines.error("the polygon size '" + shown(t[0]) + "' is not a positive integer");
+  if(r == Integer_token::too_large || std::size_t(k) > t.size() - 1)
+    throw lines.error("a polygon of " + shown(t[0]) + " corners, but the line has " +
+                      std::to_string(t.size() - 1) + " numbers after its size");
+  const std::size_t corners = std::size_t(k);
+  if(t.size() - 1 - corners > max_OFF_color_numbers)
+    throw lines.error(std::to_string(t.size() - 1 - corners) + " numbers after the " + std::to_string(corners) +
+                      " vertex indices (at most " + std::to_string(max_OFF_color_numbers) + ", a color, are allowed)");
+  std::vector<std::size_t> face(corners);
+  for(std::size_t c = 0; c < corners; ++c)
+  {
+    long long v = 0;
+    const Integer_token ri = parse_integer(t[c + 1], v);
+    if(ri == Integer_token::not_integer)
+      throw lines.error("the vertex index '" + shown(t[c + 1]) + "' is not an integer");
+    if(ri == Integer_token::too_large || v < 0 || std::uintmax_t(v) >= nv)
+      throw lines.error("vertex index " + shown(t[c + 1]) + " out of range (the file has " + std::to_string(nv) +
+                        " vertices)");
+    face[c] = std::size_t(v);
+  }
+  for(std::size_t i = corners + 1; i < t.size(); ++i)
+  {
+    double d = 0;
+    if(!parse_real(t[i], d)) throw lines.error("'" + shown(t[i]) + "' is not a number");
+  }
+  return face;
+}
+
+/// Reads an ASCII OFF file (`[ST][C][N]OFF`, counts on the header line or the next one, `#`
+/// comments, blank lines, CRLF) into a polygon soup in the file's order. Returns false, with
+/// nothing read, for the variants left to CGAL's reader (`OFF BINARY`, `4OFF`, `nOFF`, `SKEL`).
+/// \throws Invalid_input naming the line of the first fault.
+template <class Point>
+bool read_OFF_soup(const std::string& path, std::vector<Point>& points,
+                   std::vector<std::vector<std::size_t>>& polygons)
+{
+  Text_lines lines(path, true);
+  if(!lines.next_content_line()) throw Invalid_input(path + ": the file is empty (no OFF header)");
+  std::size_t extras = 0;
+  if(!OFF_vertex_extras(lines, lines.tokens()[0], extras)) return false;
+  std::vector<std::string> counts(lines.tokens().begin() + 1, lines.tokens().end());
+  if(!counts.empty() && counts[0] == "BINARY") return false;
+  if(counts.empty())
+  {
+    if(!lines.next_content_line()) throw lines.error("the file ends before the counts line 'nv nf ne'");
+    counts = lines.tokens();
+  }
+  if(counts.size() != 2 && counts.size() != 3)
+    throw lines.error("expected the counts 'nv nf ne', found " + std::to_string(counts.size()) + " tokens");
+  const std::uintmax_t nv = OFF_count(lines, counts[0], "vertex");
+  const std::uintmax_t nf = OFF_count(lines, counts[1], "face");
+  if(counts.size() == 3) OFF_count(lines, counts[2], "edge");
+  check_OFF_counts(lines, nv, nf, file_size(path));
+
+  std::vector<Point> pts;
+  pts.reserve(std::size_t(nv));
+  for(std::size_t i = 0; i < nv; ++i)
+  {
+    if(!lines.next_content_line())
+      throw lines.error("the file ends after " + std::to_string(i) + " of the " + std::to_string(nv) +
+                        " vertices the header declares");
+    pts.push_back(OFF_vertex<Point>(lines, extras));
+  }
+  std::vector<std::vector<std::size_t>> faces;
+  faces.reserve(std::size_t(nf));
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    if(!lines.next_content_line())
+      throw lines.error("the file ends after " + std::to_string(f) + " of the " + std::to_string(nf) +
+                        " faces the header declares");
+    faces.push_back(OFF_face(lines, std::size_t(nv)));
+  }
+  if(lines.next_content_line())
+    throw lines.error("more faces than the header declares (" + std::to_string(nf) + ")");
+  points = std::move(pts);
+  polygons = std::move(faces);
+  return true;
+}
+
+// ------------------------------------------------------------------------------------------
+// OBJ
+
+/// The vertex index of an OBJ face corner `i`, `i/j`, `i/j/k` or `i//k`, 0-based: positive
+/// indices count from 1, negative ones back from the last vertex read (`seen` of them). An
+/// index beyond `seen` may refer to a later vertex; the caller checks it at the end.
+inline std::size_t OBJ_corner(const Text_lines& lines, const std::string& corner, std::size_t seen)
+{
+  const std::size_t slash = corner.find('/');
+  const std::string index = corner.substr(0, slash);
+  if(slash != std::string::npos)
+  {
+    // texture and normal indices: at most two more fields, integers or (the texture one) empty
+    const std::string rest = corner.substr(slash + 1);
+    const std::size_t slash2 = rest.find('/');
+    const std::string vt = rest.substr(0, slash2), vn = slash2 == std::string::npos ? "" : rest.substr(slash2 + 1);
+    long long ignored = 0;
+    const bool ok = (vt.empty() || parse_integer(vt, ignored) == Integer_token::ok) &&
+                    (slash2 == std::string::npos || parse_integer(vn, ignored) == Integer_token::ok) &&
+                    !(vt.empty() && slash2 == std::string::npos);
+    if(!ok) throw lines.error("the face corner '" + shown(corner) + "' is not i, i/j, i/j/k or i//k");
+  }
+  long long i = 0;
+  const Integer_token r = parse_integer(index, i);
+  if(r == Integer_token::not_integer)
+    throw lines.error("the vertex index '" + shown(index) + "' is not an integer");
+  if(r == Integer_token::too_large || i == 0 || (i < 0 && std::uintmax_t(-i) > seen))
+    throw lines.error("vertex index " + shown(index) + " out of range (" + std::to_string(seen) +
+                      " vertices before this line)");
+  return i > 0 ? std::size_t(i - 1) : std::size_t(seen - std::size_t(-i));
+}
+
+/// A face corner whose index was beyond the vertices read so far, checked once all are read.
+struct OBJ_forward_reference
+{
+  std::size_t line;
+  std::size_t index; // 0-based
+};
+
+/// Reads the `v` and `f` lines of an OBJ file into a polygon soup in the file's order; other
+/// statements (vt, vn, g, usemtl, ...) are ignored, `#` starts a comment, CRLF is accepted.
+/// \throws Invalid_input naming the line of the first fault.
+template <class Point>
+void read_OBJ_soup(const std::string& path, std::vector<Point>& points,
+                   std::vector<std::vector<std::size_t>>& polygons)
+{
+  Text_lines lines(path, true);
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t>> faces;
+  std::vector<OBJ_forward_reference> forward;
+  while(lines.next_content_line())
+  {
+    const std::vector<std::string>& t = lines.tokens();
+    if(t[0] == "v")
+    {
+      // x y z, then an optional w or color (CGAL's reader ignores them as well)
+      if(t.size() < 4 || t.size() > 8)
+        throw lines.error("expected 'v x y z' with at most 4 more numbers, found " + std::to_string(t.size() - 1) + " numbers");
+      double x[3] = {0, 0, 0};
+      for(std::size_t i = 1; i < t.size(); ++i)
+      {
+        double d = 0;
+        if(!parse_real(t[i], d)) throw lines.error("'" + shown(t[i]) + "' is not a number");
+        if(i <= 3) x[i - 1] = d;
+      }
+      pts.push_back(Point(x[0], x[1], x[2]));
+    }
+    else if(t[0] == "f")
+    {
+      std::vector<std::size_t> face;
+      for(std::size_t c = 1; c < t.size(); ++c)
+      {
+        face.push_back(OBJ_corner(lines, t[c], pts.size()));
+        if(face.back() >= pts.size()) forward.push_back({lines.number(), face.back()});
+      }
+      faces.push_back(std::move(face));
+    }
+    else
+    {
+      // a statement this reader does not need; bytes that no statement has mean a binary file
+      for(char c : t[0])
+        if(!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
+          throw lines.error("'" + shown(t[0]) + "' is not an OBJ statement");
+    }
+  }
+  for(const OBJ_forward_reference& r : forward)
+    if(r.index >= pts.size())
+      throw lines.error_at(r.line, "vertex index " + std::to_string(r.index + 1) + " out of range (the file has " +
+                                   std::to_string(pts.size()) + " vertices)");
+  points = std::move(pts);
+  polygons = std::move(faces);
+}
+
+// ------------------------------------------------------------------------------------------
+// PLY
+
+/// The size in bytes of a PLY scalar type that CGAL's PLY reader knows, 0 for another name.
+inline std::size_t PLY_type_size(const std::string& type)
+{
+  if(type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if(type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if(type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" || type == "float32")
+    return 4;
+  if(type == "double" || type == "float64") return 8;
+  return 0;
+}
+
+/// A `property` of a PLY header: the size of its values, and for a list that of its length.
+struct PLY_property
+{
+  std::size_t value_bytes;
+  std::size_t length_bytes; // 0 for a scalar
+  bool signed_length;
+};
+
+/// An `element` of a PLY header, with the fewest bytes one of its records can take.
+struct PLY_element
+{
+  std::string name;
+  std::uintmax_t count;
+  std::size_t line;
+  std::uintmax_t min_bytes;
+  std::vector<PLY_property> properties;
+};
+
+/// Checks the `property` line just read (scalar `property TYPE NAME` or
+/// `property list SIZE_TYPE INDEX_TYPE NAME`) and adds its smallest size to `element`.
+inline void add_PLY_property(const Text_lines& lines, bool ascii, PLY_element& element)
+{
+  const std::vector<std::string>& t = lines.tokens();
+  const bool list = t.size() > 1 && t[1] == "list";
+  if(t.size() != (list ? 5u : 3u))
+    throw lines.error(list ? "expected 'property list SIZE_TYPE INDEX_TYPE NAME'" : "expected 'property TYPE NAME'");
+  const std::size_t size = PLY_type_size(list ? t[2] : t[1]);
+  if(size == 0 || (list && PLY_type_size(t[3]) == 0))
+    throw lines.error("unknown property type in '" + shown(t[0] + " " + t[1] + " " + t[2]) + "'");
+  if(list && (t[2] == "float" || t[2] == "float32" || t[2] == "double" || t[2] == "float64"))
+    throw lines.error("the list size type '" + shown(t[2]) + "' is not an integer type");
+  element.min_bytes += ascii ? 2 : size; // ASCII: a digit and a separator; binary: the (size) value
+  element.properties.push_back({list ? PLY_type_size(t[3]) : size, list ? size : 0,
+                                list && t[2].find('u') == std::string::npos});
+}
+
+/// Refuses element counts that the `data_bytes` bytes after the header cannot hold.
+inline void check_PLY_counts(const Text_lines& lines, const std::vector<PLY_element>& elements,
+                             std::uintmax_t data_bytes)
+{
+  for(const PLY_element& e : elements)
+  {
+    if(e.min_bytes == 0) continue;
+    const std::uintmax_t possible = data_bytes / e.min_bytes;
+    if(e.count > possible)
+      throw lines.error_at(e.line, "the header declares " +
+                                   (e.count == UINTMAX_MAX ? std::string("more than 10^18") : std::to_string(e.count)) +
+                                   " '" + shown(e.name) + "' elements, but the " + std::to_string(data_bytes) +
+                                   " bytes left in the file can hold at most " + std::to_string(possible));
+    data_bytes -= e.count * e.min_bytes;
+  }
+}
+
+/// Reads the values of PLY data one by one, as ASCII tokens (counting lines) or binary numbers.
+class PLY_data
+{
+public:
+  PLY_data(const std::string& path, std::uintmax_t offset, bool ascii, bool big_endian)
+    : in_(path, std::ios::binary), ascii_(ascii), big_endian_(big_endian)
+  { in_.seekg(std::streamoff(offset)); }
+
+  std::size_t line() const { return line_; }
+
+  /// Skips one value of `bytes` bytes; false at the end of the file.
+  bool skip(std::size_t bytes)
+  {
+    if(!ascii_) return bool(in_.seekg(std::streamoff(bytes), std::ios::cur)) && in_.peek() != EOF;
+    std::string token;
+    return next_token(token);
+  }
+
+  /// Reads a list length of `bytes` bytes; false at the end of the file or if it is no integer.
+  bool length(std::size_t bytes, bool is_signed, long long& n)
+  {
+    if(ascii_)
+    {
+      std::string token;
+      return next_token(token) && parse_integer(token, n) == Integer_token::ok;
+    }
+    unsigned char b[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    if(!in_.read(reinterpret_cast<char*>(b), std::streamsize(bytes))) return false;
+    unsigned long long u = 0;
+    for(std::size_t i = 0; i < bytes; ++i) u = (u << 8) | b[big_endian_ ? i : bytes - 1 - i];
+    const unsigned long long sign = 1ULL << (8 * bytes - 1);
+    n = (is_signed && (u & sign)) ? static_cast<long long>(u) - static_cast<long long>(2 * sign) : static_cast<long long>(u);
+    return true;
+  }
+
+private:
+  // the next whitespace-separated token, at most 64 bytes of it kept
+  bool next_token(std::string& token)
+  {
+    int c;
+    while((c = in_.get()) != EOF && std::isspace(c))
+      if(c == '\n') ++line_;
+    for(; c != EOF && !std::isspace(c); c = in_.get())
+      if(token.size() < 64) token += char(c);
+    if(c == '\n') in_.unget();
+    return !token.empty();
+  }
+
+  std::ifstream in_;
+  bool ascii_, big_endian_;
+  std::size_t line_ = 1;
+};
+
+/// Checks the length of every list whose length type is wider than one byte (CGAL allocates a
+/// list's entries from its length before it reads them): a length must be non-negative and fit
+/// in the file. Stops at the end of the file, whose faults CGAL's reader reports.
+inline void check_PLY_list_lengths(const std::string& path, const std::vector<PLY_element>& elements,
+                                   std::size_t header_lines, std::uintmax_t offset, bool ascii,
+                                   bool big_endian, std::uintmax_t bytes)
+{
+  std::size_t last = 0; // the elements after the last one with a wide list need no scan
+  for(std::size_t e = 0; e < elements.size(); ++e)
+    for(const PLY_property& p : elements[e].properties)
+      if(p.length_bytes > 1) last = e + 1;
+  PLY_data data(path, offset, ascii, big_endian);
+  for(std::size_t e = 0; e < last; ++e)
+    for(std::uintmax_t r = 0; r < elements[e].count; ++r)
+      for(const PLY_property& p : elements[e].properties)
+      {
+        if(p.length_bytes == 0) { if(!data.skip(p.value_bytes)) return; continue; }
+        long long n = 0;
+        if(!data.length(p.length_bytes, p.signed_length, n)) return;
+        if(n < 0 || std::uintmax_t(n) > bytes / (ascii ? 2 : p.value_bytes))
+          throw Invalid_input(path + (ascii ? ", line " + std::to_string(header_lines + data.line()) : std::string()) +
+                              ": " + elements[e].name + " " + std::to_string(r) + " has a list length of " + std::to_string(n) +
+                              ", negative or more than the file (" + std::to_string(bytes) + " bytes) can hold");
+        for(long long i = 0; i < n; ++i)
+          if(!data.skip(p.value_bytes)) return;
+      }
+}
+
+/// Checks a PLY header line by line (CGAL 5.5's PLY reader crashes on a property before any
+/// element and on unknown keywords): `ply`, `format ascii|binary_little_endian|binary_big_endian
+/// 1.0`, then `element NAME COUNT`, `property ...`, `comment ...` and `obj_info ...` lines up to
+/// `end_header`, and the declared counts against the size of the file.
+/// \throws Invalid_input naming the line of the first fault.
+inline void check_PLY_header(const std::string& path)
+{
+  Text_lines lines(path, false);
+  if(!lines.next_line() || lines.tokens().size() != 1 || lines.tokens()[0] != "ply")
+    throw lines.error_at(1, "expected 'ply'");
+  if(!lines.next_line() || lines.tokens().size() != 3 || lines.tokens()[0] != "format" ||
+     (lines.tokens()[1] != "ascii" && lines.tokens()[1] != "binary_little_endian" &&
+      lines.tokens()[1] != "binary_big_endian") || lines.tokens()[2] != "1.0")
+    throw lines.error_at(2, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+  const bool ascii = lines.tokens()[1] == "ascii", big_endian = lines.tokens()[1] == "binary_big_endian";
+  std::vector<PLY_element> elements;
+  for(;;)
+  {
+    if(!lines.next_line()) throw lines.error("the file ends before 'end_header'");
+    const std::vector<std::string>& t = lines.tokens();
+    const std::string keyword = t.empty() ? std::string() : t[0];
+    if(keyword == "comment" || keyword == "obj_info") continue;
+    if(keyword == "end_header" && t.size() == 1) break;
+    if(keyword == "element")
+    {
+      long long n = 0;
+      const Integer_token r = t.size() == 3 ? parse_integer(t[2], n) : Integer_token::not_integer;
+      if(r == Integer_token::not_integer || t[2][0] == '-')
+        throw lines.error("expected 'element NAME COUNT' with a non-negative integer COUNT");
+      elements.push_back({t[1], r == Integer_token::ok ? std::uintmax_t(n) : UINTMAX_MAX, lines.number(), 0, {}});
+    }
+    else if(keyword == "property")
+    {
+      if(elements.empty()) throw lines.error("property before any element");
+      add_PLY_property(lines, ascii, elements.back());
+    }
+    else
+      throw lines.error("'" + shown(keyword) + "' is not a PLY header line (element, property, comment, obj_info or "
+                        "end_header)");
+  }
+  const std::uintmax_t bytes = file_size(path), header = lines.offset();
+  check_PLY_counts(lines, elements, bytes > header ? bytes - header : 0);
+  check_PLY_list_lengths(path, elements, lines.number(), header, ascii, big_endian, bytes);
+}
+
+} // namespace internal
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_INTERNAL_MESH_FILE_FRONT_END_H

@@ -48,6 +48,33 @@ double independent_seam_error(const Mesh& m, const UV& uv, const Report& r)
   return err / range;
 }
 
+// The icosphere with the cube-projection cross field (eight cones of index +1/4).
+Mesh::Property_map<face_descriptor, Frame> cube_sphere(Mesh& m)
+{
+  QC::make_icosphere(m, 4);
+  auto frames = frame_map(m);
+  QC::cube_projection_frame_field(m, frames);
+  return frames;
+}
+
+// Every corner at v on an integer point of the grid.
+void check_on_integer_point(const Mesh& m, const UV& uv, vertex_descriptor v)
+{
+  for(auto h : CGAL::halfedges_around_target(v, m))
+  {
+    BOOST_CHECK_SMALL(uv[h].x() - std::round(uv[h].x()), 1e-9);
+    BOOST_CHECK_SMALL(uv[h].y() - std::round(uv[h].y()), 1e-9);
+  }
+}
+
+// The same cut paths with the same gaps.
+void check_same_gaps(const Report& r, const Report& before)
+{
+  BOOST_REQUIRE_EQUAL(r.cut_paths.size(), before.cut_paths.size());
+  for(std::size_t i = 0; i < r.cut_paths.size(); ++i)
+    for(int c = 0; c < 2; ++c) BOOST_CHECK_EQUAL(r.cut_paths[i].gap[c], before.cut_paths[i].gap[c]);
+}
+
 bool all_finite(const Mesh& m, const UV& uv)
 {
   for(auto h : halfedges(m))
@@ -97,9 +124,7 @@ void check_map(const Mesh& m, const UV& uv, const Report& r, bool rounded, const
 BOOST_AUTO_TEST_CASE(sphere_cube_field_has_eight_cones_on_integer_points)
 {
   Mesh m;
-  QC::make_icosphere(m, 4);
-  auto frames = frame_map(m);
-  QC::cube_projection_frame_field(m, frames);
+  const auto frames = cube_sphere(m);
   UV uv = uv_map(m);
   QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::integer_singularities(true));
   BOOST_REQUIRE_EQUAL(p.singularities().size(), 8u);
@@ -108,12 +133,7 @@ BOOST_AUTO_TEST_CASE(sphere_cube_field_has_eight_cones_on_integer_points)
   const Report r = p.solve(uv, QC::parameters::density(4.0));
   check_map(m, uv, r, true, "cube field, integer singularities");
   BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
-  for(const auto& s : r.singularities)
-    for(auto h : CGAL::halfedges_around_target(s.vertex, m))
-    {
-      BOOST_CHECK_SMALL(uv[h].x() - std::round(uv[h].x()), 1e-9);
-      BOOST_CHECK_SMALL(uv[h].y() - std::round(uv[h].y()), 1e-9);
-    }
+  for(const auto& s : r.singularities) check_on_integer_point(m, uv, s.vertex);
   // without integer singular positions: still seamless and without flips
   UV uv2 = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv2").first;
   const Report r2 = QC::parameterize(m, frames, uv2, QC::parameters::density(4.0));
@@ -428,9 +448,7 @@ BOOST_AUTO_TEST_CASE(fold_overs_of_real_meshes_are_removed)
       BOOST_CHECK_GT(r.untangle.min_det_after, 0);
       BOOST_CHECK(!r.untangle.budget_spent);
       check_map(m, uv, r, true, name);
-      BOOST_REQUIRE_EQUAL(r.cut_paths.size(), before.cut_paths.size());
-      for(std::size_t i = 0; i < r.cut_paths.size(); ++i)
-        for(int c = 0; c < 2; ++c) BOOST_CHECK_EQUAL(r.cut_paths[i].gap[c], before.cut_paths[i].gap[c]);
+      check_same_gaps(r, before);
       BOOST_CHECK_EQUAL(r.singularities.size(), before.singularities.size());
       for(const auto& sum : r.index_sums) BOOST_CHECK(sum.holds());
     }
@@ -441,9 +459,7 @@ BOOST_AUTO_TEST_CASE(fold_overs_of_real_meshes_are_removed)
 BOOST_AUTO_TEST_CASE(untangle_removes_injected_flips)
 {
   Mesh m;
-  QC::make_icosphere(m, 4);
-  auto frames = frame_map(m);
-  QC::cube_projection_frame_field(m, frames);
+  const auto frames = cube_sphere(m);
   UV uv = uv_map(m);
   QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::integer_singularities(true));
   const Report solved = p.solve(uv, QC::parameters::density(4.0));
@@ -469,15 +485,8 @@ BOOST_AUTO_TEST_CASE(untangle_removes_injected_flips)
   BOOST_CHECK_EQUAL(independent_flips(m, uv), 0u);
   BOOST_CHECK_LT(r.seam_max_error, 1e-9);
   BOOST_CHECK_LT(independent_seam_error(m, uv, r), 1e-9);
-  BOOST_REQUIRE_EQUAL(r.cut_paths.size(), solved.cut_paths.size());
-  for(std::size_t i = 0; i < r.cut_paths.size(); ++i)
-    for(int c = 0; c < 2; ++c) BOOST_CHECK_EQUAL(r.cut_paths[i].gap[c], solved.cut_paths[i].gap[c]);
-  for(auto v : cones)
-    for(auto h : CGAL::halfedges_around_target(v, m))
-    {
-      BOOST_CHECK_SMALL(uv[h].x() - std::round(uv[h].x()), 1e-9);
-      BOOST_CHECK_SMALL(uv[h].y() - std::round(uv[h].y()), 1e-9);
-    }
+  check_same_gaps(r, solved);
+  for(auto v : cones) check_on_integer_point(m, uv, v);
   Mesh other;
   QC::make_icosphere(other, 2);
   auto other_frames = frame_map(other);

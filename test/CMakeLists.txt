@@ -53,6 +53,9 @@ if(TARGET quad_cover)
   cli_test(quads 3 "face 0 of .* is not a triangle" ARGS ${data}/bamboo_pen_quads.off)
   cli_test(degenerate 3 "face [0-9]+ is degenerate" ARGS ${data}/capsule.off)
   cli_test(missing_file 3 "cannot open the mesh file" ARGS ${data}/no_such_mesh.off)
+  cli_test(unreferenced_vertices 0 "8 vertices \\(2 isolated, ignored\\).*exact checks passed.*0 flipped triangles"
+           ARGS ${data}/unreferenced_vertices.off --field height:z --report ${rep}/unreferenced.json
+           REPORT ${rep}/unreferenced.json REPORT_REGEX "\"isolated_vertices\": 2,.*\"euler_characteristic\": 2,")
   # Malformed mesh files (test/data/bad/README.md): one-line errors naming the line, exit code 3.
   cli_test(bad_huge_count 3 "huge_count_1e9f.off, line 2: the header declares 1000000000 faces, but the file \\(122 bytes\\) can hold at most 10"
            ARGS ${data}/bad/huge_count_1e9f.off)

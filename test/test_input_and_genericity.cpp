@@ -108,19 +108,89 @@ BOOST_AUTO_TEST_CASE(degenerate_faces_are_rejected)
   expect_rejected(w, "face 0 is degenerate", "collinear triangle");
 }
 
-BOOST_AUTO_TEST_CASE(isolated_vertices_and_non_finite_points_are_rejected)
+BOOST_AUTO_TEST_CASE(non_finite_points_are_rejected)
 {
-  Mesh m;
-  QC::make_icosphere(m, 1);
-  m.add_vertex(K::Point_3(5, 5, 5));
-  expect_rejected(m, "vertex 42 is isolated", "isolated vertex");
-
   Mesh n;
   QC::make_icosphere(n, 1);
   n.point(vertex_descriptor(3)) = K::Point_3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
   expect_rejected(n, "vertex 3 has a non-finite coordinate", "NaN point");
   n.point(vertex_descriptor(3)) = K::Point_3(std::numeric_limits<double>::infinity(), 0, 0);
   expect_rejected(n, "vertex 3 has a non-finite coordinate", "infinite point");
+}
+
+// Isolated vertices (unreferenced vertex records, common in scans and exports) change nothing:
+// the same mesh with isolated vertices first, in the middle and last, one of them far away and
+// one not even finite, gives the same fields, singularities and map at the same vertices.
+BOOST_AUTO_TEST_CASE(isolated_vertices_are_ignored)
+{
+  const Mesh a = read_mesh("3holes.off");
+  const std::size_t nv = num_vertices(a), mid = nv / 2;
+  auto shifted = [&](vertex_descriptor v) { return vertex_descriptor(Mesh::size_type(std::size_t(v) + (std::size_t(v) < mid ? 1 : 2))); };
+  Mesh b;
+  b.add_vertex(K::Point_3(1e30, -1e30, 7));
+  for(std::size_t i = 0; i < nv; ++i)
+  {
+    if(i == mid) b.add_vertex(K::Point_3(std::numeric_limits<double>::quiet_NaN(), 0, 0));
+    b.add_vertex(a.point(vertex_descriptor(Mesh::size_type(i))));
+  }
+  b.add_vertex(K::Point_3(0.1, 0.2, 0.3));
+  for(face_descriptor f : faces(a))
+  {
+    std::vector<vertex_descriptor> corners;
+    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, a), a)) corners.push_back(shifted(v));
+    BOOST_REQUIRE(b.add_face(corners) != Mesh::null_face());
+  }
+  BOOST_REQUIRE_EQUAL(num_vertices(b), nv + 3);
+
+  for(const std::string field : {"height", "smooth", "curvature", "geodesic"})
+  {
+    Mesh A = a, B = b;
+    auto fa = frame_map(A), fb = frame_map(B);
+    int order = 4;
+    if(field == "height") { order = QC::height_frame_field(A, QC::Axis::z, fa).symmetry_order; QC::height_frame_field(B, QC::Axis::z, fb); }
+    if(field == "smooth") { QC::smoothest_frame_field(A, fa); QC::smoothest_frame_field(B, fb); }
+    if(field == "curvature") { QC::curvature_frame_field(A, fa); QC::curvature_frame_field(B, fb); }
+    if(field == "geodesic")
+    {
+      order = QC::geodesic_polar_frame_field(A, vertex_descriptor(5), fa).symmetry_order;
+      QC::geodesic_polar_frame_field(B, shifted(vertex_descriptor(5)), fb);
+      BOOST_CHECK_NE(error_of([&] { QC::geodesic_polar_frame_field(B, vertex_descriptor(0), fb); }).find("vertex 0 is isolated"),
+                     std::string::npos);
+    }
+    for(face_descriptor f : faces(A)) // same face order
+      BOOST_CHECK_SMALL((get(fa, f).k0 - get(fb, f).k0).squared_length(), 1e-20);
+
+    auto ua = A.add_property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+    auto ub = B.add_property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+    const auto np = QC::parameters::symmetry_order(order);
+    const auto ra = QC::parameterize_with_quad_stars(A, fa, ua, np), rb = QC::parameterize_with_quad_stars(B, fb, ub, np);
+    BOOST_TEST_CONTEXT(field)
+    {
+      BOOST_CHECK_EQUAL(ra.parameterization.singularities.size(), rb.parameterization.singularities.size());
+      for(std::size_t i = 0; i < (std::min)(ra.parameterization.singularities.size(), rb.parameterization.singularities.size()); ++i)
+      {
+        BOOST_CHECK(shifted(ra.parameterization.singularities[i].vertex) == rb.parameterization.singularities[i].vertex);
+        BOOST_CHECK_EQUAL(ra.parameterization.singularities[i].quarter_index, rb.parameterization.singularities[i].quarter_index);
+      }
+      BOOST_CHECK_EQUAL(ra.stars.size(), rb.stars.size());
+      for(std::size_t i = 0; i < (std::min)(ra.stars.size(), rb.stars.size()); ++i)
+        BOOST_CHECK(shifted(vertex_descriptor(Mesh::size_type(ra.stars[i].vertex))) == vertex_descriptor(Mesh::size_type(rb.stars[i].vertex)));
+      BOOST_CHECK_CLOSE(ra.parameterization.energy, rb.parameterization.energy, 1e-6);
+      BOOST_CHECK_EQUAL(ra.parameterization.flipped_faces, rb.parameterization.flipped_faces);
+      BOOST_CHECK(rb.check.ok());
+      for(const auto& c : rb.parameterization.index_sums) BOOST_CHECK(c.holds());
+      BOOST_CHECK_EQUAL(num_faces(A), num_faces(B));
+      double d = 0;
+      for(face_descriptor f : faces(A)) // the in-place rebuild keeps the face order
+        for(int k = 0; k < 3; ++k)
+        {
+          halfedge_descriptor ha = halfedge(f, A), hb = halfedge(f, B);
+          for(int j = 0; j < k; ++j) { ha = next(ha, A); hb = next(hb, B); }
+          d = (std::max)(d, (get(ua, ha) - get(ub, hb)).squared_length());
+        }
+      BOOST_CHECK_SMALL(d, 1e-16);
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(non_manifold_vertices_are_rejected)

@@ -350,13 +350,14 @@ struct Summary
   std::vector<std::pair<std::size_t, int>> singularities; // (vertex, 4·ind), by vertex
   long index_quarters = 0;
   int count[4] = {0, 0, 0, 0}; // by Singularity_class
-  std::size_t quads = 0, boundary_loops = 0, input_vertices = 0, input_faces = 0;
+  std::size_t quads = 0, boundary_loops = 0, input_vertices = 0, input_faces = 0, isolated_vertices = 0;
   long chi = 0;
 };
 
-Summary summarize(const Result& result, std::size_t input_vertices, std::size_t input_faces, long chi)
+Summary summarize(const Result& result, std::size_t input_vertices, std::size_t input_faces, std::size_t isolated, long chi)
 {
   Summary S;
+  S.isolated_vertices = isolated;
   for(const auto& s : result.parameterization.singularities) S.singularities.emplace_back(std::size_t(s.vertex), s.quarter_index);
   for(const auto& s : result.stars) S.singularities.emplace_back(s.vertex, 4 * s.index);
   std::sort(S.singularities.begin(), S.singularities.end());
@@ -416,7 +417,8 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
 {
   const auto& solved = result.parameterization;
   const QC::Cut_graph_report& cut = result.cut_graph;
-  out << source << ": " << S.input_vertices << " vertices, " << S.input_faces << " faces, " << cut.components << " component(s), "
+  out << source << ": " << S.input_vertices << " vertices"
+      << (S.isolated_vertices ? " (" + std::to_string(S.isolated_vertices) + " isolated, ignored)" : std::string()) << ", " << S.input_faces << " faces, " << cut.components << " component(s), "
       << S.boundary_loops << " boundary loop(s), Euler characteristic " << S.chi << "\n"
       << "field " << o.field << " (symmetry " << symmetry << ", " << field.filled_faces << " faces filled from neighbours)\n"
       << S.singularities.size() << " singularities: " << S.count[int(QC::Singularity_class::fractional)] << " fractional, "
@@ -466,7 +468,8 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
   std::ostream& out = file.stream();
   out << "{\n  \"input\": " << json_string(source) << ",\n  \"field\": " << json_string(o.field)
       << ",\n  \"symmetry_order\": " << symmetry << ",\n  \"filled_faces\": " << field.filled_faces
-      << ",\n  \"vertices\": " << S.input_vertices << ",\n  \"faces\": " << S.input_faces
+      << ",\n  \"vertices\": " << S.input_vertices << ",\n  \"isolated_vertices\": " << S.isolated_vertices
+      << ",\n  \"faces\": " << S.input_faces
       << ",\n  \"components\": " << result.cut_graph.components << ",\n  \"boundary_loops\": " << S.boundary_loops
       << ",\n  \"euler_characteristic\": " << S.chi << ",\n  \"singularities\": ";
   json_list(out, S.singularities, [&](const auto& x) { out << "{\"vertex\": " << x.first << ", \"index\": " << x.second / 4.0 << "}"; });
@@ -575,7 +578,9 @@ int run(const Options& o)
 
   // The QuadCover solve, with the vertices of positive integral index as quad stars.
   const std::size_t input_vertices = num_vertices(mesh), input_faces = num_faces(mesh);
-  const long chi = long(num_vertices(mesh)) - long(num_edges(mesh)) + long(num_faces(mesh));
+  std::size_t isolated = 0; // belong to no face: ignored by every stage
+  for(auto v : vertices(mesh)) isolated += mesh.is_isolated(v) ? 1 : 0;
+  const long chi = long(num_vertices(mesh) - isolated) - long(num_edges(mesh)) + long(num_faces(mesh));
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   const double density = o.edge_length > 0 ? 1 / o.edge_length : o.density; // 0: default
   const auto options = QC::parameters::combine(QC::parameters::symmetry_order(symmetry),
@@ -622,7 +627,7 @@ int run(const Options& o)
   }
   clock.stage("output");
 
-  const Summary summary = summarize(result, input_vertices, input_faces, chi);
+  const Summary summary = summarize(result, input_vertices, input_faces, isolated, chi);
   print_summary(std::cout, o, source, field, symmetry, summary, result);
   for(const std::string* p : {&o.out, &o.tessellated, &o.svg, &o.png})
     if(!p->empty()) std::cout << "wrote " << *p << (p == &o.tessellated ? " (with its .mtl and _grid.png)" : "") << "\n";

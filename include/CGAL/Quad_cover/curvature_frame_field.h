@@ -62,7 +62,7 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
   for(vertex_descriptor v : vertices(tm))
   {
     const std::size_t iv = get(vim, v);
-    if(normal[iv].norm() == 0) continue; // isolated (rejected by the mesh check anyway)
+    if(normal[iv].norm() == 0) continue; // isolated: ignored
     pts.assign(1, point(v));
     ring.assign(1, v);
     stamp[iv] = iv;

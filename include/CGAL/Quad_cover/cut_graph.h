@@ -132,7 +132,7 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
   for(const auto& sing : singularities)
     if(dist[get(vim, sing.vertex)] != 0) { dist[get(vim, sing.vertex)] = 0; heap.push({0.0, rank[get(vim, sing.vertex)]}); }
   for(auto v : vertices(tm))
-    if(is_border(v, tm) && dist[get(vim, v)] != 0) { dist[get(vim, v)] = 0; heap.push({0.0, rank[get(vim, v)]}); }
+    if(!internal::is_isolated(v, tm) && is_border(v, tm) && dist[get(vim, v)] != 0) { dist[get(vim, v)] = 0; heap.push({0.0, rank[get(vim, v)]}); }
   for(vertex_descriptor root : by_point)
   {
     if(heap.empty())
@@ -267,6 +267,7 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
   }
   for(auto v : vertices(tm))
   {
+    if(internal::is_isolated(v, tm)) continue;
     const halfedge_descriptor h = halfedge(v, tm);
     const int c = component[get(fim, face(is_border(h, tm) ? opposite(h, tm) : h, tm))];
     const int d = degree[get(vim, v)];

@@ -70,6 +70,8 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
     }
   }
   Lpinned.emplace_back(int(s), int(s), 1.0);
+  for(int i = 0; i < nv; ++i)
+    if(mass[i] == 0) { L.emplace_back(i, i, 1.0); Lpinned.emplace_back(i, i, 1.0); } // isolated: φ = 0
   // The heat of one backward step decays like e^{−d/√t} with the distance d: with √t at least
   // 1/100 of the bounding-box diagonal it stays above double's underflow up to d ≈ 7 diagonals.
   Vec3 lo = basis[0].p[0], hi = lo;
@@ -158,10 +160,13 @@ Frame_field_report geodesic_polar_frame_field(const TriangleMesh& tm,
   internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np); // checks the mesh
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   { // one connected component: every vertex reachable from the source
+    if(internal::is_isolated(origin, tm))
+      throw Invalid_input(internal::name("vertex", origin, vim) + " is isolated (it belongs to no face): it cannot be the source");
     std::vector<char> seen(num_vertices(tm), 0);
     std::vector<vertex_descriptor> stack{origin};
     seen[get(vim, origin)] = 1;
-    std::size_t reached = 1;
+    std::size_t reached = 1, isolated = 0;
+    for(auto v : vertices(tm)) isolated += internal::is_isolated(v, tm) ? 1 : 0;
     while(!stack.empty())
     {
       const vertex_descriptor v = stack.back();
@@ -174,7 +179,7 @@ Frame_field_report geodesic_polar_frame_field(const TriangleMesh& tm,
           stack.push_back(source(h, tm));
         }
     }
-    if(reached != num_vertices(tm))
+    if(reached + isolated != num_vertices(tm))
       throw Invalid_input("the geodesic polar field needs a connected mesh; this one has several components");
   }
   std::vector<std::pair<std::string, double>> timings;

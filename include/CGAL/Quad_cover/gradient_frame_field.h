@@ -80,7 +80,7 @@ Frame_field_report frames_from_gradient(const TriangleMesh& tm, const VertexScal
   internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   for(auto v : vertices(tm))
-    if(!std::isfinite(double(get(f, v))))
+    if(!internal::is_isolated(v, tm) && !std::isfinite(double(get(f, v))))
       throw Invalid_input(internal::name("vertex", v, vim) + ": the scalar function is not finite there");
 
   std::vector<internal::Vec3> dir(num_faces(tm), internal::Vec3::Zero());

@@ -153,11 +153,12 @@ double bounding_box_diagonal(const TM& tm, const VPM& vpm)
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   for(auto v : vertices(tm))
   {
+    if(is_isolated(v, tm)) continue;
     const Vec3 p = to_vec3(get(vpm, v));
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  return num_vertices(tm) == 0 ? 0 : (hi - lo).norm();
+  return lo.x() > hi.x() ? 0 : (hi - lo).norm();
 }
 
 template <class TM>
@@ -642,9 +643,10 @@ private:
 
   double bbox_diagonal() const
   {
-    internal::Vec3 lo = M_->point[0], hi = lo;
-    for(const auto& p : M_->point) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-    return (hi - lo).norm();
+    internal::Vec3 lo = internal::Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for(int v = 0; v < M_->nv; ++v)
+      if(M_->vertex_halfedge[v] >= 0) { lo = lo.cwiseMin(M_->point[v]); hi = hi.cwiseMax(M_->point[v]); }
+    return lo.x() > hi.x() ? 0 : (hi - lo).norm();
   }
 
   // Numbering: two unknowns per vertex reference wedge (one pinned vertex per component is

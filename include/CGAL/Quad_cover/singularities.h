@@ -98,7 +98,7 @@ compute_singularities(const TriangleMesh& tm, const PeriodJumpMap& period_jumps,
   quarter.reserve(num_vertices(tm));
   for(vertex_descriptor v : vertices(tm))
   {
-    if(is_border(v, tm)) { quarter.emplace_back(v, 0); continue; }
+    if(internal::is_isolated(v, tm) || is_border(v, tm)) { quarter.emplace_back(v, 0); continue; }
     double angle_sum = 0, kappa_sum = 0;
     int p_sum = 0, r_sum = 0;
     // h points to v; crossing edge(h) from face(h) to face(opposite(h)) turns counter-clockwise

@@ -198,6 +198,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
     }
     for(auto v : vertices(tm))
     {
+      if(internal::is_isolated(v, tm)) continue;
       auto h = halfedge(v, tm);
       if(is_border(h, tm)) h = opposite(next(h, tm), tm);
       ++chi[comp[get(S.fim, face(h, tm))]];

@@ -145,8 +145,10 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
   // Bounding box, and the view.
   Point3d lo{{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
   Point3d hi{{-lo[0], -lo[1], -lo[2]}};
+  const auto isolated = [&](auto v) { return halfedge(v, pm) == boost::graph_traits<PolygonMesh>::null_halfedge(); };
   for(auto v : vertices(pm))
   {
+    if(isolated(v)) continue; // belongs to no face: not drawn
     const Point3d p = internal::point_at(vpm, v);
     if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw Invalid_input(std::string(who) + ": a vertex has a coordinate that is not finite");
@@ -180,6 +182,7 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
   double xmin = std::numeric_limits<double>::max(), xmax = -xmin, ymin = xmin, ymax = -xmin;
   for(auto v : vertices(pm))
   {
+    if(isolated(v)) continue;
     const Point3d p = internal::point_at(vpm, v);
     const double x = internal::dot(p, right), y = internal::dot(p, up);
     xmin = std::min(xmin, x); xmax = std::max(xmax, x); ymin = std::min(ymin, y); ymax = std::max(ymax, y);

@@ -46,8 +46,16 @@ std::size_t edge_key(typename boost::graph_traits<TM>::halfedge_descriptor h, co
   return (std::min)(std::size_t(get(him, h)), std::size_t(get(him, opposite(h, tm))));
 }
 
-/// Checks that `tm` is a non-empty, 2-manifold triangle mesh with finite coordinates, no
-/// isolated vertex and no degenerate (zero-area) face. Collinearity is decided by the traits'
+/// Whether `v` belongs to no face. Isolated vertices are ignored by every stage: they have no
+/// index, no unknown and no texture coordinate, and do not count in the Euler characteristic.
+template <class TM>
+bool is_isolated(typename boost::graph_traits<TM>::vertex_descriptor v, const TM& tm)
+{
+  return halfedge(v, tm) == boost::graph_traits<TM>::null_halfedge();
+}
+
+/// Checks that `tm` is a non-empty, 2-manifold triangle mesh with finite coordinates (isolated
+/// vertices aside, which are ignored) and no degenerate (zero-area) face. Collinearity is decided by the traits'
 /// `Collinear_3` (exact with `Exact_predicates_inexact_constructions_kernel`).
 template <class TM, class VPM, class GT, class NP>
 void check_triangle_mesh(const TM& tm, const VPM& vpm, const GT& gt, const NP& np)
@@ -75,12 +83,11 @@ void check_triangle_mesh(const TM& tm, const VPM& vpm, const GT& gt, const NP& n
 
   for(auto v : vertices(tm))
   {
+    if(is_isolated(v, tm)) continue;
     const auto p = get(vpm, v);
     if(!(std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y())) &&
          std::isfinite(CGAL::to_double(p.z()))))
       throw Invalid_input(name("vertex", v, vim) + " has a non-finite coordinate");
-    if(halfedge(v, tm) == boost::graph_traits<TM>::null_halfedge())
-      throw Invalid_input(name("vertex", v, vim) + " is isolated (it belongs to no face)");
   }
 
   for(auto f : faces(tm))

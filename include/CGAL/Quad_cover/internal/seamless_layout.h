@@ -121,6 +121,7 @@ inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std
   auto incoming = [&](int v) {
     std::vector<int> in;
     int h = M.vertex_halfedge[v];
+    if(h < 0) return in; // isolated vertex
     if(M.is_border(h)) h = M.ccw_in(h);
     const int start = h;
     do {

@@ -53,6 +53,11 @@ if(TARGET quad_cover)
   cli_test(quads 3 "face 0 of .* is not a triangle" ARGS ${data}/bamboo_pen_quads.off)
   cli_test(degenerate 3 "face [0-9]+ is degenerate" ARGS ${data}/capsule.off)
   cli_test(missing_file 3 "cannot open the mesh file" ARGS ${data}/no_such_mesh.off)
+  cli_test(degenerate_hint 3 "199 more degenerate faces \\(try --repair\\)" ARGS ${data}/capsule.off)
+  cli_test(repair_capsule 0 "repair: 5252 points, 10200 polygons read; 250 duplicate points merged, 200 degenerate polygons removed.*5002 vertices, 10000 faces.*Euler characteristic 2.*0 flipped triangles"
+           ARGS ${data}/capsule.off --repair --report ${rep}/capsule.json
+           REPORT ${rep}/capsule.json REPORT_REGEX "\"repair\": {\"input_points\": 5252, \"input_polygons\": 10200, \"duplicate_points_merged\": 250,")
+  cli_test(repair_quads 0 "1160 polygons triangulated.*Euler characteristic -14.*0 flipped triangles" ARGS ${data}/bamboo_pen_quads.off --repair)
   cli_test(unreferenced_vertices 0 "8 vertices \\(2 isolated, ignored\\).*exact checks passed.*0 flipped triangles"
            ARGS ${data}/unreferenced_vertices.off --field height:z --report ${rep}/unreferenced.json
            REPORT ${rep}/unreferenced.json REPORT_REGEX "\"isolated_vertices\": 2,.*\"euler_characteristic\": 2,")
@@ -100,6 +105,11 @@ endif()
 if(TARGET analyze_frame_field)
   add_test(NAME example_analyze_frame_field COMMAND analyze_frame_field)
   set_tests_properties(example_analyze_frame_field PROPERTIES PASS_REGULAR_EXPRESSION "2 singularities, 4\\*sum = 8 \\(4\\*chi = 8\\).*cut mesh chi = 1")
+endif()
+if(TARGET repair_mesh)
+  add_test(NAME example_repair_mesh COMMAND repair_mesh ${CMAKE_CURRENT_SOURCE_DIR}/data/capsule.off ${CMAKE_CURRENT_BINARY_DIR}/capsule.obj)
+  set_tests_properties(example_repair_mesh PROPERTIES PASS_REGULAR_EXPRESSION
+    "as it is: face 0 is degenerate.*199 more degenerate faces \\(repairable\\).*repaired: 250 duplicate points merged, 200 degenerate polygons removed.*5002 of 5002 vertices are at a vertex of the file.*0 flipped faces")
 endif()
 if(TARGET parameterize_mesh)
   add_test(NAME example_parameterize_mesh COMMAND parameterize_mesh ${CMAKE_CURRENT_BINARY_DIR}/sphere_cube.obj)

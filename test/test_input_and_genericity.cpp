@@ -613,3 +613,157 @@ BOOST_AUTO_TEST_CASE(malformed_mesh_files_name_the_line)
   BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(temporary_file("zero.obj", obj + "f 0 1 2\n"), m); })
                    .find("line 19: vertex index 0 out of range"), std::string::npos);
 }
+
+namespace {
+
+std::vector<std::vector<std::size_t>> soup(std::initializer_list<std::array<std::size_t, 3>> faces)
+{
+  std::vector<std::vector<std::size_t>> out;
+  for(const auto& f : faces) out.push_back({f[0], f[1], f[2]});
+  return out;
+}
+
+// The octahedron's points and faces (consistently oriented, outward).
+const std::vector<K::Point_3> octahedron_points = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+std::vector<std::vector<std::size_t>> octahedron_faces()
+{
+  return soup({{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}});
+}
+
+} // namespace
+
+// The strict reader names the first fault of each kind and counts the others, and says the
+// repair would remove it; every message of this kind is one line.
+BOOST_AUTO_TEST_CASE(non_manifold_files_name_the_element)
+{
+  auto message_of = [](const std::vector<K::Point_3>& P, const std::vector<std::vector<std::size_t>>& F) {
+    std::ostringstream off;
+    off << "OFF\n" << P.size() << ' ' << F.size() << " 0\n";
+    for(const auto& p : P) off << p << '\n';
+    for(const auto& f : F) off << "3 " << f[0] << ' ' << f[1] << ' ' << f[2] << '\n';
+    const std::string path = temporary_file("fault.off", off.str());
+    Mesh m;
+    try { QC::read_triangle_mesh(path, m); }
+    catch(const QC::Invalid_input& e)
+    {
+      BOOST_CHECK(e.repairable());
+      BOOST_CHECK(num_faces(m) == 0);
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  auto F = octahedron_faces();
+  std::swap(F[1][0], F[1][1]); // face 1 reversed
+  BOOST_CHECK_NE(message_of(octahedron_points, F).find("faces 1 and 5 are oriented inconsistently (both use edge 1-2 in the same direction); 2 more edges between"), std::string::npos);
+  // a third face on edge 0-2 (to a seventh point)
+  auto P = octahedron_points;
+  P.push_back({0.5, 0.5, 3});
+  F = octahedron_faces();
+  F.push_back({0, 2, 6});
+  BOOST_CHECK_NE(message_of(P, F).find("edge 0-2 is non-manifold (it is in 3 faces: 0, 4, 8)"), std::string::npos);
+  // two octahedra sharing vertex 0 and vertex 1 (two bow ties)
+  P = octahedron_points;
+  F = octahedron_faces();
+  for(const auto& p : octahedron_points) P.push_back(p + K::Vector_3(2, 0, 0));
+  for(auto f : octahedron_faces())
+  {
+    for(auto& v : f) v = v == 1 ? 0 : v + 6; // the second one's vertex 1 is the first one's 0
+    F.push_back(f);
+  }
+  BOOST_CHECK_NE(message_of(P, F).find("vertex 0 is non-manifold (its faces form 2 fans)"), std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(repair_of_soups)
+{
+  // a clean soup comes out unchanged, every vertex at its own point
+  {
+    Mesh m;
+    const auto R = QC::repair_polygon_soup_into_triangle_mesh(octahedron_points, octahedron_faces(), m);
+    BOOST_CHECK(!R.changed());
+    BOOST_CHECK_EQUAL(num_vertices(m), 6u);
+    BOOST_CHECK_EQUAL(num_faces(m), 8u);
+    for(auto v : vertices(m)) BOOST_CHECK_EQUAL(R.input_point[std::size_t(v)], std::size_t(v));
+  }
+  // every fault at once: a duplicate point used by a face, a face reversed, a face repeated, a
+  // face with a repeated corner, a quad, an unused point, a non-manifold edge
+  {
+    auto P = octahedron_points;
+    P.push_back({0, 0, 1});     // 6: a copy of point 4
+    P.push_back({7, 7, 7});     // 7: unused
+    P.push_back({0.5, 0.5, 3}); // 8: a fin on edge 0-2
+    auto F = octahedron_faces();
+    F[1] = {2, 1, 6};           // uses the copy of 4
+    std::swap(F[2][0], F[2][1]); // reversed
+    F.push_back({0, 2, 4});     // repeated
+    F.push_back({3, 3, 5});     // repeated corner: degenerate
+    F.push_back({0, 2, 8});     // non-manifold edge 0-2
+    Mesh m;
+    const auto R = QC::repair_polygon_soup_into_triangle_mesh(P, F, m);
+    BOOST_CHECK_EQUAL(R.input_points, 9u);
+    BOOST_CHECK_EQUAL(R.duplicate_points_merged, 1u);
+    BOOST_CHECK_EQUAL(R.degenerate_polygons_removed, 1u);
+    BOOST_CHECK_EQUAL(R.duplicate_polygons_removed, 1u);
+    BOOST_CHECK_EQUAL(R.isolated_points_removed, 1u);
+    BOOST_CHECK_EQUAL(R.non_manifold_edges, 1u);
+    BOOST_CHECK_GE(R.polygons_reoriented, 1u);
+    BOOST_CHECK(CGAL::is_valid_polygon_mesh(m));
+    for(auto f : faces(m)) BOOST_CHECK(CGAL::is_triangle(halfedge(f, m), m));
+    for(auto v : vertices(m))
+    {
+      const std::size_t p = R.input_point[std::size_t(v)];
+      BOOST_REQUIRE(p != QC::Mesh_repair_report::none);
+      BOOST_CHECK(P[p] == m.point(v));
+    }
+    auto frames = frame_map(m);
+    BOOST_CHECK_NO_THROW(QC::rotation_frame_field(m, QC::Axis::z, frames)); // the mesh checks pass
+  }
+  // non-finite points used by a face cannot be repaired; unused ones are dropped
+  {
+    auto P = octahedron_points;
+    P.push_back({std::numeric_limits<double>::quiet_NaN(), 0, 0});
+    Mesh m;
+    BOOST_CHECK_EQUAL(QC::repair_polygon_soup_into_triangle_mesh(P, octahedron_faces(), m).isolated_points_removed, 1u);
+    auto F = octahedron_faces();
+    F.push_back({0, 2, 6});
+    Mesh n;
+    BOOST_CHECK_NE(error_of([&] { QC::repair_polygon_soup_into_triangle_mesh(P, F, n); }).find("point 6 (used by face 8) has a non-finite coordinate"),
+                   std::string::npos);
+    BOOST_CHECK(num_faces(n) == 0);
+  }
+}
+
+// The dirty meshes of the test data: the report's counts are the files' faults, and the
+// repaired meshes parameterize with no flip and Σ ind = χ.
+BOOST_AUTO_TEST_CASE(repair_of_dirty_files)
+{
+  Mesh strict;
+  const std::string capsule = error_of([&] { QC::read_triangle_mesh(data_path("capsule.off"), strict); });
+  const std::string quads = error_of([&] { QC::read_triangle_mesh(data_path("bamboo_pen_quads.off"), strict); });
+  BOOST_CHECK_NE(quads.find("is not a triangle (4 corners); 1159 more faces are not triangles"), std::string::npos);
+
+  Mesh c;
+  const auto R = QC::read_and_repair_triangle_mesh(data_path("capsule.off"), c);
+  BOOST_CHECK_EQUAL(R.duplicate_points_merged, 250u);      // the unwelded seam and the two poles
+  BOOST_CHECK_EQUAL(R.degenerate_polygons_removed, 200u);  // the zero-area triangles at the poles
+  BOOST_CHECK_EQUAL(R.degenerate_faces_removed, 0u);
+  BOOST_CHECK_EQUAL(num_faces(c), 10000u);
+  BOOST_CHECK_EQUAL(euler_characteristic(c), 2);
+  BOOST_CHECK(CGAL::is_closed(c));
+
+  Mesh q;
+  const auto Q = QC::read_and_repair_triangle_mesh(data_path("bamboo_pen_quads.off"), q);
+  BOOST_CHECK_EQUAL(Q.polygons_triangulated, 1160u);
+  BOOST_CHECK_EQUAL(num_faces(q), 2320u);
+  BOOST_CHECK_EQUAL(euler_characteristic(q), -14); // genus 8
+
+  for(Mesh* m : {&c, &q})
+  {
+    auto frames = frame_map(*m);
+    QC::height_frame_field(*m, QC::Axis::z, frames);
+    auto uv = m->add_property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+    const auto r = QC::parameterize_with_quad_stars(*m, frames, uv, QC::parameters::symmetry_order(1));
+    BOOST_CHECK_EQUAL(r.parameterization.flipped_faces, 0u);
+    BOOST_CHECK(r.check.ok());
+    for(const auto& s : r.parameterization.index_sums) BOOST_CHECK(s.holds());
+  }
+}

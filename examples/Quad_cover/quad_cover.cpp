@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <sys/stat.h>
@@ -34,14 +35,18 @@ using Frame = QC::Frame<K::Vector_3>;
 namespace {
 
 const char* const usage =
-  "usage: quad_cover [MESH] [--demo sphere|torus|graph] [--field SPEC] [--symmetry N] [--report FILE.json]\n"
+  "usage: quad_cover [MESH] [--repair] [--demo sphere|torus|graph] [--field SPEC] [--symmetry N] [--report FILE.json]\n"
   "                  [--out FILE.obj] [--density S | --edge-length H] [--rounding none|direct|greedy]\n"
   "                  [--integer-singularities] [--stiffening ROUNDS] [--no-untangle] [--classic]\n"
   "                  [--tessellated FILE.obj] [--tessellation K] [--svg FILE.svg]\n"
   "                  [--png FILE.png] [--view VIEW] [--size WxH] [--texture PATTERN] [--marks] [--edges]\n"
   "  (no arguments: the built-in sphere's OBJ, tessellated OBJ, PNG, SVG and report into the\n"
   "  folder quad_cover_output)\n"
-  "  MESH             OFF, OBJ or PLY triangle mesh; without it the built-in sphere (--demo) is used\n"
+  "  MESH             OFF, OBJ, PLY or STL triangle mesh; without it the built-in sphere (--demo) is used\n"
+  "  --repair         repair the mesh first (duplicate points merged, degenerate, duplicate and\n"
+  "                   non-triangle faces removed or divided, orientation made consistent,\n"
+  "                   non-manifold elements cut apart, isolated vertices removed; counted in the\n"
+  "                   summary and the report)\n"
   "  --demo NAME      sphere (subdivided icosahedron, a vertex at each pole), torus (of revolution\n"
   "                   about z), graph (z = sin x cos y); default sphere\n"
   "  --field SPEC     height:x|y|z, around:x|y|z, geodesic:VERTEX (gradient of the geodesic\n"
@@ -94,7 +99,7 @@ struct Options
   int symmetry = 0; // 0: the field's own
   double density = 0, edge_length = 0;
   QC::Rounding rounding = QC::Rounding::direct;
-  bool integer_singularities = false, classic = false, untangle = true;
+  bool integer_singularities = false, classic = false, untangle = true, repair = false;
   int stiffening = 0;
 };
 
@@ -186,6 +191,7 @@ Options parse(int argc, char** argv)
     }
     else if(a == "--integer-singularities") o.integer_singularities = true;
     else if(a == "--no-untangle") o.untangle = false;
+    else if(a == "--repair") o.repair = true;
     else if(a == "--stiffening")
     {
       const std::string v = value();
@@ -352,7 +358,23 @@ struct Summary
   int count[4] = {0, 0, 0, 0}; // by Singularity_class
   std::size_t quads = 0, boundary_loops = 0, input_vertices = 0, input_faces = 0, isolated_vertices = 0;
   long chi = 0;
+  std::optional<QC::Mesh_repair_report> repair; // with --repair
 };
+
+// The repair's non-zero counts, by kind.
+std::vector<std::pair<std::string, std::size_t>> repair_counts(const QC::Mesh_repair_report& R)
+{
+  const std::pair<const char*, std::size_t> all[] = {
+    {"duplicate_points_merged", R.duplicate_points_merged}, {"repeated_corners_removed", R.repeated_corners_removed},
+    {"degenerate_polygons_removed", R.degenerate_polygons_removed}, {"duplicate_polygons_removed", R.duplicate_polygons_removed},
+    {"isolated_points_removed", R.isolated_points_removed}, {"non_manifold_edges", R.non_manifold_edges},
+    {"polygons_reoriented", R.polygons_reoriented}, {"vertices_duplicated", R.vertices_duplicated},
+    {"polygons_triangulated", R.polygons_triangulated}, {"borders_stitched", R.borders_stitched},
+    {"degenerate_faces_removed", R.degenerate_faces_removed}};
+  std::vector<std::pair<std::string, std::size_t>> out;
+  for(const auto& x : all) out.emplace_back(x.first, x.second);
+  return out;
+}
 
 Summary summarize(const Result& result, std::size_t input_vertices, std::size_t input_faces, std::size_t isolated, long chi)
 {
@@ -417,6 +439,20 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
 {
   const auto& solved = result.parameterization;
   const QC::Cut_graph_report& cut = result.cut_graph;
+  if(S.repair)
+  {
+    out << "repair: " << S.repair->input_points << " points, " << S.repair->input_polygons << " polygons read;";
+    bool any = false;
+    for(const auto& c : repair_counts(*S.repair))
+      if(c.second != 0)
+      {
+        std::string words = c.first;
+        std::replace(words.begin(), words.end(), '_', ' ');
+        out << (any ? "," : "") << " " << c.second << " " << words;
+        any = true;
+      }
+    out << (any ? "" : " nothing to repair") << "\n";
+  }
   out << source << ": " << S.input_vertices << " vertices"
       << (S.isolated_vertices ? " (" + std::to_string(S.isolated_vertices) + " isolated, ignored)" : std::string()) << ", " << S.input_faces << " faces, " << cut.components << " component(s), "
       << S.boundary_loops << " boundary loop(s), Euler characteristic " << S.chi << "\n"
@@ -469,7 +505,23 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
   out << "{\n  \"input\": " << json_string(source) << ",\n  \"field\": " << json_string(o.field)
       << ",\n  \"symmetry_order\": " << symmetry << ",\n  \"filled_faces\": " << field.filled_faces
       << ",\n  \"vertices\": " << S.input_vertices << ",\n  \"isolated_vertices\": " << S.isolated_vertices
-      << ",\n  \"faces\": " << S.input_faces
+      << ",\n  \"faces\": " << S.input_faces << ",\n  \"repair\": ";
+  if(!S.repair) out << "null";
+  else
+  {
+    out << "{\"input_points\": " << S.repair->input_points << ", \"input_polygons\": " << S.repair->input_polygons;
+    for(const auto& c : repair_counts(*S.repair)) out << ", " << json_string(c.first) << ": " << c.second;
+    out << ",\n    \"input_point_of_vertex\": [";
+    for(std::size_t i = 0; i < S.repair->input_point.size(); ++i)
+    {
+      const std::size_t p = S.repair->input_point[i];
+      out << (i ? (i % 20 ? ", " : ",\n      ") : "");
+      if(p == QC::Mesh_repair_report::none) out << "null";
+      else out << p;
+    }
+    out << "]}";
+  }
+  out
       << ",\n  \"components\": " << result.cut_graph.components << ",\n  \"boundary_loops\": " << S.boundary_loops
       << ",\n  \"euler_characteristic\": " << S.chi << ",\n  \"singularities\": ";
   json_list(out, S.singularities, [&](const auto& x) { out << "{\"vertex\": " << x.first << ", \"index\": " << x.second / 4.0 << "}"; });
@@ -525,12 +577,14 @@ int run(const Options& o)
   for(const std::string* p : {&o.report, &o.out, &o.tessellated, &o.svg, &o.png}) check_writable(*p);
   Mesh mesh;
   std::string source;
+  std::optional<QC::Mesh_repair_report> repair;
   if(!o.mesh.empty())
   {
     struct stat st;
     progress.enable(::stat(o.mesh.c_str(), &st) == 0 && st.st_size > 8000000);
     progress.begin("reading " + o.mesh);
-    QC::read_triangle_mesh(o.mesh, mesh);
+    if(o.repair) repair = QC::read_and_repair_triangle_mesh(o.mesh, mesh);
+    else QC::read_triangle_mesh(o.mesh, mesh);
     progress.end();
     source = o.mesh;
   }
@@ -627,7 +681,8 @@ int run(const Options& o)
   }
   clock.stage("output");
 
-  const Summary summary = summarize(result, input_vertices, input_faces, isolated, chi);
+  Summary summary = summarize(result, input_vertices, input_faces, isolated, chi);
+  summary.repair = repair;
   print_summary(std::cout, o, source, field, symmetry, summary, result);
   for(const std::string* p : {&o.out, &o.tessellated, &o.svg, &o.png})
     if(!p->empty()) std::cout << "wrote " << *p << (p == &o.tessellated ? " (with its .mtl and _grid.png)" : "") << "\n";
@@ -652,9 +707,11 @@ int run(const Options& o)
 
 int main(int argc, char** argv)
 {
+  Options o;
   try
   {
-    return run(parse(argc, argv));
+    o = parse(argc, argv);
+    return run(o);
   }
   catch(const Usage_error& e)
   {
@@ -663,7 +720,7 @@ int main(int argc, char** argv)
   }
   catch(const QC::Invalid_input& e)
   {
-    std::cerr << "quad_cover: invalid input: " << e.what() << "\n";
+    std::cerr << "quad_cover: invalid input: " << e.what() << (e.repairable() && !o.repair && !o.mesh.empty() ? " (try --repair)" : "") << "\n";
     return 3;
   }
   catch(const QC::Numerical_failure& e)

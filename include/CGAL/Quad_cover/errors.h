@@ -15,8 +15,16 @@ namespace Quad_cover {
 class Invalid_input : public std::runtime_error
 {
 public:
-  /// constructs the error with its message.
-  explicit Invalid_input(const std::string& what) : std::runtime_error(what) {}
+  /// constructs the error with its message; `repairable`: the fault is one that
+  /// `repair_polygon_soup_into_triangle_mesh()` removes (a non-triangle, degenerate or
+  /// repeated face, a non-manifold or inconsistently oriented element, a duplicate vertex).
+  explicit Invalid_input(const std::string& what, bool repairable = false)
+    : std::runtime_error(what), repairable_(repairable) {}
+  /// whether `repair_polygon_soup_into_triangle_mesh()` (the tool's `--repair`) would remove the fault.
+  bool repairable() const { return repairable_; }
+
+private:
+  bool repairable_;
 };
 
 /// \ingroup PkgQuadCoverRef

@@ -4,10 +4,12 @@
 
 /// \file IO/read_triangle_mesh.h
 /// Reading a triangle mesh file (OFF, OBJ, PLY, STL, ... by extension) with errors that name
-/// the line or the element; vertex and face order are those of the file.
+/// the line or the element; vertex and face order are those of the file. Reading with repair.
 
 #include <CGAL/Quad_cover/errors.h>
 #include <CGAL/Quad_cover/internal/mesh_file_front_end.h>
+#include <CGAL/Quad_cover/internal/soup_faults.h>
+#include <CGAL/Quad_cover/mesh_repair.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -23,8 +25,8 @@ namespace CGAL {
 namespace Quad_cover {
 
 /// \ingroup PkgQuadCoverRef
-/// Reads the polygon mesh in `path` into `pm`, keeping the file's vertex and face order (so
-/// that face `i` of a field file is face `i` of the mesh).
+/// Reads the polygon soup in `path`: its points and its polygons (indices into `points`), in
+/// the file's order, with the checks of `read_triangle_mesh()` on the file's syntax.
 ///
 /// ASCII OFF (`OFF`, `COFF`, `NOFF`, `STOFF`, ...) and OBJ files are read by the package's own
 /// strict readers: every number must parse whole, indices must be integers naming an existing
@@ -32,22 +34,15 @@ namespace Quad_cover {
 /// most 4 more numbers, a color). PLY headers are checked line by line before CGAL's reader
 /// reads the file. Counts declared in an OFF or PLY header are checked against the file size
 /// before anything is allocated. Other formats (STL, OFF BINARY, ...) go to CGAL's readers.
-/// \tparam PolygonMesh a model of `MutableFaceGraph`, default constructible and move assignable
 /// \throws Invalid_input "PATH, line N: what is wrong" for a malformed OFF, OBJ or PLY file;
-///         otherwise if the file cannot be opened or parsed, is empty, has a face that is not
-///         a triangle (named by its index in the file), or is not a 2-manifold oriented surface
-///         (non-manifold edge or vertex, inconsistent orientation); `pm` is then unchanged.
-///         Degenerate faces, isolated vertices and non-finite points are left to the checks of
-///         the algorithms, which name them with the same indices.
-template <class PolygonMesh>
-void read_triangle_mesh(const std::string& path, PolygonMesh& pm)
+///         otherwise if the file cannot be opened or parsed, or has no face
+template <class Point>
+void read_polygon_soup(const std::string& path, std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
 {
-  using Point = typename boost::property_traits<
-    typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;
   if(!std::ifstream(path))
     throw Invalid_input("cannot open the mesh file '" + path + "'");
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
+  points.clear();
+  polygons.clear();
   const std::string ext = internal::lower_case_extension(path);
   bool read = false;
   if(ext == "off")
@@ -64,20 +59,73 @@ void read_triangle_mesh(const std::string& path, PolygonMesh& pm)
   if(polygons.empty())
     throw Invalid_input("the mesh '" + path + "' is empty (it has no face)");
   for(std::size_t i = 0; i < polygons.size(); ++i)
-  {
-    if(polygons[i].size() != 3)
-      throw Invalid_input("face " + std::to_string(i) + " of '" + path + "' is not a triangle (" +
-                          std::to_string(polygons[i].size()) + " corners)");
     for(std::size_t v : polygons[i])
       if(v >= points.size())
         throw Invalid_input("face " + std::to_string(i) + " of '" + path + "' refers to a missing vertex");
-  }
+}
+
+/// \ingroup PkgQuadCoverRef
+/// Reads the triangle mesh in `path` into `pm`, keeping the file's vertex and face order (so
+/// that face `i` of a field file is face `i` of the mesh), with the file checks of
+/// `read_polygon_soup()`. Nothing is repaired: see `read_and_repair_triangle_mesh()`.
+/// \tparam PolygonMesh a model of `MutableFaceGraph`, default constructible and move assignable
+/// \throws Invalid_input as `read_polygon_soup()`, or if a face is not a triangle, or the faces
+///         are not a 2-manifold oriented surface; the message names the first offending face,
+///         edge or vertex by its index in the file and counts the others ("vertex 17 is
+///         non-manifold (its faces form 2 fans); 421 more non-manifold vertices"), and
+///         `Invalid_input::repairable()` says whether the repair removes the fault. `pm` is
+///         then unchanged. Degenerate faces, isolated vertices and non-finite points are left
+///         to the checks of the algorithms, which name them with the same indices.
+template <class PolygonMesh>
+void read_triangle_mesh(const std::string& path, PolygonMesh& pm)
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  read_polygon_soup(path, points, polygons);
+  std::size_t not_triangle = 0, first = 0;
+  for(std::size_t i = polygons.size(); i-- > 0;)
+    if(polygons[i].size() != 3) { ++not_triangle; first = i; }
+  if(not_triangle != 0)
+    throw Invalid_input("face " + std::to_string(first) + " of '" + path + "' is not a triangle (" +
+                        std::to_string(polygons[first].size()) + " corners)" +
+                        internal::and_more(not_triangle - 1, "faces are not triangles"), true);
   if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw Invalid_input("'" + path + "' is not a 2-manifold oriented surface (non-manifold edge or vertex, "
-                        "inconsistent orientation, or a face that repeats a vertex)");
+  {
+    const std::string fault = internal::soup_fault(points.size(), polygons);
+    throw Invalid_input("'" + path + "' is not a 2-manifold oriented surface: " +
+                        (fault.empty() ? std::string("non-manifold or inconsistently oriented") : fault), true);
+  }
   PolygonMesh tmp;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, tmp);
   pm = std::move(tmp);
+}
+
+/// \ingroup PkgQuadCoverRef
+/// Reads the polygon soup in `path` (as `read_polygon_soup()`) and repairs it into the
+/// triangle mesh `pm` with `repair_polygon_soup_into_triangle_mesh()`: duplicate points
+/// merged, degenerate, duplicate and non-triangle faces removed or divided, orientation made
+/// consistent, non-manifold elements cut apart, isolated vertices removed. The report says
+/// what was changed and, per vertex of `pm`, the index of the file's vertex it comes from.
+/// \throws Invalid_input as `read_polygon_soup()` or `repair_polygon_soup_into_triangle_mesh()`;
+///         `pm` is then unchanged
+template <class PolygonMesh>
+Mesh_repair_report read_and_repair_triangle_mesh(const std::string& path, PolygonMesh& pm)
+{
+  using Point = typename boost::property_traits<
+    typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type;
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  read_polygon_soup(path, points, polygons);
+  try
+  {
+    return repair_polygon_soup_into_triangle_mesh(std::move(points), std::move(polygons), pm);
+  }
+  catch(const Invalid_input& e)
+  {
+    throw Invalid_input("'" + path + "': " + e.what());
+  }
 }
 
 } // namespace Quad_cover

@@ -7,6 +7,7 @@
 
 #include <CGAL/Quad_cover/errors.h>
 #include <CGAL/Quad_cover/parameters.h>
+#include <CGAL/Quad_cover/internal/soup_faults.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -90,31 +91,43 @@ void check_triangle_mesh(const TM& tm, const VPM& vpm, const GT& gt, const NP& n
       throw Invalid_input(name("vertex", v, vim) + " has a non-finite coordinate");
   }
 
+  // Face faults, by kind: the first face of the first kind found, and the count of the others.
+  // All of them are removed by the repair (repair_polygon_soup_into_triangle_mesh()).
+  enum { not_triangle, repeats, degenerate, kinds };
+  const char* what[kinds] = {" is not a triangle", " repeats a vertex",
+                             " is degenerate (its corners are collinear, zero area)"};
+  const char* others[kinds] = {"faces are not triangles", "faces repeat a vertex", "degenerate faces"};
+  std::size_t count[kinds] = {0, 0, 0};
+  std::string first[kinds];
+  auto fault = [&](int kind, auto f) { if(count[kind]++ == 0) first[kind] = name("face", f, fim); };
   for(auto f : faces(tm))
   {
     const halfedge_descriptor h = halfedge(f, tm);
-    if(next(next(next(h, tm), tm), tm) != h)
-      throw Invalid_input(name("face", f, fim) + " is not a triangle");
+    if(next(next(next(h, tm), tm), tm) != h) { fault(not_triangle, f); continue; }
     const auto a = source(h, tm), b = target(h, tm), c = target(next(h, tm), tm);
-    if(a == b || b == c || a == c)
-      throw Invalid_input(name("face", f, fim) + " repeats a vertex");
-    if(gt.collinear_3_object()(get(vpm, a), get(vpm, b), get(vpm, c)))
-      throw Invalid_input(name("face", f, fim) + " is degenerate (its corners are collinear, zero area)");
+    if(a == b || b == c || a == c) { fault(repeats, f); continue; }
+    if(gt.collinear_3_object()(get(vpm, a), get(vpm, b), get(vpm, c))) fault(degenerate, f);
   }
+  for(int k = 0; k < kinds; ++k)
+    if(count[k] != 0) throw Invalid_input(first[k] + what[k] + and_more(count[k] - 1, others[k]), true);
 
   // A 2-manifold vertex has one fan: the halfedges around it from halfedge(v) are all the
   // halfedges that point to it, and at most one of them is a border halfedge (on Surface_mesh
   // the circulation of a bow tie passes from one fan to the other through the border).
-  std::vector<std::size_t> in_degree(num_vertices(tm), 0), fan_size(num_vertices(tm), 0);
+  std::vector<std::size_t> in_degree(num_vertices(tm), 0);
   for(auto h : halfedges(tm))
     ++in_degree[get(vim, target(h, tm))];
+  std::size_t non_manifold = 0;
+  std::string first_vertex;
   for(auto v : vertices(tm))
   {
     std::size_t n = 0, border = 0;
     for(auto h : CGAL::halfedges_around_target(v, tm)) { ++n; border += is_border(h, tm) ? 1 : 0; }
-    if(n != in_degree[get(vim, v)] || border > 1)
-      throw Invalid_input(name("vertex", v, vim) + " is non-manifold (its faces form more than one fan)");
+    if((n != in_degree[get(vim, v)] || border > 1) && non_manifold++ == 0) first_vertex = name("vertex", v, vim);
   }
+  if(non_manifold != 0)
+    throw Invalid_input(first_vertex + " is non-manifold (its faces form more than one fan)" +
+                        and_more(non_manifold - 1, "non-manifold vertices"), true);
 }
 
 } // namespace internal

@@ -767,3 +767,57 @@ BOOST_AUTO_TEST_CASE(repair_of_dirty_files)
     for(const auto& s : r.parameterization.index_sums) BOOST_CHECK(s.holds());
   }
 }
+
+// Coordinates are normalized inside (internal/normalized_points.h): the same mesh at any scale
+// and position gives the same fields, singularities, flips and map. Scaling by a power of two is
+// exact, so the maps are the same to the last bit (fandisk, whose flat regions make the fields
+// sensitive to any rounding); scalings like 1e-30 and translations by 1e8 round the input, and
+// on a mesh without flat regions (spot) give the same singularities and flips.
+BOOST_AUTO_TEST_CASE(results_do_not_depend_on_scale_and_position)
+{
+  struct Run { std::vector<std::pair<std::size_t, int>> singular; std::size_t flips; double first_pass, energy, density; std::vector<K::Point_2> uv; };
+  auto run = [](Mesh m, const std::string& field) {
+    auto frames = frame_map(m);
+    int order = 4;
+    if(field == "curvature") QC::curvature_frame_field(m, frames);
+    else order = QC::height_frame_field(m, QC::Axis::y, frames).symmetry_order;
+    auto uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+    const auto r = QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::symmetry_order(order));
+    Run out{{}, r.parameterization.flipped_faces, r.parameterization.energy_first_pass, r.parameterization.energy, r.parameterization.density, {}};
+    for(const auto& s : r.parameterization.singularities) out.singular.emplace_back(std::size_t(s.vertex), s.quarter_index);
+    for(const auto& s : r.stars) out.singular.emplace_back(s.vertex, 4 * s.index);
+    std::sort(out.singular.begin(), out.singular.end());
+    for(auto h : halfedges(m)) out.uv.push_back(uv[h]);
+    return out;
+  };
+  struct Change { const char* name; double scale; K::Vector_3 shift; };
+  for(const char* name : {"fandisk.off", "spot.off"})
+  {
+    const Mesh original = read_mesh(name);
+    const bool exact = std::string(name) == "fandisk.off";
+    const std::vector<Change> changes = exact ? std::vector<Change>{{"x 2^-70", std::ldexp(1.0, -70), {0, 0, 0}}, {"x 2^90", std::ldexp(1.0, 90), {0, 0, 0}}}
+                                              : std::vector<Change>{{"x 1e-30", 1e-30, {0, 0, 0}}, {"x 1e30", 1e30, {0, 0, 0}},
+                                                                    {"x 1e80", 1e80, {0, 0, 0}}, {"+ 1e8", 1.0, {1e8, -1e8, 1e8}}};
+    for(const std::string field : {"curvature", "height"})
+    {
+      const Run base = run(original, field);
+      for(const Change& c : changes)
+      {
+        Mesh m = original;
+        for(auto v : vertices(m)) m.point(v) = CGAL::ORIGIN + c.scale * (m.point(v) - CGAL::ORIGIN) + c.shift;
+        const Run r = run(m, field);
+        BOOST_TEST_CONTEXT(name << " " << field << " " << c.name)
+        {
+          BOOST_CHECK(r.singular == base.singular);
+          BOOST_CHECK_EQUAL(r.flips, base.flips);
+          // the first pass is continuous in the input; rounding to integer gaps is not (a gap
+          // near a half-integer may round the other way), so the rounded energy is only close
+          BOOST_CHECK_CLOSE(r.first_pass, base.first_pass, exact ? 1e-12 : 1e-4); // percent
+          BOOST_CHECK_CLOSE(r.energy, base.energy, exact ? 1e-12 : 5.0);
+          BOOST_CHECK_CLOSE(r.density * c.scale, base.density, exact ? 1e-12 : 1e-6); // the same number of grid cells
+          if(exact) BOOST_CHECK(r.uv == base.uv);
+        }
+      }
+    }
+  }
+}

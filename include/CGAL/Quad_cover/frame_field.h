@@ -9,6 +9,7 @@
 #include <CGAL/Quad_cover/parameters.h>
 #include <CGAL/Quad_cover/internal/geometry.h>
 #include <CGAL/Quad_cover/internal/mesh_checks.h>
+#include <CGAL/Quad_cover/internal/normalized_points.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/property_map.h>
@@ -125,8 +126,8 @@ Frame_field_report frames_from_vectors(const TriangleMesh& tm, const VectorMap& 
   using Vector_3 = typename GT::Vector_3;
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
 
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::normalized_point_map(tm, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm)));
   const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
   internal::check_triangle_mesh(tm, vpm, gt, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);

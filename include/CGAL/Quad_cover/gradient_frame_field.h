@@ -41,13 +41,13 @@ struct Builder_setup
 {
   using GT = typename GetGeomTraits<TM, NP>::type;
   using Vector_3 = typename GT::Vector_3;
-  typename GetVertexPointMap<TM, NP>::const_type vpm;
+  Normalized_point_map<typename GetVertexPointMap<TM, NP>::const_type> vpm; // see normalized_points.h
   typename CGAL::GetInitializedFaceIndexMap<TM, NP>::const_type fim;
   std::vector<Face_basis> basis;
 
   Builder_setup(const TM& tm, const NP& np)
-    : vpm(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                             get_const_property_map(CGAL::vertex_point, tm))),
+    : vpm(normalized_point_map(tm, CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                                      get_const_property_map(CGAL::vertex_point, tm)))),
       fim(CGAL::get_initialized_face_index_map(tm, np))
   {
     const GT gt = CGAL::parameters::choose_parameter<GT>(CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits));
@@ -114,8 +114,10 @@ Frame_field_report height_frame_field(const TriangleMesh& tm, Axis axis, FaceFra
                                       const NamedParameters& np = CGAL::parameters::default_values())
 {
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                      get_const_property_map(CGAL::vertex_point, tm));
+  // the coordinate relative to the mesh (normalized_points.h): far from the origin, the
+  // absolute coordinate would lose the digits its differences need
+  const auto vpm = internal::normalized_point_map(tm, CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm)));
   const int a = int(axis);
   auto height = boost::make_function_property_map<vertex_descriptor>(
     [vpm, a](vertex_descriptor v) { return internal::to_vec3(get(vpm, v))[a]; });

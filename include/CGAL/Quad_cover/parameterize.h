@@ -289,8 +289,10 @@ public:
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     internal::Stage_clock clock;
-    const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                      get_const_property_map(CGAL::vertex_point, tm));
+    // normalized coordinates (internal/normalized_points.h): lengths in units of 2^length_exponent_
+    const auto vpm = internal::normalized_point_map(tm, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                                                        get_const_property_map(CGAL::vertex_point, tm)));
+    length_exponent_ = vpm.exponent;
     const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
     const auto fim = CGAL::get_initialized_face_index_map(tm, np);
     const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
@@ -375,13 +377,15 @@ public:
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     internal::Stage_clock clock;
-    const double s = internal::density_of(np, bbox_diagonal());
+    // the density per unit of the mesh, and per normalized unit (E is the same with both)
+    const double density = internal::density_of(np, std::ldexp(bbox_diagonal(), length_exponent_));
+    const double s = std::ldexp(density, length_exponent_);
     const Rounding rounding = choose_parameter(get_parameter(np, internal_np::rounding), Rounding::direct);
     const int rounds = choose_parameter(get_parameter(np, internal_np::stiffening_rounds), 0);
     if(rounds < 0) throw Invalid_input("the number of stiffening rounds must not be negative");
 
     Report r;
-    r.density = s;
+    r.density = density;
     r.singularities = singularities_;
     r.index_sums = index_sums_;
     r.timings = timings_;
@@ -442,7 +446,7 @@ public:
     if(y_.size() != n_) throw Invalid_input("Seamless_parameterizer::untangle() needs a solve() first");
     internal::Stage_clock clock;
     Report r;
-    r.density = s_;
+    r.density = std::ldexp(s_, -length_exponent_);
     r.singularities = singularities_;
     r.index_sums = index_sums_;
     Eigen::VectorXd y = y_;
@@ -640,6 +644,8 @@ private:
     }
     R.seconds = clock.lap();
   }
+
+  int length_exponent_ = 0; // the mesh is solved in normalized coordinates: length = 2^length_exponent_ · normalized length
 
   double bbox_diagonal() const
   {

@@ -53,8 +53,8 @@ void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, Pe
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
 
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::normalized_point_map(tm, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm)));
   const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
   internal::check_triangle_mesh(tm, vpm, gt, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);

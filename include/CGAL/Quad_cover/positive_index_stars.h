@@ -201,7 +201,10 @@ parameterize_with_quad_stars_into(const TriangleMesh& input, const FaceFrameMap&
   // working-id order), then the q_k.
   std::vector<Point> points;
   std::vector<std::size_t> out_of(S.working_ids, internal::no_id);
-  auto add_point = [&](const auto& p) { points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())); };
+  auto add_point = [&](const auto& p) { // W's points are normalized
+    auto back = [&](double x, int c) { return std::ldexp(x, S.length_exponent) + S.centre[c]; };
+    points.emplace_back(back(CGAL::to_double(p.x()), 0), back(CGAL::to_double(p.y()), 1), back(CGAL::to_double(p.z()), 2));
+  };
   for(auto v : vertices(S.W))
   {
     const std::size_t w = S.wid[std::size_t(v)];

@@ -74,8 +74,8 @@ compute_singularities(const TriangleMesh& tm, const PeriodJumpMap& period_jumps,
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
 
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vpm = internal::normalized_point_map(tm, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm)));
   const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
   internal::check_triangle_mesh(tm, vpm, gt, np);
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);

@@ -125,7 +125,9 @@ struct Quad_star_solution
   std::vector<vertex_descriptor> vertex; // input, by index
   std::vector<face_descriptor> face;     // input, by index
   std::vector<halfedge_descriptor> halfedge; // input, by index
-  Mesh W;                                // the working mesh: refined, then cut open
+  Mesh W;                                // the working mesh: refined, then cut open; normalized points
+  std::array<double, 3> centre{{0, 0, 0}}; // the input's point p is W's (p − centre) · 2^−length_exponent
+  int length_exponent = 0;
   std::vector<Refinement_step> steps;    // the refinement, to replay on the caller's mesh
   std::size_t working_ids = 0;           // input vertices and refinement vertices
   std::vector<std::size_t> wid;          // per vertex of W: its working id, or no_id (a copy p_k)
@@ -393,7 +395,7 @@ void report_on_input(S& sol, const Report& C, const Solver& solver)
   const Mesh& W = sol.W;
   auto& R = sol.report.parameterization;
   const std::size_t nv = sol.vertex.size();
-  R.density = C.density;
+  R.density = std::ldexp(C.density, -sol.length_exponent); // per unit of the input
   R.energy_first_pass = C.energy_first_pass;
   R.energy = C.energy;
   for(const auto& x : C.singularities)
@@ -477,7 +479,8 @@ void solve_cut_open(S& sol, const FrameMap& frames, const std::vector<double>& u
                         parameters::face_weight_map(boost::make_iterator_property_map(weight.begin(), fim)),
                         parameters::integer_singularities(choose_parameter(get_parameter(np, internal_np::integer_singularities), false)),
                         parameters::linear_solver(choose_parameter(get_parameter(np, internal_np::linear_solver), Linear_solver::automatic))));
-  const double s = density_of(np, diagonal);
+  // the density per unit of the input, converted to W's normalized units
+  const double s = std::ldexp(density_of(np, std::ldexp(diagonal, sol.length_exponent)), sol.length_exponent);
   Untangle_extension extension;
   extension.skip_face.assign(nf, 0);
   for(std::size_t f = 0; f < nf; ++f) extension.skip_face[f] = sol.star_of_face[f] >= 0;
@@ -516,7 +519,10 @@ auto solve_with_quad_stars(const TM& tm, const FrameMap& frames, const NP& np)
   const auto checked = parameters::combine(np, CGAL::Named_function_parameters<bool, internal_np::mesh_checked_t>(true));
   const auto input_singularities = compute_singularities(tm, jump_map, checked);
   const std::vector<double> user_weight = face_weights(tm, fim, np);
-  std::vector<double> residual = frame_rotations(tm, vpm, [&](auto f) { return get(frames, f); }, fim, him);
+  const auto normalized = normalized_point_map(tm, vpm); // see normalized_points.h
+  sol.centre = normalized.centre;
+  sol.length_exponent = normalized.exponent;
+  std::vector<double> residual = frame_rotations(tm, normalized, [&](auto f) { return get(frames, f); }, fim, him);
   for(std::size_t h = 0; h < residual.size(); ++h) residual[h] -= jump[h];
   const double analysis_time = clock.lap();
 
@@ -526,7 +532,7 @@ auto solve_with_quad_stars(const TM& tm, const FrameMap& frames, const NP& np)
   for(auto v : vertices(tm)) sol.vertex[get(vim, v)] = v;
   for(auto f : faces(tm)) sol.face[get(fim, f)] = f;
   for(auto h : halfedges(tm)) sol.halfedge[get(him, h)] = h;
-  make_working_mesh(sol, tm, vpm, vim, him, residual);
+  make_working_mesh(sol, tm, normalized, vim, him, residual);
 
   // 2. The stars to cut open (lines 3-5), in vertex order, refined into clean disks.
   std::vector<char> singular(sol.vertex.size(), 0);

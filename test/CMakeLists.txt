@@ -53,6 +53,9 @@ if(TARGET quad_cover)
   cli_test(quads 3 "face 0 of .* is not a triangle" ARGS ${data}/bamboo_pen_quads.off)
   cli_test(degenerate 3 "face [0-9]+ is degenerate" ARGS ${data}/capsule.off)
   cli_test(missing_file 3 "cannot open the mesh file" ARGS ${data}/no_such_mesh.off)
+  cli_test(size_too_large 2 "--size 16384x16384 has 268435456 pixels; at most 2\\^27" ARGS --png ${rep}/never.png --size 16384x16384)
+  cli_test(every_vertex_singular 3 "every vertex of the connected component of vertex 1 \\(6 vertices\\) is a singularity of the field"
+           ARGS ${data}/unreferenced_vertices.off --field smooth)
   cli_test(degenerate_hint 3 "199 more degenerate faces \\(try --repair\\)" ARGS ${data}/capsule.off)
   cli_test(repair_capsule 0 "repair: 5252 points, 10200 polygons read; 250 duplicate points merged, 200 degenerate polygons removed.*5002 vertices, 10000 faces.*Euler characteristic 2.*0 flipped triangles"
            ARGS ${data}/capsule.off --repair --report ${rep}/capsule.json

@@ -134,6 +134,10 @@ BOOST_AUTO_TEST_CASE(sphere_cube_field_has_eight_cones_on_integer_points)
   check_map(m, uv, r, true, "cube field, integer singularities");
   BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
   for(const auto& s : r.singularities) check_on_integer_point(m, uv, s.vertex);
+  BOOST_CHECK_LT(r.cone_max_error, 1e-12); // the report's own check agrees
+  const Report unrounded = p.solve(uv, QC::parameters::combine(QC::parameters::density(4.0), QC::parameters::rounding(QC::Rounding::none)));
+  BOOST_CHECK_EQUAL(unrounded.cone_max_error, 0.0); // not claimed without rounding
+  p.solve(uv, QC::parameters::density(4.0));
   // without integer singular positions: still seamless and without flips
   UV uv2 = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv2").first;
   const Report r2 = QC::parameterize(m, frames, uv2, QC::parameters::density(4.0));
@@ -487,6 +491,7 @@ BOOST_AUTO_TEST_CASE(untangle_removes_injected_flips)
   BOOST_CHECK_LT(independent_seam_error(m, uv, r), 1e-9);
   check_same_gaps(r, solved);
   for(auto v : cones) check_on_integer_point(m, uv, v);
+  BOOST_CHECK_LT(r.cone_max_error, 1e-12);
   Mesh other;
   QC::make_icosphere(other, 2);
   auto other_frames = frame_map(other);

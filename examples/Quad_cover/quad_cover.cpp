@@ -16,6 +16,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -76,7 +77,7 @@ const char* const usage =
   "  --png FILE.png   render the textured surface (bilinear on quads, linear on triangles)\n"
   "  --view VIEW      auto (default), x, -x, y, -y, z, -z (the side seen from) or DX,DY,DZ (the\n"
   "                   direction towards the viewer)\n"
-  "  --size WxH       image size in pixels, 1 to 16384 each (default 800x600)\n"
+  "  --size WxH       image size in pixels, 1 to 16384 each, 2^27 in all (default 800x600)\n"
   "  --texture NAME   checker-grid (default), checker or grid\n"
   "  --marks          mark the singularities in the PNG (red +1, orange other positive, blue negative)\n"
   "  --edges          draw the mesh edges in the PNG\n"
@@ -153,6 +154,8 @@ Options parse(int argc, char** argv)
       const int w = x == std::string::npos ? 0 : number(v.substr(0, x)), h = x == std::string::npos ? 0 : number(v.substr(x + 1));
       if(w < 1 || h < 1 || w > 16384 || h > 16384)
         throw Usage_error("--size takes WIDTHxHEIGHT in pixels, 1 to 16384 each (e.g. 800x600), not '" + v + "'");
+      if(double(w) * h > double(1 << 27)) // the renderer's limit, checked before the solve
+        throw Usage_error("--size " + v + " has " + std::to_string(std::int64_t(w) * h) + " pixels; at most 2^27 = 134217728 (e.g. 11585x11585)");
       o.size = {{w, h}};
     }
     else if(a == "--view")
@@ -178,7 +181,8 @@ Options parse(int argc, char** argv)
         if(!in || c1 != ',' || c2 != ',' || in.peek() != EOF || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) ||
            (x == 0 && y == 0 && z == 0))
           throw Usage_error("--view takes auto, x, -x, y, -y, z, -z or a non-zero direction DX,DY,DZ, not '" + v + "'");
-        o.view = {{x, y, z}};
+        const double m = (std::max)({std::abs(x), std::abs(y), std::abs(z)}); // huge or tiny directions are fine
+        o.view = {{x / m, y / m, z / m}};
       }
     }
     else if(a == "--texture")
@@ -319,14 +323,31 @@ private:
 
 QC::Axis axis_of(const std::string& spec) { return QC::Axis(spec.back() - 'x'); }
 
+// A JSON string: quotes, backslashes and control characters escaped; valid UTF-8 kept; a byte
+// that is not part of valid UTF-8 (a path in another encoding) becomes \u00XX, its Latin-1 reading.
 std::string json_string(const std::string& s)
 {
   std::string out = "\"";
-  for(char c : s)
+  auto escaped = [&](unsigned char c) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", unsigned(c)); out += b; };
+  for(std::size_t i = 0; i < s.size();)
   {
-    if(c == '"' || c == '\\') { out += '\\'; out += c; }
-    else if(static_cast<unsigned char>(c) < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); out += b; }
-    else out += c;
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if(c == '"' || c == '\\') { out += '\\'; out += char(c); ++i; continue; }
+    if(c < 0x20 || c == 0x7f) { escaped(c); ++i; continue; }
+    if(c < 0x80) { out += char(c); ++i; continue; }
+    // the length of a valid UTF-8 sequence starting here (overlong forms and surrogates excluded), or 0
+    std::size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    if(n && i + n <= s.size())
+    {
+      const unsigned char c1 = static_cast<unsigned char>(s[i + 1]);
+      const bool second_ok = (c == 0xe0 ? c1 >= 0xa0 : c == 0xed ? c1 < 0xa0 : c == 0xf0 ? c1 >= 0x90 : c == 0xf4 ? c1 < 0x90 : true);
+      bool ok = second_ok;
+      for(std::size_t k = 1; k < n; ++k) ok = ok && (static_cast<unsigned char>(s[i + k]) & 0xc0) == 0x80;
+      if(!ok) n = 0;
+    }
+    else n = 0;
+    if(n) { out.append(s, i, n); i += n; }
+    else { escaped(c); ++i; }
   }
   return out + "\"";
 }
@@ -430,6 +451,8 @@ std::vector<std::string> failed_checks(const Result& result, const Options& o)
     failed.push_back(std::to_string(result.check.failures.size()) + " quad star check(s) failed, first: " + result.check.failures[0].message);
   if(!(P.seam_max_error <= 1e-9))
     failed.push_back("seam error " + number(P.seam_max_error) + (o.rounding == QC::Rounding::none ? "" : " (gaps not integral)"));
+  if(!(P.cone_max_error <= 1e-9))
+    failed.push_back("a cone is off the integer grid by " + number(P.cone_max_error) + " (relative), though --integer-singularities asks for it");
   if(!std::isfinite(P.energy)) failed.push_back("the energy is not finite (the map's values overflow)");
   return failed;
 }
@@ -476,7 +499,8 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
   out << "parameterization: density " << solved.density << ", energy " << solved.energy_first_pass << " (first pass) "
       << solved.energy << " (returned), " << solved.flipped_faces << " flipped triangles";
   if(solved.stiffening_rounds > 0)
-    out << " (" << solved.flipped_faces_before_stiffening << " before " << solved.stiffening_rounds << " stiffening rounds)";
+    out << " (" << solved.flipped_faces_before_stiffening << " before " << solved.stiffening_rounds << " stiffening rounds"
+        << (solved.stiffening_stopped ? ", stopped: the next round's weights could not be factorized" : "") << ")";
   out << ", seam error " << solved.seam_max_error << "\n";
 }
 
@@ -548,12 +572,14 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
   json_list(out, solved.singularities_near_flips, [&](Mesh::Vertex_index v) { out << std::size_t(v); }, " ");
   out << ",\n  \"flipped_faces_before_stiffening\": " << solved.flipped_faces_before_stiffening
       << ",\n  \"stiffening_rounds\": " << solved.stiffening_rounds
+      << ",\n  \"stiffening_stopped\": " << (solved.stiffening_stopped ? "true" : "false")
       << ",\n  \"untangle\": {\"enabled\": " << (U.enabled ? "true" : "false") << ", \"positive_index_vertices\": " << U.positive_index_vertices
       << ", \"inverted_before\": " << U.inverted_before << ", \"inverted_after\": " << U.inverted_after
       << ", \"min_det_before\": " << number(U.min_det_before) << ", \"min_det_after\": " << number(U.min_det_after)
       << ", \"rounds\": " << U.rounds << ", \"iterations\": " << U.iterations << ", \"newton_steps\": " << U.newton_steps
       << ", \"free_vertices\": " << U.free_vertices << ", \"budget_spent\": " << (U.budget_spent ? "true" : "false") << ", \"seconds\": " << number(U.seconds) << "}"
-      << ",\n  \"seam_max_error\": " << number(solved.seam_max_error) << ",\n  \"gaps\": ";
+      << ",\n  \"seam_max_error\": " << number(solved.seam_max_error)
+      << ",\n  \"cone_max_error\": " << number(solved.cone_max_error) << ",\n  \"gaps\": ";
   json_list(out, solved.cut_paths, [&](const auto& P) {
     out << "{\"edges\": " << P.halfedges.size() << ", \"matching\": " << P.matching << ", \"first_pass\": [" << number(P.gap_first_pass[0])
         << ", " << number(P.gap_first_pass[1]) << "], \"rounded\": [" << number(P.gap[0]) << ", " << number(P.gap[1]) << "]}";

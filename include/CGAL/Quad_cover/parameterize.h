@@ -100,7 +100,14 @@ struct Parameterization_report
   std::size_t flipped_faces = 0; ///< faces whose (u, v) triangle is not positively oriented (exact test)
   std::size_t flipped_faces_before_stiffening = 0; ///< the same before the stiffening rounds
   int stiffening_rounds = 0;     ///< stiffening rounds done (stops early when nothing is flipped)
+  /// a stiffening round could not be factorized (its weights grew too large); the rounds stopped
+  /// there and the map with the fewest flips so far is returned
+  bool stiffening_stopped = false;
   double seam_max_error = 0;     ///< largest seam violation (and, when rounded, distance of a gap to an integer), divided by max(1, parameter range)
+  /// with `parameters::integer_singularities()` and rounding: the largest distance of a cone's
+  /// texture coordinates (at every corner of the cone) to the nearest integer point, divided
+  /// by max(1, parameter range); 0 otherwise. Checked on the result, as the seams are.
+  double cone_max_error = 0;
   std::size_t factorizations = 0; ///< sparse factorizations done by the parameterizer so far
   Untangle_report untangle;       ///< the fold-over removal stage
   /// Poincaré–Hopf per connected component of the input (checked: a solve whose singularities
@@ -404,8 +411,18 @@ public:
     Eigen::VectorXd z = y;
     for(int round = 0; round < rounds && flips > 0; ++round)
     {
-      stiffen(z, s); // the faces flipped in the latest map
-      refactorize();
+      try
+      {
+        stiffen(z, s); // the faces flipped in the latest map
+        refactorize();
+      }
+      catch(const Numerical_failure&) // the weights grew beyond what the factorization takes
+      {
+        weight_ = base_weight_;
+        refactorize();
+        r.stiffening_stopped = true;
+        break; // the best map so far is kept
+      }
       const Eigen::VectorXd z0 = s * y1_;
       z = (rounding != Rounding::none && !fixed_.empty()) ? rounded(z0, s, rounding == Rounding::greedy) : z0;
       ++r.stiffening_rounds;
@@ -517,6 +534,7 @@ private:
       r.cut_paths.push_back(t);
     }
     r.seam_max_error = seam_error(w, integral);
+    r.cone_max_error = integral && integer_singularities_ ? cone_error(w) : 0.0;
     r.flipped_face_indices = flipped_face_list(w);
     r.flipped_faces = r.flipped_face_indices.size();
     r.singularities_near_flips = singularities_near(r.flipped_face_indices);
@@ -707,7 +725,10 @@ private:
           h = M_->opposite[M_->next[h]];
         } while(h != start);
       }
-      if(best < 0) throw Numerical_failure("a connected component has no vertex that can be pinned");
+      if(best < 0) // every vertex is singular: there is no regular vertex to fix the translation at
+        throw Invalid_input("every vertex of the connected component of vertex " + std::to_string(v0) + " (" + std::to_string(q.size()) +
+                            " vertices) is a singularity of the field, so none can be pinned: refine the mesh (for example with "
+                            "CGAL::Polygon_mesh_processing::isotropic_remeshing() or subdivision) or use a field with fewer singularities");
       pinned.push_back(best);
     }
     std::vector<char> is_pinned(nv, 0);
@@ -1040,6 +1061,22 @@ private:
       }
       if(integral && !first) err = (std::max)(err, (d0 - d0.array().round().matrix()).cwiseAbs().maxCoeff());
     }
+    return err / range;
+  }
+
+  // The largest distance of a cone corner to the integer grid, relative as seam_error().
+  double cone_error(const std::vector<Eigen::Vector2d>& w) const
+  {
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::max()), hi = -lo;
+    for(const auto& x : w) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+    const double range = w.empty() ? 1 : (std::max)(1.0, (hi - lo).maxCoeff());
+    double err = 0;
+    for(int h = 0; h < M_->nh; ++h)
+      if(!M_->is_border(h) && L_.cone_var[M_->target[h]] >= 0)
+      {
+        const Eigen::Vector2d& x = w[L_.wedge_of[h]];
+        err = (std::max)(err, (x - x.array().round().matrix()).cwiseAbs().maxCoeff());
+      }
     return err / range;
   }
 

@@ -434,7 +434,9 @@ void report_on_input(S& sol, const Report& C, const Solver& solver)
   R.flipped_face_indices.erase(std::unique(R.flipped_face_indices.begin(), R.flipped_face_indices.end()), R.flipped_face_indices.end());
   R.flipped_faces_before_stiffening = C.flipped_faces_before_stiffening;
   R.stiffening_rounds = C.stiffening_rounds;
+  R.stiffening_stopped = C.stiffening_stopped;
   R.seam_max_error = C.seam_max_error;
+  R.cone_max_error = C.cone_max_error;
   R.factorizations = C.factorizations;
   R.untangle = C.untangle;
   for(const auto& t : C.timings) R.timings.push_back(t);

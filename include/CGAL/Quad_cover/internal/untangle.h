@@ -99,19 +99,7 @@ public:
   /// must not move. `nv`: number of vertices.
   Untangler(std::vector<Untangle_element> elements, std::vector<int> vertex_of_unknown, int nv)
     : elements_(std::move(elements)), vertex_of_unknown_(std::move(vertex_of_unknown)), nv_(nv)
-  {
-    terms_.resize(elements_.size());
-    for(std::size_t e = 0; e < elements_.size(); ++e) terms_[e] = jacobian_terms(elements_[e]);
-    // vertex -> elements
-    first_.assign(std::size_t(nv_) + 1, 0);
-    for(const auto& E : elements_)
-      for(int v : E.vertices) ++first_[std::size_t(v) + 1];
-    for(int v = 0; v < nv_; ++v) first_[std::size_t(v) + 1] += first_[std::size_t(v)];
-    incident_.resize(first_.back());
-    std::vector<std::size_t> fill(first_.begin(), first_.end() - 1);
-    for(std::size_t e = 0; e < elements_.size(); ++e)
-      for(int v : elements_[e].vertices) incident_[fill[std::size_t(v)]++] = e;
-  }
+  {}
 
   std::size_t size() const { return elements_.size(); }
 
@@ -133,10 +121,16 @@ public:
     return out;
   }
 
+  /// The smallest det J over the elements (from the corners, no set-up needed).
   double min_det(const Eigen::VectorXd& y) const
   {
     double d = std::numeric_limits<double>::infinity();
-    for(std::size_t e = 0; e < elements_.size(); ++e) d = (std::min)(d, jacobian(e, y).determinant());
+    for(const Untangle_element& E : elements_)
+    {
+      Eigen::Matrix2d J = Eigen::Matrix2d::Zero();
+      for(int i = 0; i < 3; ++i) J += value(E.corner[std::size_t(i)], y) * E.B.row(i);
+      d = (std::min)(d, J.determinant());
+    }
     return d;
   }
 
@@ -145,9 +139,15 @@ public:
   {
     Untangle_result R;
     std::vector<std::size_t> bad = inverted_elements(y);
-    const std::vector<std::size_t> first_bad = bad;
     R.inverted_before = bad.size();
     R.min_det_before = elements_.empty() ? 1 : min_det(y);
+    if(bad.empty()) // nothing to do: no set-up (most maps, and the largest meshes)
+    {
+      R.min_det_after = R.min_det_before;
+      return R;
+    }
+    prepare();
+    const std::vector<std::size_t> first_bad = bad;
     // Rounds of wider regions while they lower the number of inverted elements; the best map
     // of all is kept (a round may pass through a worse one on its way).
     double radius = options.first_radius;
@@ -181,6 +181,23 @@ public:
   }
 
 private:
+  // The Jacobian terms of every element and the elements of every vertex, built when there is
+  // something to untangle.
+  void prepare()
+  {
+    terms_.resize(elements_.size());
+    for(std::size_t e = 0; e < elements_.size(); ++e) terms_[e] = jacobian_terms(elements_[e]);
+    // vertex -> elements
+    first_.assign(std::size_t(nv_) + 1, 0);
+    for(const auto& E : elements_)
+      for(int v : E.vertices) ++first_[std::size_t(v) + 1];
+    for(int v = 0; v < nv_; ++v) first_[std::size_t(v) + 1] += first_[std::size_t(v)];
+    incident_.resize(first_.back());
+    std::vector<std::size_t> fill(first_.begin(), first_.end() - 1);
+    for(std::size_t e = 0; e < elements_.size(); ++e)
+      for(int v : elements_[e].vertices) incident_[fill[std::size_t(v)]++] = e;
+  }
+
   using Vec4 = Eigen::Matrix<double, 4, 1>;
   using Mat4 = Eigen::Matrix<double, 4, 4>;
   using Term = std::pair<int, Vec4>; // (unknown, ∂ vec(J) / ∂ y_j), vec row-major

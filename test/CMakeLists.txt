@@ -7,6 +7,14 @@ foreach(t ${QUAD_COVER_TESTS})
   add_test(NAME ${t} COMMAND ${t} --log_level=warning)
 endforeach()
 
+# The fuzz target: seeded mutations of seed files through the readers and the solve, for a
+# fixed number of mutants or QUAD_COVER_FUZZ_SECONDS, whichever ends first (fuzz_readers.cpp).
+add_executable(fuzz_readers fuzz_readers.cpp)
+target_link_libraries(fuzz_readers PRIVATE CGAL::Quad_cover Boost::unit_test_framework)
+target_compile_definitions(fuzz_readers PRIVATE QUAD_COVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_test(NAME fuzz_readers COMMAND fuzz_readers --log_level=warning)
+set_tests_properties(fuzz_readers PROPERTIES ENVIRONMENT "QUAD_COVER_FUZZ_SECONDS=60" TIMEOUT 600)
+
 # The command-line tool: exit codes, summary and report on built-in inputs and bad input.
 if(TARGET quad_cover)
   set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -72,6 +80,16 @@ if(TARGET quad_cover)
            ARGS ${data}/bad/obj_index_huge.obj)
   cli_test(bad_ply_header 3 "ply_property_before_element.ply, line 3: property before any element"
            ARGS ${data}/bad/ply_property_before_element.ply)
+  set(bad ${data}/bad)
+  cli_test(bad_flat_apex 0 "2 quad star\\(s\\).*exact checks passed.* 0 flipped triangles" ARGS ${bad}/apex_0.off)
+  cli_test(bad_density 3 "grid cells across the mesh; at most 1e12" ARGS ${bad}/octa.off --density 1e300)
+  cli_test(bad_field_long_vectors 0 "field file:.*wrote .*long.svg" ARGS ${bad}/octa.off --field file:${bad}/big1e150.txt --svg ${rep}/long.svg
+           --report ${rep}/long.json REPORT ${rep}/long.json REPORT_REGEX "\"flipped_faces\": 0,")
+  cli_test(bad_field_huge_vectors 0 "field file:.* 0 flipped triangles" ARGS ${bad}/octa.off --field file:${bad}/huge1e308.txt)
+  cli_test(bad_field_tiny_vectors 0 "field file:.* 0 flipped triangles" ARGS ${bad}/octa.off --field file:${bad}/tiny1e-150.txt)
+  cli_test(bad_field_subnormal 0 "field file:.* 0 flipped triangles" ARGS ${bad}/octa.off --field file:${bad}/denormal.txt)
+  cli_test(bad_field_count 3 "the field file has 7 lines of K0 K1 for a mesh of 8 faces" ARGS ${bad}/octa.off --field file:${bad}/fewer6.txt)
+  cli_test(bad_field_endless_line 3 "/dev/zero, line 1: the line is longer than 16 MiB" ARGS ${bad}/octa.off --field file:/dev/zero)
   cli_test(same_output 2 "--report and --out name the same file" ARGS --out ${rep}/same.obj --report ${rep}/same.obj)
   cli_test(output_is_directory 3 "cannot write '.*': it is a directory" ARGS --out ${rep})
   cli_test(density_beyond_double 3 "grid cells across the mesh; at most 1e12" ARGS --density 1e19 --svg ${rep}/never.svg)

@@ -426,8 +426,12 @@ BOOST_AUTO_TEST_CASE(field_builders_reject_bad_input)
   BOOST_CHECK_THROW(QC::geodesic_polar_frame_field(two, vertex_descriptor(0), tf), QC::Invalid_input);
   Mesh flat = make_disk(4);
   auto ff = frame_map(flat);
-  BOOST_CHECK_THROW(QC::curvature_frame_field(flat, ff), QC::Invalid_input); // a plane has no direction
   BOOST_CHECK(untouched());
+  // a plane has no principal direction: it gets a constant field (a height field's), no singularity
+  const auto flat_report = QC::curvature_frame_field(flat, ff);
+  BOOST_CHECK_EQUAL(flat_report.height_filled_regions, 1u);
+  BOOST_CHECK_EQUAL(flat_report.filled_faces, num_faces(flat));
+  BOOST_CHECK(analyze(flat, 4).singularities.empty());
 
   // Several components: each gets its own smoothest field (Σ = χ = 4 on two spheres).
   QC::smoothest_frame_field(two, tf);

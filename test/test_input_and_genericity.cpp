@@ -8,6 +8,8 @@
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -245,14 +247,49 @@ BOOST_AUTO_TEST_CASE(bad_field_vectors_are_rejected_with_the_face)
   BOOST_CHECK_NE(error_of([&] { QC::compute_singularities(m, jumps); }).find(edge10), std::string::npos);
 }
 
-BOOST_AUTO_TEST_CASE(constant_function_is_rejected_but_flat_faces_are_filled)
+BOOST_AUTO_TEST_CASE(components_without_direction_get_a_height_field_and_flat_faces_are_filled)
 {
+  // a constant function: the component gets the gradient of a coordinate (reported), and so a
+  // valid field with Σ index = χ
   Mesh m;
   QC::make_icosphere(m, 1);
   auto frames = frame_map(m);
   auto constant = CGAL::Constant_property_map<vertex_descriptor, double>(2.0);
-  BOOST_CHECK_NE(error_of([&] { QC::frames_from_gradient(m, constant, frames); }).find("no face of its connected component"),
-                 std::string::npos);
+  const auto cr = QC::frames_from_gradient(m, constant, frames);
+  BOOST_CHECK_EQUAL(cr.height_filled_regions, 1u);
+  BOOST_CHECK_EQUAL(cr.filled_faces, num_faces(m));
+  BOOST_CHECK_EQUAL(analyze(m, 1).index_sum_quarters, 8);
+  // a flat square grid with height:z and with the curvature field: a constant field in its
+  // plane, no singularity, beside a sphere whose field is its own
+  Mesh flat;
+  const int n = 6;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) flat.add_vertex(K::Point_3(i, j + 0.3 * i, 5));
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+    {
+      auto v = [&](int a, int b) { return vertex_descriptor(static_cast<Mesh::size_type>(b * (n + 1) + a)); };
+      flat.add_face(v(i, j), v(i + 1, j), v(i + 1, j + 1));
+      flat.add_face(v(i, j), v(i + 1, j + 1), v(i, j + 1));
+    }
+  Mesh sphere;
+  QC::make_icosphere(sphere, 2);
+  CGAL::copy_face_graph(sphere, flat);
+  for(int curvature = 0; curvature < 2; ++curvature)
+  {
+    auto ff = frame_map(flat);
+    const auto fr = curvature ? QC::curvature_frame_field(flat, ff) : QC::height_frame_field(flat, QC::Axis::z, ff);
+    BOOST_CHECK_EQUAL(fr.height_filled_regions, 1u);
+    for(std::size_t f = 0; f < std::size_t(2 * n * n); ++f) // constant on the plane: along x, the coordinate most tangent
+    {
+      const K::Vector_3 d = ff[face_descriptor(static_cast<Mesh::size_type>(f))].k0;
+      BOOST_CHECK_SMALL(d.y() * d.y() + d.z() * d.z(), 1e-20);
+    }
+    Analysis a = analyze(flat, fr.symmetry_order);
+    std::size_t on_plane = 0;
+    for(const auto& s : a.singularities) on_plane += std::size_t(s.vertex) < std::size_t((n + 1) * (n + 1)) ? 1 : 0;
+    BOOST_CHECK_EQUAL(on_plane, 0u);
+  }
   // height along z on a sphere with a flat cap (z clamped to 0.95): the flat faces are filled
   // from their neighbours, Σ index stays χ = 2
   Mesh t;
@@ -478,7 +515,50 @@ BOOST_AUTO_TEST_CASE(field_file_round_trip_and_malformed_lines)
   BOOST_CHECK_EQUAL(message("1 0 0\n# comment\n\n1 2\n"), "f.txt, line 4: expected 3 or 6 numbers, found 2");
   BOOST_CHECK_EQUAL(message("1 0 0\n1 0 x\n"), "f.txt, line 2: 'x' is not a finite number");
   BOOST_CHECK_EQUAL(message("1 0 0\nnan 0 0\n"), "f.txt, line 2: 'nan' is not a finite number");
-  BOOST_CHECK_EQUAL(message("1 0 0\n1 0 0 0 1 0\n"), "f.txt, line 2: lines of 3 and of 6 numbers are mixed");
+  BOOST_CHECK_EQUAL(message("1 0 0\n1 0 0 0 1 0\n"),
+                    "f.txt, line 2: lines of 3 and of 6 numbers are mixed (the first field line has 3)");
+  BOOST_CHECK_EQUAL(message("1 0 0 0 1 0 0\n"), "f.txt, line 1: expected 3 or 6 numbers, found more than 6");
+  // a long token is cut in the message, a line longer than 16 MiB is refused
+  BOOST_CHECK_EQUAL(message("1 0 " + std::string(10000000, '7') + "x\n"),
+                    "f.txt, line 1: '7777777777777777777777777777777777777777...' is not a finite number");
+  BOOST_CHECK_EQUAL(message("1 0 0\n" + std::string(17 << 20, ' ') + "\n"), "f.txt, line 2: the line is longer than 16 MiB (is it a text file?)");
+  // subnormal and hexadecimal numbers are numbers
+  {
+    std::istringstream in("1e-310 1 0\n0x1p-3 -0 4.9e-324\n");
+    const auto f = QC::read_frame_field<K::Vector_3>(in, "f.txt");
+    BOOST_REQUIRE_EQUAL(f.k0.size(), 2u);
+    BOOST_CHECK_EQUAL(f.k0[0].x(), 1e-310);
+    BOOST_CHECK_EQUAL(f.k0[1].x(), 0.125);
+    BOOST_CHECK_GT(f.k0[1].z(), 0);
+  }
+  // lengths in any unit: scaled so that the longest is 1, ratios kept; usable at any length
+  for(const double unit : {1e-310, 1e-150, 1.0, 1e150, 1e308})
+  {
+    QC::Frame_field_file<K::Vector_3> f;
+    for(auto fd : faces(m)) f.k0.push_back(back.k0[std::size_t(fd)] * (unit * (std::size_t(fd) % 2 ? 1 : 0.5)));
+    auto direct = m.add_property_map<face_descriptor, Frame>("f:direct").first;
+    BOOST_CHECK_NO_THROW(QC::frames_from_vectors(m, f.k0, direct)); // the vectors as they are
+    auto unit_vector = [](const K::Vector_3& v) { // v / |v| without overflow or underflow
+      const double m = (std::max)({std::abs(v.x()), std::abs(v.y()), std::abs(v.z())});
+      const K::Vector_3 w(v.x() / m, v.y() / m, v.z() / m);
+      return w / std::sqrt(w.squared_length());
+    };
+    double worst = 0;
+    for(auto fd : faces(m))
+      worst = (std::max)(worst, (unit_vector(direct[fd].k0) - unit_vector(frames[fd].k0)).squared_length());
+    BOOST_CHECK_SMALL(worst, unit < 1e-300 ? 1e-18 : 1e-24);
+    m.remove_property_map(direct);
+    QC::scale_to_longest_unit(f);
+    double longest = 0;
+    for(auto fd : faces(m))
+    {
+      const double l = std::sqrt(f.k0[std::size_t(fd)].squared_length());
+      longest = (std::max)(longest, l);
+      BOOST_CHECK_CLOSE(l, std::sqrt(frames[fd].k0.squared_length()) * (std::size_t(fd) % 2 ? 1 : 0.5),
+                        unit < 1e-300 ? 1e-6 : 1e-12);
+    }
+    BOOST_CHECK_CLOSE(longest, 1.0, 1e-12);
+  }
   BOOST_CHECK_EQUAL(error_of([] { QC::read_frame_field<K::Vector_3>("/no/such/file"); }),
                     "cannot open the field file '/no/such/file'");
 }
@@ -605,6 +685,40 @@ BOOST_AUTO_TEST_CASE(malformed_mesh_files_name_the_line)
   }
   QC::read_triangle_mesh(temporary_file("octa.obj", obj), from_obj);
   BOOST_CHECK(same_mesh(plain, from_obj));
+  // OFF BINARY (Geomview's format: big-endian int32 and float32, a color count per face), and its faults
+  {
+    std::string binary = "OFF BINARY\n";
+    auto put = [&binary](std::uint32_t u) { for(int k = 3; k >= 0; --k) binary += char((u >> (8 * k)) & 255); };
+    put(6); put(8); put(0);
+    for(const char* v : octa_vertices)
+    {
+      std::istringstream in(v);
+      for(int i = 0; i < 3; ++i)
+      {
+        float x = 0;
+        in >> x;
+        std::uint32_t u = 0;
+        std::memcpy(&u, &x, 4);
+        put(u);
+      }
+    }
+    for(const auto& f : octa_faces)
+    {
+      put(3); put(std::uint32_t(f[0])); put(std::uint32_t(f[1])); put(std::uint32_t(f[2]));
+      put(0);
+    }
+    Mesh from_binary;
+    QC::read_triangle_mesh(temporary_file("binary.off", binary), from_binary);
+    BOOST_CHECK(same_mesh(plain, from_binary));
+    std::string big = binary;
+    big[binary.find('\n') + 4] = '\x7f'; // the vertex count's top byte
+    const std::string too_big = error_of([&] { QC::read_triangle_mesh(temporary_file("big.off", big), m); });
+    BOOST_CHECK_MESSAGE(too_big.find("vertices and 8 faces, but the") != std::string::npos, too_big);
+    const std::string cut = error_of([&] { QC::read_triangle_mesh(temporary_file("cut.off", binary.substr(0, binary.size() - 9)), m); });
+    BOOST_CHECK_MESSAGE(cut.find("byte 239: face 7 declares 3 corners, but the file ends before them") != std::string::npos, cut);
+    BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(temporary_file("four.off", "4OFF\n1 0 0\n"), m); })
+                     .find("line 1: '4OFF' files (homogeneous, n-dimensional or skeleton) are not read"), std::string::npos);
+  }
   Mesh triangle_off, triangle_obj;
   QC::read_triangle_mesh(temporary_file("triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), triangle_off);
   QC::read_triangle_mesh(temporary_file("triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"

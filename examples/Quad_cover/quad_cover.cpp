@@ -54,7 +54,8 @@ const char* const usage =
   "                   distance from a vertex), curvature (principal directions), smooth[:W]\n"
   "                   (smoothest field, aligned with the boundary, and with weight W >= 0 with\n"
   "                   the principal directions), file:PATH (one line per face: K0, or K0 K1;\n"
-  "                   '#' comments); default height:z, and around:z on the demo torus\n"
+  "                   '#' comments; lengths are sizes relative to the longest, which is\n"
+  "                   scaled to 1); default height:z, and around:z on the demo torus\n"
   "  --symmetry N     symmetry order 1, 2 or 4 (default: the field's own: 1 for height, around\n"
   "                   and geodesic, 4 for curvature, smooth and file)\n"
   "  --report FILE    write a JSON report\n"
@@ -479,7 +480,11 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
   out << source << ": " << S.input_vertices << " vertices"
       << (S.isolated_vertices ? " (" + std::to_string(S.isolated_vertices) + " isolated, ignored)" : std::string()) << ", " << S.input_faces << " faces, " << cut.components << " component(s), "
       << S.boundary_loops << " boundary loop(s), Euler characteristic " << S.chi << "\n"
-      << "field " << o.field << " (symmetry " << symmetry << ", " << field.filled_faces << " faces filled from neighbours)\n"
+      << "field " << o.field << " (symmetry " << symmetry << ", " << field.filled_faces << " faces filled from neighbours"
+      << (field.height_filled_regions > 0 ? ", " + std::to_string(field.height_filled_regions) +
+                                                " region(s) without a direction given a height field"
+                                             : std::string())
+      << ")\n"
       << S.singularities.size() << " singularities: " << S.count[int(QC::Singularity_class::fractional)] << " fractional, "
       << S.count[int(QC::Singularity_class::negative_integer)] << " negative integer, "
       << S.count[int(QC::Singularity_class::positive_integer)] << " positive integer; index sum " << number(S.index_quarters / 4.0) << "\n";
@@ -528,6 +533,7 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
   std::ostream& out = file.stream();
   out << "{\n  \"input\": " << json_string(source) << ",\n  \"field\": " << json_string(o.field)
       << ",\n  \"symmetry_order\": " << symmetry << ",\n  \"filled_faces\": " << field.filled_faces
+      << ",\n  \"height_filled_regions\": " << field.height_filled_regions
       << ",\n  \"vertices\": " << S.input_vertices << ",\n  \"isolated_vertices\": " << S.isolated_vertices
       << ",\n  \"faces\": " << S.input_faces << ",\n  \"repair\": ";
   if(!S.repair) out << "null";
@@ -643,11 +649,15 @@ int run(const Options& o)
   }
   else
   {
-    const auto file = QC::read_frame_field<K::Vector_3>(o.field.substr(5));
+    // the vectors' lengths are sizes relative to the longest; --density gives the unit
+    auto file = QC::read_frame_field<K::Vector_3>(o.field.substr(5));
+    QC::scale_to_longest_unit(file);
     if(file.k1.empty()) field = QC::frames_from_vectors(mesh, file.k0, frames);
     else
     {
-      if(file.k1.size() != num_faces(mesh)) throw QC::Invalid_input("the field file does not have one line per face");
+      if(file.k1.size() != num_faces(mesh))
+        throw QC::Invalid_input("the field file has " + std::to_string(file.k1.size()) + " lines of K0 K1 for a mesh of " +
+                                std::to_string(num_faces(mesh)) + " faces");
       auto k1 = boost::make_function_property_map<Mesh::Face_index>([&](Mesh::Face_index f) { return file.k1[f]; });
       field = QC::frames_from_vectors(mesh, file.k0, frames, QC::parameters::second_vector_map(k1));
     }

@@ -159,7 +159,9 @@ Frame_field_report curvature_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   for(std::size_t i = 0; i < q.size(); ++i)
     if(std::abs(q[i]) > 1e-9) dir[i] = internal::direction_of(S.basis[i], q[i], N);
   report.symmetry_order = N;
-  report.filled_faces = internal::fill_missing_directions(tm, S.fim, S.basis, dir, N);
+  const internal::Filled_directions filled = internal::fill_missing_directions(tm, S.fim, S.basis, dir, N);
+  report.filled_faces = filled.faces;
+  report.height_filled_regions = filled.regions;
   for(face_descriptor f : faces(tm))
   {
     const std::size_t i = get(S.fim, f);

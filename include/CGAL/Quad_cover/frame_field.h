@@ -55,7 +55,13 @@ struct Frame
 struct Frame_field_report
 {
   int symmetry_order = 4;       ///< `N` ∈ {1, 2, 4}
-  std::size_t filled_faces = 0; ///< faces whose direction came from their neighbours
+  std::size_t filled_faces = 0; ///< faces without a direction of their own (filled from their neighbours, or as below)
+  /// connected regions of faces without a direction of their own that got none from their
+  /// neighbours either: a component of a flat or umbilic surface (curvature field) or of a
+  /// constant function, or a flat part across the directions around it (the top of a gear in a
+  /// height field along its axis). Each gets the gradient of the coordinate x, y or z most
+  /// tangent to it: on a flat region a constant field.
+  std::size_t height_filled_regions = 0;
   /// seconds per stage, for the builders that have stages: `curvature_frame_field()`
   /// (jet_fitting, averaging, filling_and_output), `smoothest_frame_field()` (setup, curvature
   /// with alignment, assembly, factorization, eigenvector_and_solve, output),
@@ -140,8 +146,17 @@ Frame_field_report frames_from_vectors(const TriangleMesh& tm, const VectorMap& 
   const auto k1 = choose_parameter(get_parameter(np, internal_np::second_vector_map),
                                    CGAL::Constant_property_map<face_descriptor, Vector_3>(CGAL::NULL_VECTOR));
 
-  auto usable = [](const internal::Vec3& v, const internal::Vec3& projected) {
-    return internal::is_finite(v) && projected.norm() > 1e-12 * v.norm() && projected.norm() > 0;
+  // Projected at a scale of its own (an exact power of two that makes the largest component
+  // about 1), so that the test does not depend on the vector's length: subnormal and huge
+  // vectors are as usable as unit ones. The projection is scaled back to the given length.
+  auto project = [](const internal::Face_basis& B, const internal::Vec3& v, bool& usable) {
+    usable = internal::is_finite(v) && v.cwiseAbs().maxCoeff() > 0;
+    if(!usable) return v;
+    const int e = std::ilogb(v.cwiseAbs().maxCoeff());
+    const internal::Vec3 unit = internal::Vec3(std::ldexp(v.x(), -e), std::ldexp(v.y(), -e), std::ldexp(v.z(), -e));
+    const internal::Vec3 p = B.project(unit);
+    usable = p.norm() > 1e-12 * unit.norm();
+    return internal::Vec3(std::ldexp(p.x(), e), std::ldexp(p.y(), e), std::ldexp(p.z(), e));
   };
   // Compute everything first: the caller's map is written only when every face is usable.
   std::vector<std::pair<face_descriptor, Frame<Vector_3>>> out;
@@ -149,20 +164,19 @@ Frame_field_report frames_from_vectors(const TriangleMesh& tm, const VectorMap& 
   for(face_descriptor f : faces(tm))
   {
     const internal::Face_basis B = internal::face_basis(f, tm, vpm);
-    const internal::Vec3 a = internal::to_vec3(get(k0, f));
-    const internal::Vec3 pa = B.project(a);
-    if(!usable(a, pa))
+    bool usable = false;
+    const internal::Vec3 pa = project(B, internal::to_vec3(get(k0, f)), usable);
+    if(!usable)
       throw Invalid_input(internal::name("face", f, fim) +
                           ": its frame vector K0 is zero, not finite or normal to the face");
     internal::Vec3 pb = B.rotate(pa);
     if(has_k1)
     {
-      const internal::Vec3 b = internal::to_vec3(get(k1, f));
-      pb = B.project(b);
-      if(!usable(b, pb))
+      pb = project(B, internal::to_vec3(get(k1, f)), usable);
+      if(!usable)
         throw Invalid_input(internal::name("face", f, fim) +
                             ": its frame vector K1 is zero, not finite or normal to the face");
-      if(pa.cross(pb).norm() <= 1e-12 * pa.norm() * pb.norm())
+      if(pa.stableNormalized().cross(pb.stableNormalized()).norm() <= 1e-12)
         throw Invalid_input(internal::name("face", f, fim) + ": its frame vectors K0 and K1 are parallel");
     }
     out.emplace_back(f, Frame<Vector_3>{internal::to_vector<Vector_3>(pa), internal::to_vector<Vector_3>(pb)});

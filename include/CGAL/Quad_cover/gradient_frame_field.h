@@ -27,7 +27,9 @@ Frame_field_report write_unit_frames(const TM& tm, const FIM& fim, const std::ve
 {
   Frame_field_report report;
   report.symmetry_order = 1;
-  report.filled_faces = fill_missing_directions(tm, fim, basis, dir);
+  const Filled_directions filled = fill_missing_directions(tm, fim, basis, dir);
+  report.filled_faces = filled.faces;
+  report.height_filled_regions = filled.regions;
   for(auto f : faces(tm))
   {
     const std::size_t i = get(fim, f);

@@ -8,7 +8,11 @@
 /// are ignored.
 
 #include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/mesh_file_front_end.h>
 
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -30,8 +34,10 @@ struct Frame_field_file
 
 /// \ingroup PkgQuadCoverRef
 /// Reads a frame-field file from `in` (`source` names it in messages).
-/// \throws Invalid_input naming the line when a line does not hold 3 or 6 finite numbers, or
-///         when lines of 3 and of 6 numbers are mixed
+/// Numbers are read whole with `strtod` (subnormal and hexadecimal numbers included); a line may
+/// hold at most 16 MiB.
+/// \throws Invalid_input naming the line when a line does not hold 3 or 6 finite numbers, when
+///         lines of 3 and of 6 numbers are mixed, or when a line is too long
 template <class Vector_3>
 Frame_field_file<Vector_3> read_frame_field(std::istream& in, const std::string& source = "field file")
 {
@@ -39,9 +45,14 @@ Frame_field_file<Vector_3> read_frame_field(std::istream& in, const std::string&
   std::string line;
   std::size_t line_no = 0;
   int width = 0;
-  while(std::getline(in, line))
+  bool too_long = false;
+  auto error = [&](const std::string& what) {
+    return Invalid_input(source + ", line " + std::to_string(line_no) + ": " + what);
+  };
+  while(internal::read_bounded_line(in, line, too_long))
   {
     ++line_no;
+    if(too_long) throw error(internal::line_too_long());
     const auto hash = line.find('#');
     if(hash != std::string::npos) line.erase(hash);
     std::istringstream s(line);
@@ -49,20 +60,17 @@ Frame_field_file<Vector_3> read_frame_field(std::istream& in, const std::string&
     std::string token;
     while(s >> token)
     {
-      std::size_t used = 0;
       double v = 0;
-      try { v = std::stod(token, &used); }
-      catch(const std::exception&) { used = 0; }
-      if(used != token.size() || !std::isfinite(v))
-        throw Invalid_input(source + ", line " + std::to_string(line_no) + ": '" + token + "' is not a finite number");
+      if(!internal::parse_real(token, v) || !std::isfinite(v))
+        throw error("'" + internal::shown(token) + "' is not a finite number");
+      if(x.size() == 6) throw error("expected 3 or 6 numbers, found more than 6");
       x.push_back(v);
     }
     if(x.empty()) continue;
     if(x.size() != 3 && x.size() != 6)
-      throw Invalid_input(source + ", line " + std::to_string(line_no) + ": expected 3 or 6 numbers, found " +
-                          std::to_string(x.size()));
+      throw error("expected 3 or 6 numbers, found " + std::to_string(x.size()));
     if(width != 0 && int(x.size()) != width)
-      throw Invalid_input(source + ", line " + std::to_string(line_no) + ": lines of 3 and of 6 numbers are mixed");
+      throw error("lines of 3 and of 6 numbers are mixed (the first field line has " + std::to_string(width) + ")");
     width = int(x.size());
     out.k0.emplace_back(x[0], x[1], x[2]);
     if(width == 6) out.k1.emplace_back(x[3], x[4], x[5]);
@@ -78,6 +86,39 @@ Frame_field_file<Vector_3> read_frame_field(const std::string& path)
   std::ifstream in(path);
   if(!in) throw Invalid_input("cannot open the field file '" + path + "'");
   return read_frame_field<Vector_3>(in, path);
+}
+
+/// \ingroup PkgQuadCoverRef
+/// Scales every vector of `field` by one common factor so that the longest has length 1: the
+/// lengths' ratios, which act as sizing, are kept, while their unit (a file may give them in any)
+/// no longer multiplies the grid density. Vectors shorter than the longest by more than the range
+/// of `double` become zero (and are then refused by `frames_from_vectors()`). Non-finite
+/// components are left as they are.
+template <class Vector_3>
+void scale_to_longest_unit(Frame_field_file<Vector_3>& field)
+{
+  double longest = 0;
+  int e = 0; // a power of two first, so that neither the length nor its inverse overflows
+  for(int pass = 0; pass < 2; ++pass)
+  {
+    longest = 0;
+    for(const auto* list : {&field.k0, &field.k1})
+      for(const Vector_3& v : *list)
+      {
+        const double x[3] = {std::ldexp(CGAL::to_double(v.x()), -e), std::ldexp(CGAL::to_double(v.y()), -e),
+                             std::ldexp(CGAL::to_double(v.z()), -e)};
+        const double m = (std::max)({std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
+        if(!std::isfinite(m) || m == 0) continue;
+        const double l = m * std::sqrt((x[0] / m) * (x[0] / m) + (x[1] / m) * (x[1] / m) + (x[2] / m) * (x[2] / m));
+        longest = (std::max)(longest, l);
+      }
+    if(longest == 0) return;
+    if(pass == 0) e = std::ilogb(longest);
+  }
+  for(auto* list : {&field.k0, &field.k1})
+    for(Vector_3& v : *list)
+      v = Vector_3(std::ldexp(CGAL::to_double(v.x()), -e) / longest, std::ldexp(CGAL::to_double(v.y()), -e) / longest,
+                   std::ldexp(CGAL::to_double(v.z()), -e) / longest);
 }
 
 /// \ingroup PkgQuadCoverRef

@@ -28,12 +28,13 @@ namespace Quad_cover {
 /// Reads the polygon soup in `path`: its points and its polygons (indices into `points`), in
 /// the file's order, with the checks of `read_triangle_mesh()` on the file's syntax.
 ///
-/// ASCII OFF (`OFF`, `COFF`, `NOFF`, `STOFF`, ...) and OBJ files are read by the package's own
+/// OFF (`OFF`, `COFF`, `NOFF`, `STOFF`, ..., ASCII or `BINARY`) and OBJ files are read by the package's own
 /// strict readers: every number must parse whole, indices must be integers naming an existing
 /// vertex, and the OFF counts must match the records (a vertex or face line may end with at
 /// most 4 more numbers, a color). PLY headers are checked line by line before CGAL's reader
 /// reads the file. Counts declared in an OFF or PLY header are checked against the file size
-/// before anything is allocated. Other formats (STL, OFF BINARY, ...) go to CGAL's readers.
+/// before anything is allocated. Other formats (STL, ...) go to CGAL's readers. Homogeneous and
+/// n-dimensional OFF (`4OFF`, `nOFF`) and `SKEL` files are refused.
 /// \throws Invalid_input "PATH, line N: what is wrong" for a malformed OFF, OBJ or PLY file;
 ///         otherwise if the file cannot be opened or parsed, or has no face
 template <class Point>
@@ -46,7 +47,7 @@ void read_polygon_soup(const std::string& path, std::vector<Point>& points, std:
   const std::string ext = internal::lower_case_extension(path);
   bool read = false;
   if(ext == "off")
-    read = internal::read_OFF_soup(path, points, polygons); // false for the variants CGAL reads
+    read = internal::read_OFF_soup(path, points, polygons);
   else if(ext == "obj")
   {
     internal::read_OBJ_soup(path, points, polygons);

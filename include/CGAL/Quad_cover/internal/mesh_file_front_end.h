@@ -11,7 +11,10 @@
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <initializer_list>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -23,6 +26,9 @@ namespace internal {
 // checked against the file size with them before anything is allocated.
 constexpr std::uintmax_t min_OFF_vertex_bytes = 6;
 constexpr std::uintmax_t min_OFF_face_bytes = 8;
+// The longest line a text mesh or field file may have (a polygon of about a million corners):
+// a longer one, or a file without line ends such as /dev/zero, is refused before it fills memory.
+constexpr std::size_t max_line_bytes = std::size_t(1) << 24;
 // Numbers tolerated after the coordinates of a vertex or the indices of a face: a color (1, 3
 // or 4 numbers, as in COFF files, which CGAL's OFF reader also accepts).
 constexpr std::size_t max_OFF_color_numbers = 4;
@@ -59,6 +65,35 @@ inline std::string shown(const std::string& token)
   }
   if(token.size() > 40) s += "...";
   return s;
+}
+
+/// Reads one line of `in` into `line` without its end (LF; a CR before it stays), reading at
+/// most `max_line_bytes` bytes. Returns false at the end of the input; sets `too_long` (and
+/// returns true) when the line is longer.
+inline bool read_bounded_line(std::istream& in, std::string& line, bool& too_long)
+{
+  line.clear();
+  too_long = false;
+  std::streambuf* buf = in.rdbuf();
+  if(buf == nullptr || !in.good()) return false;
+  for(;;)
+  {
+    const int c = buf->sbumpc();
+    if(c == std::char_traits<char>::eof())
+    {
+      in.setstate(std::ios::eofbit);
+      return !line.empty();
+    }
+    if(c == '\n') return true;
+    if(line.size() == max_line_bytes) { too_long = true; return true; }
+    line += char(c);
+  }
+}
+
+/// The error for a line longer than `max_line_bytes`.
+inline std::string line_too_long()
+{
+  return "the line is longer than " + std::to_string(max_line_bytes >> 20) + " MiB (is it a text file?)";
 }
 
 /// Parses the whole token as a real number with strtod (which accepts inf and nan: non-finite
@@ -106,8 +141,10 @@ public:
   bool next_line()
   {
     tokens_.clear();
-    if(!std::getline(in_, line_)) return false;
+    bool too_long = false;
+    if(!read_bounded_line(in_, line_, too_long)) return false;
     ++number_;
+    if(too_long) throw error(line_too_long());
     split();
     return true;
   }
@@ -159,23 +196,95 @@ private:
 
 /// The numbers a vertex line may hold after its coordinates, from the header keyword
 /// `[ST][C][N]OFF`: a color always (CGAL ignores it unless the header says C), 3 more for
-/// normals (N) and 3 more for texture coordinates (ST). Returns false for the variants left to
-/// CGAL's reader (homogeneous `4OFF`, `nOFF`, `SKEL`); throws if it is no OFF header at all.
-inline bool OFF_vertex_extras(const Text_lines& lines, const std::string& keyword, std::size_t& extras)
+/// normals (N) and 3 more for texture coordinates (ST). `binary_floats` is what a vertex holds
+/// in an `OFF BINARY` file: 3 coordinates, 3 for N, 4 (RGBA) for C, 2 for ST. Throws for the
+/// variants that are no surface meshes or that the package does not read (homogeneous `4OFF`,
+/// `nOFF`, `SKEL`), and if it is no OFF header at all.
+inline void OFF_vertex_extras(const Text_lines& lines, const std::string& keyword, std::size_t& extras,
+                              std::size_t& binary_floats)
 {
   std::size_t j = 0;
   extras = max_OFF_color_numbers;
-  if(keyword.compare(0, 2, "ST") == 0) { extras += 3; j += 2; }
-  if(j < keyword.size() && keyword[j] == 'C') ++j;
-  if(j < keyword.size() && keyword[j] == 'N') { extras += 3; ++j; }
-  bool ours = true;
-  if(j < keyword.size() && keyword[j] == '4') { ours = false; ++j; }
-  if(j < keyword.size() && keyword[j] == 'n') { ours = false; ++j; }
+  binary_floats = 3;
+  if(keyword.compare(0, 2, "ST") == 0) { extras += 3; binary_floats += 2; j += 2; }
+  if(j < keyword.size() && keyword[j] == 'C') { binary_floats += 4; ++j; }
+  if(j < keyword.size() && keyword[j] == 'N') { extras += 3; binary_floats += 3; ++j; }
   const std::string rest = keyword.substr(j);
-  if(rest == "SKEL") return false;
+  if(rest == "4OFF" || rest == "nOFF" || rest == "4nOFF" || rest == "SKEL")
+    throw lines.error("'" + shown(keyword) + "' files (homogeneous, n-dimensional or skeleton) are not read; "
+                      "write the mesh as OFF, OBJ or PLY");
   if(rest != "OFF")
     throw lines.error("'" + shown(keyword) + "' is not an OFF header (OFF, COFF, NOFF, CNOFF, STOFF, ...)");
-  return ours;
+}
+
+/// Reads the binary part of an `OFF BINARY` file from byte `offset` (Geomview's format:
+/// big-endian int32 counts nv nf ne, float32 vertices of `vertex_floats` numbers, faces as an
+/// int32 size, the int32 indices, an int32 color count and that many float32). Counts are
+/// checked against the file size before anything is allocated.
+template <class Point>
+void read_binary_OFF(const std::string& path, std::uintmax_t offset, std::size_t vertex_floats,
+                     std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(std::streamoff(offset));
+  std::uintmax_t at = offset;
+  auto fault = [&](const std::string& what) { return Invalid_input(path + ", byte " + std::to_string(at) + ": " + what); };
+  auto word = [&](const char* what) {
+    unsigned char b[4];
+    if(!in.read(reinterpret_cast<char*>(b), 4)) throw fault(std::string("the file ends before ") + what);
+    at += 4;
+    return (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]);
+  };
+  auto count = [&](const char* what) {
+    const std::uint32_t u = word(what);
+    if(u > 0x7fffffffu) throw fault(std::string("the ") + what + " is negative");
+    return std::uintmax_t(u);
+  };
+  const std::uintmax_t nv = count("vertex count"), nf = count("face count");
+  count("edge count");
+  const std::uintmax_t bytes = file_size(path), left = bytes > at ? bytes - at : 0;
+  const std::uintmax_t vertex_bytes = 4 * vertex_floats, min_face_bytes = 12; // size, one index, color count
+  if(nv > left / vertex_bytes || nf > (left - nv * vertex_bytes) / min_face_bytes)
+    throw fault("the header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                " faces, but the " + std::to_string(left) + " bytes left in the file cannot hold them");
+  std::vector<Point> pts;
+  pts.reserve(std::size_t(nv));
+  for(std::uintmax_t i = 0; i < nv; ++i)
+  {
+    float x[3] = {0, 0, 0};
+    for(std::size_t k = 0; k < vertex_floats; ++k)
+    {
+      const std::uint32_t u = word("the last vertex");
+      float f;
+      std::memcpy(&f, &u, 4);
+      if(k < 3) x[k] = f;
+    }
+    pts.push_back(Point(x[0], x[1], x[2]));
+  }
+  std::vector<std::vector<std::size_t>> faces;
+  faces.reserve(std::size_t(nf));
+  for(std::uintmax_t f = 0; f < nf; ++f)
+  {
+    const std::uintmax_t k = count("a face's size");
+    if(k == 0) throw fault("face " + std::to_string(f) + " has no corner");
+    if(k > (bytes - at) / 4)
+      throw fault("face " + std::to_string(f) + " declares " + std::to_string(k) + " corners, but the file ends before them");
+    std::vector<std::size_t> face(static_cast<std::size_t>(k));
+    for(std::size_t& v : face)
+    {
+      const std::uint32_t u = word("the last face");
+      if(u >= nv) throw fault("face " + std::to_string(f) + ": vertex index " + std::to_string(std::int32_t(u)) +
+                              " out of range (the file has " + std::to_string(nv) + " vertices)");
+      v = std::size_t(u);
+    }
+    const std::uintmax_t colors = count("a face's color count");
+    if(colors > 4) throw fault("face " + std::to_string(f) + " has " + std::to_string(colors) + " color numbers (at most 4)");
+    for(std::uintmax_t c = 0; c < colors; ++c) word("the last face's color");
+    faces.push_back(std::move(face));
+  }
+  if(in.peek() != std::char_traits<char>::eof()) throw fault("more data than the header declares");
+  points = std::move(pts);
+  polygons = std::move(faces);
 }
 
 /// Reads a count of the OFF counts line: a non-negative integer; one too large to fit is
@@ -259,20 +368,25 @@ inline std::vector<std::size_t> OFF_face(const Text_lines& lines, std::size_t nv
   return face;
 }
 
-/// Reads an ASCII OFF file (`[ST][C][N]OFF`, counts on the header line or the next one, `#`
-/// comments, blank lines, CRLF) into a polygon soup in the file's order. Returns false, with
-/// nothing read, for the variants left to CGAL's reader (`OFF BINARY`, `4OFF`, `nOFF`, `SKEL`).
-/// \throws Invalid_input naming the line of the first fault.
+/// Reads an OFF file (`[ST][C][N]OFF`, counts on the header line or the next one, `#`
+/// comments, blank lines, CRLF; or `[ST][C][N]OFF BINARY`) into a polygon soup in the file's
+/// order. Always returns true.
+/// \throws Invalid_input naming the line (the byte of a binary file) of the first fault.
 template <class Point>
 bool read_OFF_soup(const std::string& path, std::vector<Point>& points,
                    std::vector<std::vector<std::size_t>>& polygons)
 {
   Text_lines lines(path, true);
   if(!lines.next_content_line()) throw Invalid_input(path + ": the file is empty (no OFF header)");
-  std::size_t extras = 0;
-  if(!OFF_vertex_extras(lines, lines.tokens()[0], extras)) return false;
+  std::size_t extras = 0, binary_floats = 0;
+  OFF_vertex_extras(lines, lines.tokens()[0], extras, binary_floats);
   std::vector<std::string> counts(lines.tokens().begin() + 1, lines.tokens().end());
-  if(!counts.empty() && counts[0] == "BINARY") return false;
+  if(!counts.empty() && counts[0] == "BINARY")
+  {
+    if(counts.size() != 1) throw lines.error("expected a line end after 'BINARY'");
+    read_binary_OFF(path, lines.offset(), binary_floats, points, polygons);
+    return true;
+  }
   if(counts.empty())
   {
     if(!lines.next_content_line()) throw lines.error("the file ends before the counts line 'nv nf ne'");
@@ -423,6 +537,9 @@ struct PLY_property
   std::size_t value_bytes;
   std::size_t length_bytes; // 0 for a scalar
   bool signed_length;
+  std::string type;         // of the values
+  std::string name;
+  std::size_t line;
 };
 
 /// An `element` of a PLY header, with the fewest bytes one of its records can take.
@@ -450,7 +567,34 @@ inline void add_PLY_property(const Text_lines& lines, bool ascii, PLY_element& e
     throw lines.error("the list size type '" + shown(t[2]) + "' is not an integer type");
   element.min_bytes += ascii ? 2 : size; // ASCII: a digit and a separator; binary: the (size) value
   element.properties.push_back({list ? PLY_type_size(t[3]) : size, list ? size : 0,
-                                list && t[2].find('u') == std::string::npos});
+                                list && t[2].find('u') == std::string::npos, list ? t[3] : t[1], t.back(),
+                                lines.number()});
+}
+
+/// Refuses the properties that CGAL 5.5's PLY reader reads without checking their type (it
+/// then dereferences a null pointer): the coordinates of vertices must be float or double, the
+/// source and target of halfedges uint, their u and v float.
+inline void check_PLY_property_types(const Text_lines& lines, const std::vector<PLY_element>& elements)
+{
+  auto is = [](const std::string& type, std::initializer_list<const char*> names) {
+    for(const char* n : names) if(type == n) return true;
+    return false;
+  };
+  for(const PLY_element& e : elements)
+    for(const PLY_property& p : e.properties)
+    {
+      const bool vertex = e.name == "vertex" || e.name == "vertices", halfedge = e.name == "halfedge";
+      const bool coordinate = vertex && (p.name == "x" || p.name == "y" || p.name == "z");
+      const bool index = halfedge && (p.name == "source" || p.name == "target");
+      const bool uv = halfedge && (p.name == "u" || p.name == "v");
+      const bool ok = coordinate ? p.length_bytes == 0 && is(p.type, {"float", "float32", "double", "float64"})
+                    : index      ? p.length_bytes == 0 && is(p.type, {"uint", "uint32"})
+                    : uv         ? p.length_bytes == 0 && is(p.type, {"float", "float32"})
+                                 : true;
+      if(!ok)
+        throw lines.error_at(p.line, "the property '" + shown(p.name) + "' of '" + shown(e.name) + "' must be a " +
+                                     (coordinate ? "float or double" : index ? "uint" : "float") + " scalar");
+    }
 }
 
 /// Refuses element counts that the `data_bytes` bytes after the header cannot hold.
@@ -591,6 +735,7 @@ inline void check_PLY_header(const std::string& path)
       throw lines.error("'" + shown(keyword) + "' is not a PLY header line (element, property, comment, obj_info or "
                         "end_header)");
   }
+  check_PLY_property_types(lines, elements);
   const std::uintmax_t bytes = file_size(path), header = lines.offset();
   check_PLY_counts(lines, elements, bytes > header ? bytes - header : 0);
   check_PLY_list_lengths(path, elements, lines.number(), header, ascii, big_endian, bytes);

@@ -437,3 +437,51 @@ BOOST_AUTO_TEST_CASE(field_builders_reject_bad_input)
   QC::smoothest_frame_field(two, tf);
   BOOST_CHECK_EQUAL(analyze(two, 4).index_sum_quarters, 16);
 }
+
+BOOST_AUTO_TEST_CASE(smoothed_height_keeps_the_shape_extrema_only)
+{
+  // a sphere with 1 % noise on its vertices (deterministic): the plain height field has the
+  // noise's extrema and saddles, the smoothed one the sphere's two poles, at any scale
+  Mesh m;
+  QC::make_icosphere(m, 4);
+  std::uint64_t state = 12345;
+  auto noise = [&state] { // in [-0.01, 0.01)
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return 0.02 * (double(state >> 11) / 9007199254740992.0 - 0.5);
+  };
+  for(auto v : vertices(m))
+  {
+    const K::Point_3 p = m.point(v);
+    const double s = 1 + noise();
+    m.point(v) = K::Point_3(p.x() * s, p.y() * s, p.z() * s);
+  }
+  auto frames = frame_map(m);
+  QC::height_frame_field(m, QC::Axis::z, frames);
+  const std::size_t noisy = analyze(m, 1).singularities.size();
+  BOOST_CHECK_GT(noisy, 2u);
+  std::vector<vertex_descriptor> poles;
+  for(const double scale : {1.0, 1e-6, 1e6})
+  {
+    Mesh s = m;
+    for(auto v : vertices(s))
+      s.point(v) = K::Point_3(s.point(v).x() * scale + 1e6 * (scale == 1e6), s.point(v).y() * scale, s.point(v).z() * scale);
+    auto sf = frame_map(s);
+    const auto r = QC::height_frame_field(s, QC::Axis::z, sf, QC::parameters::smoothing_time(10));
+    BOOST_CHECK(!r.timings.empty() && r.timings.front().first == "smoothing");
+    const Analysis a = analyze(s, 1);
+    BOOST_REQUIRE_EQUAL(a.singularities.size(), 2u);
+    std::vector<vertex_descriptor> found;
+    for(const auto& x : a.singularities)
+    {
+      BOOST_CHECK_EQUAL(x.quarter_index, 4);
+      BOOST_CHECK_GT(std::abs(m.point(x.vertex).z()), 0.9); // at the poles
+      found.push_back(x.vertex);
+    }
+    if(poles.empty()) poles = found;
+    BOOST_CHECK(found == poles); // the same vertices at every scale and position
+  }
+  BOOST_TEST_MESSAGE("noisy sphere: " << noisy << " singularities of the plain height field, 2 smoothed");
+  BOOST_CHECK_THROW(QC::height_frame_field(m, QC::Axis::z, frames, QC::parameters::smoothing_time(-1)), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::height_frame_field(m, QC::Axis::z, frames, QC::parameters::smoothing_time(std::nan(""))),
+                    QC::Invalid_input);
+}

@@ -831,6 +831,18 @@ BOOST_AUTO_TEST_CASE(repair_of_soups)
     auto frames = frame_map(m);
     BOOST_CHECK_NO_THROW(QC::rotation_frame_field(m, QC::Axis::z, frames)); // the mesh checks pass
   }
+  // a polygon pinched at a corner (through it twice, not in a row): split into its loops
+  {
+    auto F = octahedron_faces();
+    const auto a = F[0], b = F[1]; // {0, 2, 4} and {2, 1, 4}, which share the edge 2-4
+    F.erase(F.begin(), F.begin() + 2);
+    F.push_back({a[0], a[1], a[2], b[1], b[2]}); // 0 2 4 1 4: through corner 4 twice
+    Mesh m;
+    const auto R = QC::repair_polygon_soup_into_triangle_mesh(octahedron_points, F, m);
+    BOOST_CHECK_EQUAL(R.pinched_polygons_split, 1u);
+    BOOST_CHECK(CGAL::is_valid_polygon_mesh(m));
+    BOOST_CHECK(CGAL::is_triangle_mesh(m));
+  }
   // non-finite points used by a face cannot be repaired; unused ones are dropped
   {
     auto P = octahedron_points;

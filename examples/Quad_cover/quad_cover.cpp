@@ -50,12 +50,13 @@ const char* const usage =
   "                   summary and the report)\n"
   "  --demo NAME      sphere (subdivided icosahedron, a vertex at each pole), torus (of revolution\n"
   "                   about z), graph (z = sin x cos y); default sphere\n"
-  "  --field SPEC     height:x|y|z, around:x|y|z, geodesic:VERTEX (gradient of the geodesic\n"
-  "                   distance from a vertex), curvature (principal directions), smooth[:W]\n"
-  "                   (smoothest field, aligned with the boundary, and with weight W >= 0 with\n"
-  "                   the principal directions), file:PATH (one line per face: K0, or K0 K1;\n"
-  "                   '#' comments; lengths are sizes relative to the longest, which is\n"
-  "                   scaled to 1); default height:z, and around:z on the demo torus\n"
+  "  --field SPEC     height:x|y|z[:T] (T: smoothing time in squared mean edge lengths, so that\n"
+  "                   small bumps give no singularity), around:x|y|z, geodesic:VERTEX\n"
+  "                   (gradient of the geodesic distance from a vertex), curvature (principal\n"
+  "                   directions), smooth[:W] (smoothest field, aligned with the boundary, and\n"
+  "                   with weight W >= 0 with the principal directions), file:PATH (one line\n"
+  "                   per face: K0, or K0 K1; '#' comments; lengths are sizes relative to the\n"
+  "                   longest, which is scaled to 1); default height:z, and around:z on the demo torus\n"
   "  --symmetry N     symmetry order 1, 2 or 4 (default: the field's own: 1 for height, around\n"
   "                   and geodesic, 4 for curvature, smooth and file)\n"
   "  --report FILE    write a JSON report\n"
@@ -238,7 +239,14 @@ Options parse(int argc, char** argv)
   if(o.field.empty()) o.field = (o.mesh.empty() && o.demo == "torus") ? "around:z" : "height:z";
   const auto colon = o.field.find(':');
   const std::string kind = o.field.substr(0, colon), arg = colon == std::string::npos ? "" : o.field.substr(colon + 1);
-  if(kind == "height" || kind == "around")
+  if(kind == "height" && arg.size() > 2 && arg[1] == ':') // height:AXIS:T, the smoothing time
+  {
+    std::istringstream in(arg.substr(2));
+    double T = -1;
+    if(!(in >> T) || !in.eof() || !std::isfinite(T) || T < 0 || (arg[0] != 'x' && arg[0] != 'y' && arg[0] != 'z'))
+      throw Usage_error("--field height:AXIS:T takes x, y or z and a smoothing time T >= 0, not '" + arg + "'");
+  }
+  else if(kind == "height" || kind == "around")
   {
     if(arg != "x" && arg != "y" && arg != "z") throw Usage_error("--field " + kind + ": takes x, y or z, not '" + arg + "'");
   }
@@ -270,7 +278,7 @@ Options parse(int argc, char** argv)
   }
   else
     throw Usage_error("unknown field '" + o.field +
-                      "' (height:AXIS, around:AXIS, geodesic:VERTEX, curvature, smooth[:W], file:PATH)");
+                      "' (height:AXIS[:T], around:AXIS, geodesic:VERTEX, curvature, smooth[:W], file:PATH)");
   check_distinct_outputs(o);
   return o;
 }
@@ -322,7 +330,8 @@ private:
   std::chrono::steady_clock::time_point start_;
 };
 
-QC::Axis axis_of(const std::string& spec) { return QC::Axis(spec.back() - 'x'); }
+// the axis of "height:AXIS[:T]" or "around:AXIS"
+QC::Axis axis_of(const std::string& spec) { return QC::Axis(spec[spec.find(':') + 1] - 'x'); }
 
 // A JSON string: quotes, backslashes and control characters escaped; valid UTF-8 kept; a byte
 // that is not part of valid UTF-8 (a path in another encoding) becomes \u00XX, its Latin-1 reading.
@@ -388,7 +397,8 @@ std::vector<std::pair<std::string, std::size_t>> repair_counts(const QC::Mesh_re
 {
   const std::pair<const char*, std::size_t> all[] = {
     {"duplicate_points_merged", R.duplicate_points_merged}, {"repeated_corners_removed", R.repeated_corners_removed},
-    {"degenerate_polygons_removed", R.degenerate_polygons_removed}, {"duplicate_polygons_removed", R.duplicate_polygons_removed},
+    {"degenerate_polygons_removed", R.degenerate_polygons_removed}, {"pinched_polygons_split", R.pinched_polygons_split},
+    {"duplicate_polygons_removed", R.duplicate_polygons_removed},
     {"isolated_points_removed", R.isolated_points_removed}, {"non_manifold_edges", R.non_manifold_edges},
     {"polygons_reoriented", R.polygons_reoriented}, {"vertices_duplicated", R.vertices_duplicated},
     {"polygons_triangulated", R.polygons_triangulated}, {"borders_stitched", R.borders_stitched},
@@ -628,7 +638,12 @@ int run(const Options& o)
   auto frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
   QC::Frame_field_report field;
   const std::string kind = o.field.substr(0, o.field.find(':'));
-  if(kind == "height") field = QC::height_frame_field(mesh, axis_of(o.field), frames);
+  if(kind == "height")
+  {
+    const std::size_t second = o.field.find(':', 7);
+    const double T = second == std::string::npos ? 0.0 : std::stod(o.field.substr(second + 1));
+    field = QC::height_frame_field(mesh, axis_of(o.field), frames, QC::parameters::smoothing_time(T));
+  }
   else if(kind == "around") field = QC::rotation_frame_field(mesh, axis_of(o.field), frames);
   else if(kind == "geodesic")
   {

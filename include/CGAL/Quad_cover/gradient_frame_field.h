@@ -8,6 +8,7 @@
 
 #include <CGAL/Quad_cover/frame_field.h>
 #include <CGAL/Quad_cover/internal/fill_directions.h>
+#include <CGAL/Quad_cover/internal/sparse_solver.h>
 
 #include <CGAL/bounding_box.h>
 
@@ -38,6 +39,61 @@ Frame_field_report write_unit_frames(const TM& tm, const FIM& fim, const std::ve
   return report;
 }
 
+/// The diffused function `f` of `parameters::smoothing_time()`: `(M + T h² L) f = M z` with the
+/// cotangent Laplacian `L`, the lumped mass `M` and the mean edge length `h` (of the normalized
+/// points, so that `f` does not depend on the mesh's scale), `z[i]` per vertex index. One
+/// sparse factorization of the vertex Laplacian's size. Isolated vertices keep their value.
+template <class TM, class VIM, class FIM>
+std::vector<double> diffused(const TM& tm, const VIM& vim, const FIM& fim, const std::vector<Face_basis>& basis,
+                             const std::vector<double>& z, double T, bool cholmod)
+{
+  const int nv = int(num_vertices(tm));
+  std::vector<Eigen::Triplet<double>> L;
+  L.reserve(12 * basis.size() + std::size_t(nv));
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
+  double edge_sum = 0;
+  for(auto f : faces(tm))
+  {
+    const Face_basis& B = basis[get(fim, f)];
+    const auto h = halfedge(f, tm);
+    const int c[3] = {int(get(vim, source(h, tm))), int(get(vim, target(h, tm))), int(get(vim, target(next(h, tm), tm)))};
+    for(int k = 0; k < 3; ++k)
+    {
+      const Vec3 a = B.p[(k + 1) % 3] - B.p[k], b = B.p[(k + 2) % 3] - B.p[k];
+      const double w = 0.5 * a.dot(b) / a.cross(b).norm(); // ½ cot of corner k
+      const int i = c[(k + 1) % 3], j = c[(k + 2) % 3];
+      L.emplace_back(i, j, -w);
+      L.emplace_back(j, i, -w);
+      L.emplace_back(i, i, w);
+      L.emplace_back(j, j, w);
+      mass[c[k]] += B.area / 3;
+      edge_sum += a.norm();
+    }
+  }
+  const double h = edge_sum / (3.0 * double(basis.size()));
+  Sparse_matrix A(nv, nv);
+  A.setFromTriplets(L.begin(), L.end());
+  A *= T * h * h;
+  Eigen::VectorXd b(nv);
+  for(int i = 0; i < nv; ++i)
+  {
+    const double m = mass[i] > 0 ? mass[i] : 1.0; // isolated: f = z
+    A.coeffRef(i, i) += m;
+    b[i] = m * z[std::size_t(i)];
+  }
+  Spd_solver solver(cholmod);
+  if(!solver.factorize(A, 0, false, {}))
+    throw Numerical_failure("the sparse factorization of the smoothing system (M + T h^2 L) failed");
+  const Eigen::VectorXd f = solver.solve(b);
+  std::vector<double> out(z.size());
+  for(int i = 0; i < nv; ++i)
+  {
+    if(!std::isfinite(f[i])) throw Numerical_failure("the smoothed height is not finite");
+    out[std::size_t(i)] = f[i];
+  }
+  return out;
+}
+
 template <class TM, class NP>
 struct Builder_setup
 {
@@ -64,7 +120,9 @@ struct Builder_setup
 /// \ingroup PkgQuadCoverRef
 /// Builds the frame field `K0 = ∇f / |∇f|`, `K1 = n × K0` of a per-vertex scalar function `f`
 /// (symmetry order 1). A face on which `f` is constant (relative variation below 1e-12) has no
-/// direction; it is filled from its neighbours (the report says how many).
+/// direction; it is filled from its neighbours, and a region that gets no direction from them
+/// (a component on which `f` is constant) with the gradient of the coordinate most tangent to
+/// it (the report says how many faces and regions).
 ///
 /// \tparam VertexScalarMap a `ReadablePropertyMap` from vertices to `double`
 /// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
@@ -72,8 +130,7 @@ struct Builder_setup
 /// \param f the value of the scalar function at each vertex
 /// \param frames receives the frame of each face
 /// \param np `vertex_point_map`, `geom_traits`, `face_index_map`
-/// \throws Invalid_input if the mesh is invalid, a value of `f` is not finite, or `f` is
-///         constant on a whole connected component
+/// \throws Invalid_input if the mesh is invalid or a value of `f` is not finite
 template <class TriangleMesh, class VertexScalarMap, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Frame_field_report frames_from_gradient(const TriangleMesh& tm, const VertexScalarMap& f, FaceFrameMap frames,
@@ -107,23 +164,48 @@ Frame_field_report frames_from_gradient(const TriangleMesh& tm, const VertexScal
 }
 
 /// \ingroup PkgQuadCoverRef
-/// The gradient field of a coordinate (`height:x|y|z` of the command-line tool), symmetry
+/// The gradient field of a coordinate (`height:x|y|z[:T]` of the command-line tool), symmetry
 /// order 1: its singularities are the critical points of the height function (index +1 at
-/// extrema, −1 at saddles).
+/// extrema, −1 at saddles). With `parameters::smoothing_time()` `T > 0` the height is diffused
+/// first, so that the small bumps of a scanned surface do not each become a singularity; the
+/// report's timings then have a `smoothing` stage.
+/// \param np as `frames_from_gradient()`, plus `parameters::smoothing_time()` and, for the
+///        smoothing, `parameters::linear_solver()`
+/// \throws Invalid_input as `frames_from_gradient()`, or for a negative or non-finite time
+/// \throws Numerical_failure if the smoothing system cannot be factorized
 template <class TriangleMesh, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Frame_field_report height_frame_field(const TriangleMesh& tm, Axis axis, FaceFrameMap frames,
                                       const NamedParameters& np = CGAL::parameters::default_values())
 {
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  const double T = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::smoothing_time), 0.0);
+  if(!(T >= 0) || !std::isfinite(T))
+    throw Invalid_input("the smoothing time must be a finite number >= 0 (in squared mean edge lengths)");
   // the coordinate relative to the mesh (normalized_points.h): far from the origin, the
   // absolute coordinate would lose the digits its differences need
   const auto vpm = internal::normalized_point_map(tm, CGAL::parameters::choose_parameter(
     CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm)));
   const int a = int(axis);
-  auto height = boost::make_function_property_map<vertex_descriptor>(
-    [vpm, a](vertex_descriptor v) { return internal::to_vec3(get(vpm, v))[a]; });
-  return frames_from_gradient(tm, height, frames, np);
+  if(T == 0)
+  {
+    auto height = boost::make_function_property_map<vertex_descriptor>(
+      [vpm, a](vertex_descriptor v) { return internal::to_vec3(get(vpm, v))[a]; });
+    return frames_from_gradient(tm, height, frames, np);
+  }
+  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np); // checks the mesh first
+  internal::Stage_clock clock;
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  std::vector<double> z(num_vertices(tm), 0.0);
+  for(vertex_descriptor v : vertices(tm))
+    if(!internal::is_isolated(v, tm)) z[get(vim, v)] = internal::to_vec3(get(vpm, v))[a];
+  const std::vector<double> f = internal::diffused(tm, vim, S.fim, S.basis, z, T, internal::use_cholmod(np));
+  const double seconds = clock.lap();
+  auto smoothed = boost::make_function_property_map<vertex_descriptor>(
+    [&f, vim](vertex_descriptor v) { return f[get(vim, v)]; });
+  Frame_field_report report = frames_from_gradient(tm, smoothed, frames, np);
+  report.timings.insert(report.timings.begin(), {"smoothing", seconds});
+  return report;
 }
 
 /// \ingroup PkgQuadCoverRef

@@ -42,6 +42,7 @@ struct Mesh_repair_report
   std::size_t duplicate_points_merged = 0;    ///< points equal to an earlier point, merged with it (used or not)
   std::size_t repeated_corners_removed = 0;   ///< polygons that repeated a corner, simplified
   std::size_t degenerate_polygons_removed = 0;///< polygons with fewer than 3 distinct corners (after merging)
+  std::size_t pinched_polygons_split = 0;     ///< polygons through a corner twice (not in a row), split there into loops
   std::size_t duplicate_polygons_removed = 0; ///< polygons on the same corners as another one
   std::size_t isolated_points_removed = 0;    ///< points that no polygon uses
   std::size_t non_manifold_edges = 0;         ///< edges in more than two polygons, cut apart by orienting
@@ -61,7 +62,8 @@ struct Mesh_repair_report
   /// whether anything was changed (isolated points and duplicates included)
   bool changed() const
   {
-    return duplicate_points_merged + repeated_corners_removed + degenerate_polygons_removed + duplicate_polygons_removed +
+    return duplicate_points_merged + repeated_corners_removed + degenerate_polygons_removed + pinched_polygons_split +
+           duplicate_polygons_removed +
            isolated_points_removed + non_manifold_edges + polygons_reoriented + vertices_duplicated +
            polygons_triangulated + borders_stitched + degenerate_faces_removed != 0;
   }
@@ -121,10 +123,34 @@ Mesh_repair_report repair_polygon_soup_into_triangle_mesh(std::vector<Point> poi
       if(P[k] != P[(k + 1) % P.size()]) Q.push_back(P[k]);
     if(Q.size() != P.size()) ++R.repeated_corners_removed;
     if(Q.size() < 3) { ++R.degenerate_polygons_removed; continue; }
-    kept.push_back(std::move(Q));
+    // A polygon through a corner twice is pinched there: split it into its loops (each
+    // without repeated corners; loops of fewer than 3 corners are dropped). The later PMP
+    // functions require polygons with distinct corners.
+    std::vector<std::vector<std::size_t>> todo(1, std::move(Q));
+    bool pinched = false;
+    while(!todo.empty())
+    {
+      std::vector<std::size_t> L = std::move(todo.back());
+      todo.pop_back();
+      std::map<std::size_t, std::size_t> at;
+      std::size_t i = 0, j = 0;
+      for(std::size_t k = 0; k < L.size() && j == 0; ++k)
+      {
+        const auto it = at.emplace(L[k], k);
+        if(!it.second) { i = it.first->second; j = k; }
+      }
+      if(j == 0) { if(L.size() >= 3) kept.push_back(std::move(L)); continue; }
+      pinched = true;
+      std::vector<std::size_t> a(L.begin() + std::ptrdiff_t(i), L.begin() + std::ptrdiff_t(j)), b(L.begin() + std::ptrdiff_t(j), L.end());
+      b.insert(b.end(), L.begin(), L.begin() + std::ptrdiff_t(i));
+      todo.push_back(std::move(a));
+      todo.push_back(std::move(b));
+    }
+    if(pinched) ++R.pinched_polygons_split;
   }
   polygons.swap(kept);
   R.repeated_corners_removed -= R.degenerate_polygons_removed;
+  if(polygons.empty()) throw Invalid_input("nothing is left of the mesh after removing its degenerate faces");
   R.duplicate_polygons_removed = PMP::merge_duplicate_polygons_in_polygon_soup(points, polygons);
   R.isolated_points_removed = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
   PMP::repair_polygon_soup(points, polygons); // what is left: pinched polygons
@@ -143,6 +169,8 @@ Mesh_repair_report repair_polygon_soup_into_triangle_mesh(std::vector<Point> poi
   visitor.edges = &non_manifold_edges;
   const std::size_t before = points.size();
   PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor));
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    throw Invalid_input("the repair cannot orient the polygons into a 2-manifold surface");
   R.non_manifold_edges = non_manifold_edges.size();
   R.vertices_duplicated = points.size() - before;
 
@@ -178,6 +206,8 @@ Mesh_repair_report repair_polygon_soup_into_triangle_mesh(std::vector<Point> poi
     polygons.emplace_back();
     for(auto v : CGAL::vertices_around_face(halfedge(f, W), W)) polygons.back().push_back(std::size_t(v));
   }
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons) || !CGAL::is_triangle_mesh(W))
+    throw Invalid_input("the repair cannot make a 2-manifold triangle mesh of the polygons");
   PolygonMesh out;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, out);
   R.output_vertices = num_vertices(out);

@@ -29,6 +29,7 @@ enum positive_index_stars_t { positive_index_stars };
 enum face_origin_map_t { face_origin_map };
 enum confidence_map_t { confidence_map };
 enum alignment_weight_t { alignment_weight };
+enum smoothing_time_t { smoothing_time };
 enum boundary_alignment_t { boundary_alignment };
 enum face_constraint_map_t { face_constraint_map };
 enum curvature_coupling_t { curvature_coupling };
@@ -185,6 +186,14 @@ Option<PMap, internal_np::confidence_map_t> confidence_map(const PMap& m)
 /// scale free; 1 aligns weakly, 100 to 1000 strongly.
 inline Option<double, internal_np::alignment_weight_t> alignment_weight(double w)
 { return Option<double, internal_np::alignment_weight_t>(w); }
+
+/// The diffusion time `T` of `height_frame_field()` (default 0: the coordinate itself), in units
+/// of the squared mean edge length: the height `z` is first smoothed, `(M + T h² L) f = M z` with
+/// the cotangent Laplacian `L`, the lumped mass `M` and the mean edge length `h`, and the field
+/// is the gradient of `f`. Bumps narrower than about `√T` edges lose their extrema (and so their
+/// singularities); the shape's extrema stay. `T` must be finite and `≥ 0`.
+inline Option<double, internal_np::smoothing_time_t> smoothing_time(double T)
+{ return Option<double, internal_np::smoothing_time_t>(T); }
 
 /// Whether `smoothest_frame_field()` fixes `K0` along the boundary on every face with a
 /// boundary edge (default `false`): along the edge, in the direction of its halfedge in the

@@ -169,6 +169,10 @@ Frame_field_report frames_from_gradient(const TriangleMesh& tm, const VertexScal
 /// extrema, −1 at saddles). With `parameters::smoothing_time()` `T > 0` the height is diffused
 /// first, so that the small bumps of a scanned surface do not each become a singularity; the
 /// report's timings then have a `smoothing` stage.
+/// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param axis the coordinate whose gradient is taken
+/// \param frames receives the frame of each face
 /// \param np as `frames_from_gradient()`, plus `parameters::smoothing_time()` and, for the
 ///        smoothing, `parameters::linear_solver()`
 /// \throws Invalid_input as `frames_from_gradient()`, or for a negative or non-finite time

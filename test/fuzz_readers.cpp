@@ -163,7 +163,7 @@ const char* const interesting[] = {"-1", "0", "1", "3", "4", "-0", "7", "255", "
   "-", "+", "e", "#", "\n", "\r\n", "\r", "\t", " ", "", "/", "//", "1/2/3", "1//", "v", "f", "vt", "OFF", "COFF",
   "NOFF", "STOFF", "4OFF", "OFF BINARY", "ply", "element", "property", "list", "uchar", "int", "float", "double",
   "end_header", "format ascii 1.0", "format binary_big_endian 1.0", "element face 1000000000", "property list int int",
-  "solid", "facet", "vertex", "endloop", "endfacet", "endsolid", "\xff\xfe", std::string(1, '\0').c_str()};
+  "solid", "facet", "vertex", "endloop", "endfacet", "endsolid", "\xff\xfe"}; // a NUL byte: token() adds it
 
 class Mutator
 {

@@ -153,7 +153,7 @@ Mesh_repair_report repair_polygon_soup_into_triangle_mesh(std::vector<Point> poi
   if(polygons.empty()) throw Invalid_input("nothing is left of the mesh after removing its degenerate faces");
   R.duplicate_polygons_removed = PMP::merge_duplicate_polygons_in_polygon_soup(points, polygons);
   R.isolated_points_removed = PMP::remove_isolated_points_in_polygon_soup(points, polygons);
-  PMP::repair_polygon_soup(points, polygons); // what is left: pinched polygons
+  PMP::repair_polygon_soup(points, polygons); // anything the steps above left
   if(polygons.empty()) throw Invalid_input("nothing is left of the mesh after removing its degenerate and duplicate faces");
 
   struct Counting_visitor : public PMP::Default_orientation_visitor

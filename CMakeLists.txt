@@ -21,13 +21,15 @@ include(CGAL_Eigen3_support)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 # PNG output (render_png(), the texture of write_tessellated_obj()) through Boost.GIL over libpng.
 find_package(PNG REQUIRED)
+# The per-vertex loops of the field builders run on the machine's cores (std::thread).
+find_package(Threads REQUIRED)
 
 add_library(Quad_cover INTERFACE)
 add_library(CGAL::Quad_cover ALIAS Quad_cover)
 target_include_directories(Quad_cover INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(Quad_cover INTERFACE CGAL::CGAL CGAL::Eigen3_support PNG::PNG)
+target_link_libraries(Quad_cover INTERFACE CGAL::CGAL CGAL::Eigen3_support PNG::PNG Threads::Threads)
 target_compile_features(Quad_cover INTERFACE cxx_std_17)
 
 # CHOLMOD (SuiteSparse) as the sparse solver, where found: about 2.5x faster than Eigen's LDLT on

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 namespace {
@@ -484,4 +485,73 @@ BOOST_AUTO_TEST_CASE(smoothed_height_keeps_the_shape_extrema_only)
   BOOST_CHECK_THROW(QC::height_frame_field(m, QC::Axis::z, frames, QC::parameters::smoothing_time(-1)), QC::Invalid_input);
   BOOST_CHECK_THROW(QC::height_frame_field(m, QC::Axis::z, frames, QC::parameters::smoothing_time(std::nan(""))),
                     QC::Invalid_input);
+}
+
+// Every field builder is invariant under scaling and translation (issue: a field must not
+// change when the mesh is scaled or moved): the mesh scaled by 1e-6 and 1e6 gives the same
+// singularities and the same frames (their N-th powers, to 1e-9); moved by 1e6, the input
+// coordinates themselves are rounded to 1e6 · 2^-52 ≈ 1e-10 (3e-9 of an edge of spot), a
+// different mesh: the frames agree to 1e-5 there (the curvature directions amplify the rounding
+// most, near umbilics), and the singularities are the same.
+BOOST_AUTO_TEST_CASE(every_builder_is_invariant_under_scale_and_translation)
+{
+  const Mesh base = read_mesh("spot.off");
+  struct Builder
+  {
+    const char* name;
+    int N;
+    std::function<void(Mesh&, Mesh::Property_map<face_descriptor, Frame>)> build;
+  };
+  const std::vector<Builder> builders = {
+    {"height", 1, [](Mesh& m, auto f) { QC::height_frame_field(m, QC::Axis::z, f); }},
+    {"height smoothed", 1, [](Mesh& m, auto f) { QC::height_frame_field(m, QC::Axis::z, f, QC::parameters::smoothing_time(10)); }},
+    {"geodesic", 1, [](Mesh& m, auto f) { QC::geodesic_polar_frame_field(m, vertex_descriptor(7), f); }},
+    {"curvature", 4, [](Mesh& m, auto f) { QC::curvature_frame_field(m, f); }},
+    {"smooth", 4, [](Mesh& m, auto f) { QC::smoothest_frame_field(m, f); }},
+    {"smooth N = 2", 2, [](Mesh& m, auto f) { QC::smoothest_frame_field(m, f, QC::parameters::symmetry_order(2)); }},
+    {"smooth aligned", 4, [](Mesh& m, auto f) { QC::smoothest_frame_field(m, f, QC::parameters::alignment_weight(10.0)); }},
+  };
+  struct Transform
+  {
+    double scale, shift, tolerance;
+  };
+  for(const Builder& b : builders)
+  {
+    Mesh ref = base;
+    auto rf = frame_map(ref);
+    b.build(ref, rf);
+    const Analysis ra = analyze(ref, b.N);
+    for(const Transform t : {Transform{1e-6, 0, 1e-9}, Transform{1e6, 0, 1e-9}, Transform{1, 1e6, 1e-5}})
+    {
+      Mesh m = base;
+      for(auto v : vertices(m))
+      {
+        const K::Point_3& p = m.point(v);
+        m.point(v) = K::Point_3(p.x() * t.scale + t.shift, p.y() * t.scale + t.shift, p.z() * t.scale + t.shift);
+      }
+      auto mf = frame_map(m);
+      b.build(m, mf);
+      const Analysis ma = analyze(m, b.N);
+      double worst = 0;
+      for(face_descriptor f : faces(ref))
+      {
+        const QC::internal::Face_basis B = QC::internal::face_basis(f, ref, ref.points());
+        auto power = [&](const K::Vector_3& k) {
+          return QC::internal::power_of(B, B.project(Vec3(k.x(), k.y(), k.z())).normalized(), b.N);
+        };
+        worst = (std::max)(worst, std::abs(power(rf[f].k0) - power(mf[f].k0)));
+      }
+      BOOST_TEST_CONTEXT(b.name << ", scale " << t.scale << ", shift " << t.shift)
+      {
+        BOOST_CHECK_LE(worst, t.tolerance);
+        BOOST_REQUIRE_EQUAL(ma.singularities.size(), ra.singularities.size());
+        for(std::size_t i = 0; i < ra.singularities.size(); ++i)
+        {
+          BOOST_CHECK(ma.singularities[i].vertex == ra.singularities[i].vertex);
+          BOOST_CHECK_EQUAL(ma.singularities[i].quarter_index, ra.singularities[i].quarter_index);
+        }
+      }
+      BOOST_TEST_MESSAGE(b.name << ", scale " << t.scale << ", shift " << t.shift << ": frames within " << worst);
+    }
+  }
 }

@@ -10,6 +10,7 @@
 #include <CGAL/Quad_cover/gradient_frame_field.h>
 #include <CGAL/Quad_cover/internal/face_connection.h>
 #include <CGAL/Quad_cover/internal/fill_directions.h>
+#include <CGAL/Quad_cover/internal/parallel_for.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Simple_cartesian.h>
@@ -54,45 +55,50 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
 
   std::vector<Vec3> d1(nv, Vec3::Zero());
   std::vector<double> anisotropy(nv, 0.0);
-  std::vector<std::size_t> stamp(nv, std::size_t(-1));
-  std::vector<vertex_descriptor> ring, next;
-  std::vector<SC::Point_3> pts;
-  CGAL::Monge_via_jet_fitting<SC> fit;
+  const std::vector<vertex_descriptor> all(vertices(tm).begin(), vertices(tm).end());
   auto point = [&](vertex_descriptor v) { const Vec3 p = to_vec3(get(vpm, v)); return SC::Point_3(p.x(), p.y(), p.z()); };
-  for(vertex_descriptor v : vertices(tm))
-  {
-    const std::size_t iv = get(vim, v);
-    if(normal[iv].norm() == 0) continue; // isolated: ignored
-    pts.assign(1, point(v));
-    ring.assign(1, v);
-    stamp[iv] = iv;
-    for(int r = 0; r < max_rings && pts.size() < min_points && !ring.empty(); ++r)
+  // One fit per vertex, independent of the others: in parallel, each chunk with its own scratch.
+  parallel_for(all.size(), 2048, [&](std::size_t begin, std::size_t end, std::size_t) {
+    std::vector<std::size_t> stamp(nv, std::size_t(-1));
+    std::vector<vertex_descriptor> ring, next;
+    std::vector<SC::Point_3> pts;
+    CGAL::Monge_via_jet_fitting<SC> fit;
+    for(std::size_t k = begin; k < end; ++k)
     {
-      next.clear();
-      for(vertex_descriptor u : ring)
-        for(auto h : CGAL::halfedges_around_target(u, tm))
-        {
-          const vertex_descriptor w = source(h, tm);
-          if(stamp[get(vim, w)] == iv) continue;
-          stamp[get(vim, w)] = iv;
-          next.push_back(w);
-          pts.push_back(point(w));
-        }
-      ring.swap(next);
+      const vertex_descriptor v = all[k];
+      const std::size_t iv = get(vim, v);
+      if(normal[iv].norm() == 0) continue; // isolated: ignored
+      pts.assign(1, point(v));
+      ring.assign(1, v);
+      stamp[iv] = iv;
+      for(int r = 0; r < max_rings && pts.size() < min_points && !ring.empty(); ++r)
+      {
+        next.clear();
+        for(vertex_descriptor u : ring)
+          for(auto h : CGAL::halfedges_around_target(u, tm))
+          {
+            const vertex_descriptor w = source(h, tm);
+            if(stamp[get(vim, w)] == iv) continue;
+            stamp[get(vim, w)] = iv;
+            next.push_back(w);
+            pts.push_back(point(w));
+          }
+        ring.swap(next);
+      }
+      if(pts.size() < min_fit) continue;
+      auto monge = fit(pts.begin(), pts.end(), 2, 2);
+      const Vec3 n = normal[iv].normalized();
+      monge.comply_wrt_given_normal(SC::Vector_3(n.x(), n.y(), n.z()));
+      const double k1 = monge.principal_curvatures(0), k2 = monge.principal_curvatures(1);
+      // The direction of the larger |κ| (the most curved one), whatever the normal's orientation.
+      const SC::Vector_3 d = std::abs(k1) >= std::abs(k2) ? monge.maximal_principal_direction()
+                                                          : monge.minimal_principal_direction();
+      const Vec3 dir(d.x(), d.y(), d.z());
+      if(!std::isfinite(k1) || !std::isfinite(k2) || !is_finite(dir)) continue;
+      d1[iv] = dir;
+      anisotropy[iv] = std::abs(k1 - k2) / (std::abs(k1) + std::abs(k2) + inv_scale);
     }
-    if(pts.size() < min_fit) continue;
-    auto monge = fit(pts.begin(), pts.end(), 2, 2);
-    const Vec3 n = normal[iv].normalized();
-    monge.comply_wrt_given_normal(SC::Vector_3(n.x(), n.y(), n.z()));
-    const double k1 = monge.principal_curvatures(0), k2 = monge.principal_curvatures(1);
-    // The direction of the larger |κ| (the most curved one), whatever the normal's orientation.
-    const SC::Vector_3 d = std::abs(k1) >= std::abs(k2) ? monge.maximal_principal_direction()
-                                                        : monge.minimal_principal_direction();
-    const Vec3 dir(d.x(), d.y(), d.z());
-    if(!std::isfinite(k1) || !std::isfinite(k2) || !is_finite(dir)) continue;
-    d1[iv] = dir;
-    anisotropy[iv] = std::abs(k1 - k2) / (std::abs(k1) + std::abs(k2) + inv_scale);
-  }
+  });
 
   if(timings) timings->emplace_back("jet_fitting", clock.lap());
   std::vector<Complex> out(num_faces(tm), 0.0);
@@ -135,7 +141,8 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
 /// \returns the symmetry order and the number of faces filled from their neighbours
 /// \throws Invalid_input if the mesh is invalid, the symmetry order is not 2 or 4, or no face
 ///         of a connected component has a reliable direction (a plane)
-/// The cost is linear: about 10–20 µs of fitting per vertex.
+/// The cost is linear: about 10–20 µs of fitting per vertex, the fits run in parallel on the
+/// machine's cores (the result does not depend on their number).
 template <class TriangleMesh, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Frame_field_report curvature_frame_field(const TriangleMesh& tm, FaceFrameMap frames,

@@ -64,7 +64,9 @@ struct Frame_field_report
   std::size_t height_filled_regions = 0;
   /// seconds per stage, for the builders that have stages: `curvature_frame_field()`
   /// (jet_fitting, averaging, filling_and_output), `smoothest_frame_field()` (setup, curvature
-  /// with alignment, assembly, factorization, eigenvector_and_solve, output),
+  /// with alignment, components; vertex_system, vertex_factorization, eigenvector and polish for
+  /// the components without constraints or alignment; face_system, face_factorization and
+  /// face_solve for the others; output),
   /// `geodesic_polar_frame_field()` (heat, poisson, gradient)
   std::vector<std::pair<std::string, double>> timings;
 };

@@ -13,6 +13,7 @@
 #include <CGAL/Quad_cover/gradient_frame_field.h>
 #include <CGAL/Quad_cover/internal/face_connection.h>
 #include <CGAL/Quad_cover/internal/sparse_solver.h>
+#include <CGAL/Quad_cover/internal/vertex_connection.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -38,11 +39,15 @@ inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
 /// Knöppel et al. 2013. Each face carries `z_f = e^{iNθ_f}`, `θ_f` the angle of `K0` in the face
 /// basis, and the field minimizes the discrete Dirichlet energy
 /// `E_smooth(z) = Σ_e w_e |z_j − e^{iNκ_ij} z_i|²` (see `smoothness_energy()`):
-/// - without alignment or constraints, `z` is the eigenvector of the smallest eigenvalue of
-///   `E_smooth` relative to the face areas (paper §4: the globally smoothest field), computed by
-///   subspace iteration (8 vectors, Rayleigh-Ritz, until the smallest Ritz value changes by
-///   less than 1e-6 relative, at most 50 steps) on one sparse factorization, per connected
-///   component;
+/// - without alignment or constraints (per connected component), the globally smoothest field
+///   (paper §4) in its vertex-based form (Knöppel et al. §6): one complex unknown `u_v` per vertex
+///   in the vertex's tangent space, `u` the eigenvector of the smallest eigenvalue of the
+///   connection Laplacian `Σ_ij w_ij |u_j − r_ij u_i|²` (cotangent weights, at least 1e-4)
+///   relative to the vertex areas, by shift-invert subspace iteration on 4 vectors with
+///   Rayleigh-Ritz (until the smallest Ritz value changes by less than 1e-8 relative, at most 50
+///   steps) on one complex sparse Cholesky factorization; `z_f` is the mean of its corners' `u_v`
+///   transported to the face, and 3 Gauss-Seidel sweeps of `E_smooth` over the unit field
+///   follow (each sets one face to its best unit value, so `E_smooth` never increases);
 /// - with `parameters::alignment_weight()` `w > 0`, `z` solves the linear system of
 ///   `E_smooth(z) + (w / A) Σ_f c_f A_f |z_f − q_f|²`, `q_f` the unit `N`-th power principal
 ///   curvature direction and `c_f` its confidence (paper §5, soft alignment; `N` = 2 or 4);
@@ -52,9 +57,10 @@ inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
 ///   holomorphic energy) gives fields with singularities of positive index only where the
 ///   topology allows, none on a torus, where the smoothest field (`s = 0`) of a fat enough
 ///   torus pairs +1/4 and −1/4 cones; by default `s = 1` on closed components of genus 1 and
-///   `s = 0` elsewhere. The system is shifted by `c M`, `c` the largest
-///   `s D_f / A_f`, to stay positive definite; on meshes with sharp cone vertices `c` is large and
-///   the eigenvector iteration slow (at most 50 steps).
+///   `s = 0` elsewhere. The curvature term is the angle defect of each vertex (of each face's
+///   share of its corners' defects in the face form), times `N`; where it makes the system
+///   indefinite, the system is shifted by `c M` with `c` the smallest of 0, `c_max / 100` and
+///   `c_max` that factorizes (`c_max` the largest `s D / A`), at the price of a slower iteration.
 ///
 /// `K0 = (cos θ_f, sin θ_f)` with `θ_f = arg(z_f) / N`, unit length, `K1 = n × K0`. Its
 /// singularities come out of `compute_singularities()` like those of any field; on a round
@@ -170,7 +176,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   }
 
   // Components of the dual graph. A component with a fixed face or some alignment is "driven"
-  // (one linear solve); the others take the smallest eigenvector (subspace iteration).
+  // (one linear solve on the faces); the others take the smallest eigenvector (on the vertices).
   std::vector<std::size_t> parent(nf);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   for(const auto& e : E) parent[internal::find_root(parent, e.i)] = internal::find_root(parent, e.j);
@@ -220,19 +226,30 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
     for(face_descriptor f : faces(tm))
     {
       const std::size_t i = get(S.fim, f);
+      if(!driven[comp[i]]) continue; // the undriven ones are solved on the vertices
       for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
         curvature[i] += component_coupling[comp[i]] * N * defect[get(vim, v)] * S.basis[i].area / star[get(vim, v)];
       shift = (std::max)(shift, curvature[i] / S.basis[i].area);
     }
   }
 
-  // Unknowns: (Re z, Im z) of every free face, interleaved. K = S_ff + diag(α) + σ M on the
-  // undriven components, K = S_ff − s D + (c + σ) M + diag(α) everywhere with the curvature
-  // term; S is real symmetric in this form (the block of an edge is −w R(Nκ)).
+  // The undriven components: the smallest eigenvector, on the vertices (vertex_connection.h).
+  std::vector<char> undriven(nf, 0);
+  for(std::size_t i = 0; i < nf; ++i) undriven[i] = !driven[comp[i]];
+  report.timings.emplace_back("components", clock.lap());
+  internal::smoothest_vertex_field(tm, S.vpm, vim, S.fim, him, S.basis, N, undriven, comp, component_coupling,
+                                   internal::use_cholmod(np), z, report.timings);
+  clock.lap(); // the vertex stages have their own timings
+  internal::polish(E, z, N, undriven, 3);
+  report.timings.emplace_back("polish", clock.lap());
+
+  // The driven components: one linear solve on the faces. Unknowns: (Re z, Im z) of every free
+  // face, interleaved; K = S_ff + diag(α), − s D + (c + σ) M with the curvature term; S is real
+  // symmetric in this form (the block of an edge is −w R(Nκ)).
   std::vector<int> unknown(nf, -1);
   int n = 0;
   for(std::size_t i = 0; i < nf; ++i)
-    if(!fixed[i]) { unknown[i] = n; n += 2; }
+    if(!fixed[i] && driven[comp[i]]) { unknown[i] = n; n += 2; }
   std::vector<Eigen::Triplet<double>> T;
   T.reserve(8 * E.size() + 2 * nf);
   Eigen::VectorXd drive = Eigen::VectorXd::Zero(n);
@@ -242,6 +259,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   };
   for(const auto& e : E)
   {
+    if(!driven[comp[e.i]]) continue;
     const double c = std::cos(N * e.kappa), s = std::sin(N * e.kappa);
     const int a = unknown[e.i], b = unknown[e.j];
     // w |z_j − R z_i|² = w (|z_i|² + |z_j|² − 2 z_jᵀ R z_i), R = [c −s; s c]
@@ -280,95 +298,18 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
       drive[unknown[i] + 1] += alpha[i] * aim[i].imag();
     }
     if(shift > 0 || curvature[i] != 0) diagonal(i, (shift + sigma) * S.basis[i].area - curvature[i]);
-    else if(!driven[comp[i]]) diagonal(i, sigma * S.basis[i].area);
   }
 
   if(n > 0)
   {
     internal::Sparse_matrix K(n, n);
     K.setFromTriplets(T.begin(), T.end());
-    report.timings.emplace_back("assembly", clock.lap());
+    report.timings.emplace_back("face_system", clock.lap());
     internal::Spd_solver solver(internal::use_cholmod(np));
     if(!solver.factorize(K, 0, false, {}, 2)) // (Re z, Im z) pairs
       throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
-    report.timings.emplace_back("factorization", clock.lap());
-    Eigen::VectorXd x = solver.solve(drive); // the driven components; 0 on the others
-
-    // The smallest eigenvector of (K, M) on each undriven component: subspace iteration with
-    // Rayleigh-Ritz on k vectors (one multi-right-hand-side solve per step), which converges
-    // like (λ1 / λ_{k+1})^step instead of (λ1 / λ2)^step. Tiny components are solved densely.
-    std::vector<std::vector<int>> rows_of(nf);
-    std::vector<std::size_t> components;
-    for(std::size_t i = 0; i < nf; ++i)
-      if(unknown[i] >= 0 && !driven[comp[i]])
-      {
-        if(rows_of[comp[i]].empty()) components.push_back(comp[i]);
-        rows_of[comp[i]].push_back(unknown[i]);
-        rows_of[comp[i]].push_back(unknown[i] + 1);
-      }
-    Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
-    for(std::size_t i = 0; i < nf; ++i)
-      if(unknown[i] >= 0) mass[unknown[i]] = mass[unknown[i] + 1] = S.basis[i].area;
-    constexpr int k = 8; // 4 complex modes: each complex eigenvalue is a double real one
-    std::vector<std::size_t> large;
-    for(std::size_t c : components)
-    {
-      const std::vector<int>& R = rows_of[c];
-      if(R.size() > std::size_t(2 * k)) { large.push_back(c); continue; }
-      const int r = int(R.size());
-      Eigen::MatrixXd Kc(r, r), Mc = Eigen::MatrixXd::Zero(r, r);
-      for(int a = 0; a < r; ++a)
-      {
-        Mc(a, a) = mass[R[std::size_t(a)]];
-        for(int b = 0; b < r; ++b) Kc(a, b) = K.coeff(R[std::size_t(a)], R[std::size_t(b)]);
-      }
-      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Kc, Mc);
-      for(int a = 0; a < r; ++a) x[R[std::size_t(a)]] = es.eigenvectors()(a, 0);
-    }
-    if(!large.empty())
-    {
-      Eigen::MatrixXd X = Eigen::MatrixXd::Zero(n, k);
-      for(std::size_t i = 0; i < nf; ++i) // a fixed start, independent of the face order
-        if(unknown[i] >= 0 && !driven[comp[i]])
-        {
-          const Vec3 c = S.basis[i].p[0] + S.basis[i].p[1] + S.basis[i].p[2];
-          for(int j = 0; j < k; ++j)
-          {
-            const Complex w = std::polar(1.0, (7.0 + j) * c.x() + (11.0 - j) * c.y() + (13.0 + 2 * j) * c.z());
-            X(unknown[i], j) = w.real();
-            X(unknown[i] + 1, j) = w.imag();
-          }
-        }
-      std::vector<double> ritz(nf, 0.0);
-      for(int it = 0; it < 50; ++it)
-      {
-        const Eigen::MatrixXd Y = solver.solve(Eigen::MatrixXd(mass.asDiagonal() * X));
-        if(!Y.allFinite()) throw Numerical_failure("the smoothest-field eigenvector iteration diverged");
-        const Eigen::MatrixXd KY = K * Y;
-        bool converged = true;
-        for(std::size_t c : large)
-        {
-          const std::vector<int>& R = rows_of[c];
-          Eigen::MatrixXd G = Eigen::MatrixXd::Zero(k, k), H = Eigen::MatrixXd::Zero(k, k);
-          for(int row : R)
-          {
-            G.noalias() += mass[row] * Y.row(row).transpose() * Y.row(row);
-            H.noalias() += Y.row(row).transpose() * KY.row(row);
-          }
-          H = 0.5 * (H + H.transpose());
-          Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(H, G);
-          if(es.info() != Eigen::Success) throw Numerical_failure("the smoothest-field Rayleigh-Ritz step failed");
-          for(int row : R) X.row(row) = Y.row(row) * es.eigenvectors();
-          const double lambda = es.eigenvalues()[0];
-          if(!(std::abs(lambda - ritz[c]) <= 1e-6 * std::abs(lambda))) converged = false;
-          ritz[c] = lambda;
-        }
-        if(converged) break;
-      }
-      for(std::size_t c : large)
-        for(int row : rows_of[c]) x[row] = X(row, 0);
-    }
-    report.timings.emplace_back("eigenvector_and_solve", clock.lap());
+    report.timings.emplace_back("face_factorization", clock.lap());
+    const Eigen::VectorXd x = solver.solve(drive);
     for(std::size_t i = 0; i < nf; ++i)
       if(unknown[i] >= 0)
       {
@@ -376,6 +317,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
         if(!std::isfinite(z[i].real()) || !std::isfinite(z[i].imag()))
           throw Numerical_failure("the smoothest-field solve is not finite");
       }
+    report.timings.emplace_back("face_solve", clock.lap());
   }
 
   for(face_descriptor f : faces(tm))

@@ -72,6 +72,36 @@ inline double smoothness(const std::vector<Dual_edge>& E, const std::vector<Comp
   return s;
 }
 
+/// Gauss-Seidel sweeps of E_smooth over the unit field z on the faces with `selected[f]`, in
+/// face order: each step sets z_f to the unit value that minimizes E_smooth with the other faces
+/// fixed, the normalized Σ_e w_e e^{iNκ} z_neighbour, so E_smooth never increases.
+inline void polish(const std::vector<Dual_edge>& E, std::vector<Complex>& z, int N, const std::vector<char>& selected,
+                   int sweeps)
+{
+  const std::size_t nf = z.size();
+  std::vector<std::size_t> start(nf + 1, 0);
+  for(const auto& e : E) { ++start[e.i + 1]; ++start[e.j + 1]; }
+  for(std::size_t i = 0; i < nf; ++i) start[i + 1] += start[i];
+  std::vector<std::pair<std::size_t, Complex>> adjacent(start[nf]); // (neighbour, w e^{iNκ} from it)
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for(const auto& e : E)
+  {
+    const Complex r = std::polar(e.w, N * e.kappa); // z_i → z_j
+    adjacent[fill[e.j]++] = {e.i, r};
+    adjacent[fill[e.i]++] = {e.j, std::conj(r)};
+  }
+  for(Complex& v : z)
+    if(std::abs(v) > 0) v /= std::abs(v);
+  for(int s = 0; s < sweeps; ++s)
+    for(std::size_t i = 0; i < nf; ++i)
+    {
+      if(!selected[i]) continue;
+      Complex t = 0;
+      for(std::size_t k = start[i]; k < start[i + 1]; ++k) t += adjacent[k].second * z[adjacent[k].first];
+      if(std::abs(t) > 0) z[i] = t / std::abs(t);
+    }
+}
+
 } // namespace internal
 } // namespace Quad_cover
 } // namespace CGAL

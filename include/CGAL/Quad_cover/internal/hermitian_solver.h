@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_INTERNAL_HERMITIAN_SOLVER_H
+#define CGAL_QUAD_COVER_INTERNAL_HERMITIAN_SOLVER_H
+
+// The sparse Hermitian positive definite solver of the vertex-based smoothest field: CHOLMOD's
+// complex supernodal Cholesky (AMD order) when the package is built with
+// CGAL_QUAD_COVER_USE_CHOLMOD, else Eigen's SimplicialLLT with AMD. A complex factorization has
+// the sparsity of the real Laplacian's and about 4 times its flops; the same system as real
+// 2 x 2 blocks would have 4 times the fill and 8 times the flops.
+
+#include <CGAL/Quad_cover/errors.h>
+
+#include <Eigen/OrderingMethods>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+#include <cholmod.h>
+#endif
+
+#include <complex>
+#include <memory>
+
+namespace CGAL {
+namespace Quad_cover {
+namespace internal {
+
+using Complex_matrix = Eigen::SparseMatrix<std::complex<double>>;
+
+class Hermitian_solver
+{
+public:
+  explicit Hermitian_solver(bool cholmod)
+  {
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+    if(cholmod) cholmod_ = std::make_unique<Cholmod>();
+#else
+    if(cholmod)
+      throw Invalid_input("the CHOLMOD solver was asked for, but the package was built without SuiteSparse");
+#endif
+  }
+
+  /// Factorizes the Hermitian matrix whose lower triangle is `lower` (compressed, column-major).
+  /// False if it is not numerically positive definite.
+  bool factorize(const Complex_matrix& lower)
+  {
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+    if(cholmod_) return cholmod_->factorize(lower);
+#endif
+    llt_.compute(lower);
+    return llt_.info() == Eigen::Success;
+  }
+
+  /// A⁻¹ B.
+  Eigen::MatrixXcd solve(const Eigen::MatrixXcd& B)
+  {
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+    if(cholmod_) return cholmod_->solve(B);
+#endif
+    return llt_.solve(B);
+  }
+
+private:
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+  class Cholmod
+  {
+  public:
+    Cholmod() { cholmod_start(&c_); }
+    ~Cholmod()
+    {
+      if(L_) cholmod_free_factor(&L_, &c_);
+      cholmod_finish(&c_);
+    }
+    Cholmod(const Cholmod&) = delete;
+    Cholmod& operator=(const Cholmod&) = delete;
+
+    bool factorize(const Complex_matrix& lower)
+    {
+      cholmod_sparse A;
+      A.nrow = A.ncol = std::size_t(lower.rows());
+      A.nzmax = std::size_t(lower.nonZeros());
+      A.p = const_cast<int*>(lower.outerIndexPtr());
+      A.i = const_cast<int*>(lower.innerIndexPtr());
+      A.nz = nullptr;
+      A.x = const_cast<std::complex<double>*>(lower.valuePtr()); // interleaved (re, im), as CHOLMOD_COMPLEX
+      A.z = nullptr;
+      A.stype = -1;
+      A.itype = CHOLMOD_INT;
+      A.xtype = CHOLMOD_COMPLEX;
+      A.dtype = CHOLMOD_DOUBLE;
+      A.sorted = 1;
+      A.packed = 1;
+      if(L_) cholmod_free_factor(&L_, &c_);
+      c_.nmethods = 1; // AMD only (see Cholmod_factor::ordering())
+      c_.method[0].ordering = CHOLMOD_AMD;
+      c_.supernodal = CHOLMOD_SUPERNODAL;
+      L_ = cholmod_analyze(&A, &c_);
+      if(!L_) return false;
+      return cholmod_factorize(&A, L_, &c_) && c_.status == CHOLMOD_OK && L_->minor == L_->n;
+    }
+
+    Eigen::MatrixXcd solve(const Eigen::MatrixXcd& X)
+    {
+      cholmod_dense B;
+      B.nrow = std::size_t(X.rows());
+      B.ncol = std::size_t(X.cols());
+      B.nzmax = B.nrow * B.ncol;
+      B.d = B.nrow;
+      B.x = const_cast<std::complex<double>*>(X.data());
+      B.z = nullptr;
+      B.xtype = CHOLMOD_COMPLEX;
+      B.dtype = CHOLMOD_DOUBLE;
+      cholmod_dense* Y = cholmod_solve(CHOLMOD_A, L_, &B, &c_);
+      if(!Y) throw Numerical_failure("the sparse solve of the smoothest-field system failed");
+      Eigen::MatrixXcd out = Eigen::Map<const Eigen::MatrixXcd>(static_cast<const std::complex<double>*>(Y->x),
+                                                                X.rows(), X.cols());
+      cholmod_free_dense(&Y, &c_);
+      return out;
+    }
+
+  private:
+    cholmod_common c_;
+    cholmod_factor* L_ = nullptr;
+  };
+  std::unique_ptr<Cholmod> cholmod_;
+#endif
+  Eigen::SimplicialLLT<Complex_matrix, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
+};
+
+} // namespace internal
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif

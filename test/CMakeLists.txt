@@ -50,6 +50,9 @@ if(TARGET quad_cover)
   cli_test(smoothed_height 0 "field height:y:10 .*1 singularities: 0 fractional, 0 negative integer, 1 positive integer.* 0 flipped triangles"
            ARGS ${data}/demosthenes_lowres.off --field height:y:10)
   cli_test(bad_smoothing_time 2 "--field height:AXIS:T takes x, y or z and a smoothing time T >= 0" ARGS --field height:z:-1)
+  cli_test(smoothed_geodesic 0 "field geodesic:0:10 .*3 singularities: 0 fractional, 1 negative integer, 2 positive integer.* 0 flipped triangles"
+           ARGS ${data}/demosthenes_lowres.off --field geodesic:0:10)
+  cli_test(bad_geodesic_smoothing 2 "--field geodesic:VERTEX:T takes a smoothing time T >= 0, not 'x'" ARGS --field geodesic:0:x)
   cli_test(smooth_sphere 0 "8 singularities: 8 fractional, 0 negative integer, 0 positive integer; index sum 2" ARGS --field smooth)
   cli_test(smooth_torus 0 "0 singularities.*index sum 0" ARGS ${data}/torus.off --field smooth)
   cli_test(smooth_aligned 0 "field smooth:100 \\(symmetry 4.*index sum 2" ARGS ${data}/fandisk.off --field smooth:100)

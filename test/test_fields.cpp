@@ -482,6 +482,29 @@ BOOST_AUTO_TEST_CASE(smoothed_height_keeps_the_shape_extrema_only)
     BOOST_CHECK(found == poles); // the same vertices at every scale and position
   }
   BOOST_TEST_MESSAGE("noisy sphere: " << noisy << " singularities of the plain height field, 2 smoothed");
+  // the geodesic distance from a pole likewise: the source and its antipode only, once smoothed
+  QC::geodesic_polar_frame_field(m, poles.front(), frames);
+  const std::size_t noisy_geodesic = analyze(m, 1).singularities.size();
+  const auto gr = QC::geodesic_polar_frame_field(m, poles.front(), frames, QC::parameters::smoothing_time(10));
+  BOOST_CHECK(std::any_of(gr.timings.begin(), gr.timings.end(), [](const auto& t) { return t.first == "smoothing"; }));
+  const Analysis g = analyze(m, 1);
+  BOOST_CHECK_EQUAL(g.singularities.size(), 2u);
+  for(const auto& x : g.singularities) BOOST_CHECK_EQUAL(x.quarter_index, 4);
+  BOOST_TEST_MESSAGE("noisy sphere: " << noisy_geodesic << " singularities of the plain geodesic field, "
+                                      << g.singularities.size() << " smoothed");
+  BOOST_CHECK_THROW(QC::geodesic_polar_frame_field(m, poles.front(), frames, QC::parameters::smoothing_time(-2)),
+                    QC::Invalid_input);
+  // on a real surface the distance has extrema and saddles at its bumps: smoothing removes most
+  Mesh spot = read_mesh("spot.off");
+  auto sf = frame_map(spot);
+  QC::geodesic_polar_frame_field(spot, vertex_descriptor(0), sf);
+  const Analysis plain = analyze(spot, 1);
+  QC::geodesic_polar_frame_field(spot, vertex_descriptor(0), sf, QC::parameters::smoothing_time(10));
+  const Analysis smoothed = analyze(spot, 1);
+  BOOST_CHECK_LT(smoothed.singularities.size() * 3, plain.singularities.size() * 2);
+  BOOST_CHECK_EQUAL(smoothed.index_sum_quarters, 4 * euler_characteristic(spot));
+  BOOST_TEST_MESSAGE("spot: " << plain.singularities.size() << " singularities of the geodesic field, "
+                              << smoothed.singularities.size() << " smoothed");
   BOOST_CHECK_THROW(QC::height_frame_field(m, QC::Axis::z, frames, QC::parameters::smoothing_time(-1)), QC::Invalid_input);
   BOOST_CHECK_THROW(QC::height_frame_field(m, QC::Axis::z, frames, QC::parameters::smoothing_time(std::nan(""))),
                     QC::Invalid_input);
@@ -506,6 +529,10 @@ BOOST_AUTO_TEST_CASE(every_builder_is_invariant_under_scale_and_translation)
     {"height", 1, [](Mesh& m, auto f) { QC::height_frame_field(m, QC::Axis::z, f); }},
     {"height smoothed", 1, [](Mesh& m, auto f) { QC::height_frame_field(m, QC::Axis::z, f, QC::parameters::smoothing_time(10)); }},
     {"geodesic", 1, [](Mesh& m, auto f) { QC::geodesic_polar_frame_field(m, vertex_descriptor(7), f); }},
+    {"geodesic smoothed", 1, [](Mesh& m, auto f) {
+       QC::geodesic_polar_frame_field(m, vertex_descriptor(7), f, QC::parameters::smoothing_time(10));
+     }},
+    {"around", 1, [](Mesh& m, auto f) { QC::rotation_frame_field(m, QC::Axis::y, f); }},
     {"curvature", 4, [](Mesh& m, auto f) { QC::curvature_frame_field(m, f); }},
     {"smooth", 4, [](Mesh& m, auto f) { QC::smoothest_frame_field(m, f); }},
     {"smooth N = 2", 2, [](Mesh& m, auto f) { QC::smoothest_frame_field(m, f, QC::parameters::symmetry_order(2)); }},

@@ -51,8 +51,9 @@ const char* const usage =
   "  --demo NAME      sphere (subdivided icosahedron, a vertex at each pole), torus (of revolution\n"
   "                   about z), graph (z = sin x cos y); default sphere\n"
   "  --field SPEC     height:x|y|z[:T] (T: smoothing time in squared mean edge lengths, so that\n"
-  "                   small bumps give no singularity), around:x|y|z, geodesic:VERTEX\n"
-  "                   (gradient of the geodesic distance from a vertex), curvature (principal\n"
+  "                   small bumps give no singularity), around:x|y|z, geodesic:VERTEX[:T]\n"
+  "                   (gradient of the geodesic distance from a vertex, smoothed as the height\n"
+  "                   with T > 0), curvature (principal\n"
   "                   directions), smooth[:W] (smoothest field, aligned with the boundary, and\n"
   "                   with weight W >= 0 with the principal directions), file:PATH (one line\n"
   "                   per face: K0, or K0 K1; '#' comments; lengths are sizes relative to the\n"
@@ -256,8 +257,16 @@ Options parse(int argc, char** argv)
   }
   else if(kind == "geodesic")
   {
-    if(arg.empty() || arg.find_first_not_of("0123456789") != std::string::npos || arg.size() > 12)
+    const std::string vertex = arg.substr(0, arg.find(':'));
+    if(vertex.empty() || vertex.find_first_not_of("0123456789") != std::string::npos || vertex.size() > 12)
       throw Usage_error("--field geodesic: takes a vertex index, not '" + arg + "'");
+    if(vertex.size() < arg.size()) // geodesic:VERTEX:T, the smoothing time
+    {
+      std::istringstream in(arg.substr(vertex.size() + 1));
+      double T = -1;
+      if(!(in >> T) || !in.eof() || !std::isfinite(T) || T < 0)
+        throw Usage_error("--field geodesic:VERTEX:T takes a smoothing time T >= 0, not '" + arg.substr(vertex.size() + 1) + "'");
+    }
   }
   else if(kind == "curvature")
   {
@@ -278,7 +287,7 @@ Options parse(int argc, char** argv)
   }
   else
     throw Usage_error("unknown field '" + o.field +
-                      "' (height:AXIS[:T], around:AXIS, geodesic:VERTEX, curvature, smooth[:W], file:PATH)");
+                      "' (height:AXIS[:T], around:AXIS, geodesic:VERTEX[:T], curvature, smooth[:W], file:PATH)");
   check_distinct_outputs(o);
   return o;
 }
@@ -651,7 +660,10 @@ int run(const Options& o)
     if(v >= num_vertices(mesh))
       throw QC::Invalid_input("--field geodesic: vertex " + std::to_string(v) + " does not exist (the mesh has " +
                               std::to_string(num_vertices(mesh)) + " vertices)");
-    field = QC::geodesic_polar_frame_field(mesh, Mesh::Vertex_index(static_cast<Mesh::size_type>(v)), frames);
+    const std::size_t second = o.field.find(':', 9);
+    const double T = second == std::string::npos ? 0.0 : std::stod(o.field.substr(second + 1));
+    field = QC::geodesic_polar_frame_field(mesh, Mesh::Vertex_index(static_cast<Mesh::size_type>(v)), frames,
+                                           QC::parameters::smoothing_time(T));
   }
   else if(kind == "curvature")
     field = QC::curvature_frame_field(mesh, frames, QC::parameters::symmetry_order(o.symmetry != 0 ? o.symmetry : 4));

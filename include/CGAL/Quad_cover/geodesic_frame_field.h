@@ -136,7 +136,10 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
 /// `origin` is the minimum of the distance, so the field has index +1 there, and +1 again at
 /// the maxima of the distance (on a sphere, the antipode): with
 /// `parameterize_with_quad_stars()` this gives a polar parameterization around `origin`, `u`
-/// the distance and `v` the angle (decals, domes).
+/// the distance and `v` the angle (decals, domes). With `parameters::smoothing_time()` `T > 0`
+/// (`geodesic:VERTEX:T`), the distance is diffused first as the height of
+/// `height_frame_field()` is, `(M + T h² L) φ' = M φ`, so that the small bumps of a scanned
+/// surface add no extrema of their own (one more factorization).
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph`
 /// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
@@ -144,10 +147,11 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
 /// \param origin the source vertex, from which the distance is measured
 /// \param frames receives the frame of each face
 /// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`,
-///        `parameters::linear_solver()`
+///        `parameters::linear_solver()`, `parameters::smoothing_time()` (default 0)
 /// \returns symmetry order 1 and the faces filled from their neighbours (see `frames_from_gradient()`)
-/// \throws Invalid_input if the mesh is invalid or has several connected components, or
-///         `Linear_solver::cholmod` is asked for without SuiteSparse
+/// \throws Invalid_input if the mesh is invalid or has several connected components,
+///         `Linear_solver::cholmod` is asked for without SuiteSparse, or the smoothing time is
+///         negative or not finite
 /// \throws Numerical_failure if a factorization fails or the distance is not finite
 template <class TriangleMesh, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -187,7 +191,13 @@ Frame_field_report geodesic_polar_frame_field(const TriangleMesh& tm,
     internal::heat_method_distance(tm, S.vpm, vim, S.fim, S.basis, std::size_t(get(vim, origin)),
                                    internal::use_cholmod(np), timings);
   internal::Stage_clock clock;
-  auto dm = boost::make_iterator_property_map(distance.begin(), vim);
+  const double T = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::smoothing_time), 0.0);
+  if(!(T >= 0) || !std::isfinite(T))
+    throw Invalid_input("the smoothing time must be a finite number >= 0 (in squared mean edge lengths)");
+  const std::vector<double> smoothed =
+    T > 0 ? internal::diffused(tm, vim, S.fim, S.basis, distance, T, internal::use_cholmod(np)) : std::vector<double>();
+  if(T > 0) timings.emplace_back("smoothing", clock.lap());
+  auto dm = boost::make_iterator_property_map(T > 0 ? smoothed.begin() : distance.begin(), vim);
   Frame_field_report report = frames_from_gradient(tm, dm, frames, np);
   timings.emplace_back("gradient", clock.lap());
   report.timings = timings;

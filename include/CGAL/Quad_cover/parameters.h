@@ -187,7 +187,8 @@ Option<PMap, internal_np::confidence_map_t> confidence_map(const PMap& m)
 inline Option<double, internal_np::alignment_weight_t> alignment_weight(double w)
 { return Option<double, internal_np::alignment_weight_t>(w); }
 
-/// The diffusion time `T` of `height_frame_field()` (default 0: the coordinate itself), in units
+/// The diffusion time `T` of `height_frame_field()` and `geodesic_polar_frame_field()` (default 0:
+/// the coordinate or the distance itself), in units
 /// of the squared mean edge length: the height `z` is first smoothed, `(M + T h² L) f = M z` with
 /// the cotangent Laplacian `L`, the lumped mass `M` and the mean edge length `h`, and the field
 /// is the gradient of `f`. Bumps narrower than about `√T` edges lose their extrema (and so their

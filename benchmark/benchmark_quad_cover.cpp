@@ -5,11 +5,14 @@
 // line per run with the ratio total / Laplacian.
 //
 // Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube]
-//                             [--stiffening R] [--subdivide K] [--quad-stars] [--fields] [mesh.off ...]
+//                             [--stiffening R] [--subdivide K] [--quad-stars] [--fields]
+//                             [--pipeline FIELD] [mesh.off ...]
 //   --quad-stars: run parameterize_with_quad_stars() instead (the extension, in place).
 //   --fields: time the frame-field builders instead (curvature, smoothest, smoothest aligned
 //   with weight 100, geodesic polar field from the first vertex), each with its singularity
 //   count and the seconds of its stages (Frame_field_report::timings).
+//   --pipeline FIELD: run the quad_cover tool (beside this program) on an icosphere file with
+//   --field FIELD, --out and --report, and print its wall seconds and peak memory.
 //   --stiffening R: also solve with up to R stiffening rounds and report the flipped faces with
 //   and without (default 3; 0 skips it); --subdivide K: Loop-subdivide each mesh file K times.
 //   generated cases: torus (around:z, N = 1, no singularity), sphere (height:z, N = 1, two +1
@@ -25,7 +28,10 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -233,9 +239,43 @@ void run_fields(const std::string& name, Mesh& mesh)
   std::cout << out.str() << std::endl;
 }
 
+// The whole command-line pipeline (read, field, solve, stars, checks, OBJ and JSON outputs) on
+// an icosphere written to a file: one JSON line with the wall seconds and the tool's peak memory.
+void run_pipeline(const std::string& tool, const std::string& field, Mesh& mesh)
+{
+  char dir[] = "/tmp/quad_cover_pipeline_XXXXXX";
+  if(!mkdtemp(dir)) throw std::runtime_error("cannot create a temporary directory");
+  const std::string d = dir, input = d + "/mesh.off";
+  if(!CGAL::IO::write_OFF(input, mesh, CGAL::parameters::stream_precision(17)))
+    throw std::runtime_error("cannot write " + input);
+  const std::vector<std::string> args = {tool, input, "--field", field, "--out", d + "/out.obj", "--report", d + "/report.json"};
+  const auto t = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if(pid == 0)
+  {
+    std::vector<char*> argv;
+    for(const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    execv(tool.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage u{};
+  if(pid < 0 || wait4(pid, &status, 0, &u) != pid) throw std::runtime_error("cannot run " + tool);
+  const double s = seconds_since(t);
+  std::cout << "{\"benchmark\": \"pipeline\", \"field\": \"" << field << "\", \"faces\": " << num_faces(mesh)
+            << ", \"exit_code\": " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1) << ", \"seconds\": " << s
+            << ", \"peak_rss_mib\": " << u.ru_maxrss / 1024.0 << "}" << std::endl;
+  for(const char* f : {"/mesh.off", "/out.obj", "/out.mtl", "/out.png", "/report.json"}) std::remove((d + f).c_str());
+  rmdir(dir);
+}
+
 int main(int argc, char** argv)
 {
   bool fields = false;
+  std::string pipeline; // the field of --pipeline
   std::vector<double> sizes = {1e4, 1e5, 1e6};
   std::string kind = "torus";
   int subdivisions = 0;
@@ -254,6 +294,7 @@ int main(int argc, char** argv)
     else if(!std::strcmp(argv[i], "--subdivide") && i + 1 < argc) subdivisions = std::atoi(argv[++i]);
     else if(!std::strcmp(argv[i], "--quad-stars")) quad_stars = true;
     else if(!std::strcmp(argv[i], "--fields")) fields = true;
+    else if(!std::strcmp(argv[i], "--pipeline") && i + 1 < argc) pipeline = argv[++i];
     else files.push_back(argv[i]);
   }
   try
@@ -272,7 +313,14 @@ int main(int argc, char** argv)
       for(double n : sizes)
       {
         Mesh m;
-        if(fields)
+        if(!pipeline.empty())
+        {
+          const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
+          QC::make_icosphere(m, level);
+          const std::string self = argv[0], bin = self.substr(0, self.find_last_of('/') + 1);
+          run_pipeline(bin + "quad_cover", pipeline, m);
+        }
+        else if(fields)
         {
           const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
           QC::make_icosphere(m, level);

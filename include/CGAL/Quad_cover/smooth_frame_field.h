@@ -39,20 +39,25 @@ inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
 /// Knöppel et al. 2013. Each face carries `z_f = e^{iNθ_f}`, `θ_f` the angle of `K0` in the face
 /// basis, and the field minimizes the discrete Dirichlet energy
 /// `E_smooth(z) = Σ_e w_e |z_j − e^{iNκ_ij} z_i|²` (see `smoothness_energy()`):
-/// - without alignment or constraints (per connected component), the globally smoothest field
-///   (paper §4) in its vertex-based form (Knöppel et al. §6): one complex unknown `u_v` per vertex
-///   in the vertex's tangent space, `u` the eigenvector of the smallest eigenvalue of the
-///   connection Laplacian `Σ_ij w_ij |u_j − r_ij u_i|²` (cotangent weights, at least 1e-4)
-///   relative to the vertex areas, by shift-invert subspace iteration on 4 vectors with
-///   Rayleigh-Ritz (until the smallest Ritz value changes by less than 1e-8 relative, at most 50
-///   steps) on one complex sparse Cholesky factorization; `z_f` is the mean of its corners' `u_v`
-///   transported to the face, and 3 Gauss-Seidel sweeps of `E_smooth` over the unit field
-///   follow (each sets one face to its best unit value, so `E_smooth` never increases);
-/// - with `parameters::alignment_weight()` `w > 0`, `z` solves the linear system of
-///   `E_smooth(z) + (w / A) Σ_f c_f A_f |z_f − q_f|²`, `q_f` the unit `N`-th power principal
-///   curvature direction and `c_f` its confidence (paper §5, soft alignment; `N` = 2 or 4);
-/// - faces fixed by `parameters::boundary_alignment()` or `parameters::face_constraint_map()`
-///   keep their direction exactly, and the other faces solve the same system around them;
+/// - per connected component without constraints, the globally smoothest field (paper §4) in its
+///   vertex-based form (Knöppel et al. §6): one complex unknown `u_v` per vertex in the vertex's
+///   tangent space, `u` the eigenvector of the smallest eigenvalue of the connection Laplacian
+///   `Σ_ij w_ij |u_j − r_ij u_i|²` (cotangent weights, at least 1e-4) relative to the vertex
+///   areas, by shift-invert subspace iteration on 2 vectors with Rayleigh-Ritz (until the
+///   smallest Ritz value changes by less than 1e-8 relative, at most 50 steps) on one complex
+///   sparse Cholesky factorization; `z_f` is the mean of its corners' `u_v` transported to the
+///   face, and 3 Gauss-Seidel sweeps of `E_smooth` over the unit field follow (each sets one face
+///   to its best unit value, so `E_smooth` never increases);
+/// - with `parameters::alignment_weight()` `w > 0`, `u` solves the linear system of the same
+///   energy plus `(w / A) Σ_f c_f A_f |z_f − q_f|²`, `q_f` the unit `N`-th power principal
+///   curvature direction and `c_f` its confidence (paper §5, soft alignment; `N` = 2 or 4), each
+///   face's term shared by its corners;
+/// - with `parameters::boundary_alignment()`, the border vertices are fixed along the border
+///   and the faces with a border edge keep the direction of that edge exactly; the others solve
+///   the same linear system around them;
+/// - on a component with a face of `parameters::face_constraint_map()`, those faces (and the
+///   border ones) keep their direction exactly and the other faces solve the face-based system of
+///   `E_smooth` (plus the alignment) around them;
 /// - `parameters::curvature_coupling()` `s` adds Knöppel et al.'s curvature term: `s = 1` (the
 ///   holomorphic energy) gives fields with singularities of positive index only where the
 ///   topology allows, none on a torus, where the smoothest field (`s = 0`) of a fat enough
@@ -123,7 +128,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
 
   // Hard constraints: z fixed on boundary faces and on the caller's faces.
   std::vector<Complex> z(nf, 0.0);
-  std::vector<char> fixed(nf, 0);
+  std::vector<char> fixed(nf, 0), constrained(nf, 0);
   if(boundary)
     for(face_descriptor f : faces(tm))
     {
@@ -154,6 +159,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
         throw Invalid_input(internal::name("face", f, S.fim) + ": its constraint vector is normal to the face");
       z[i] = internal::power_of(S.basis[i], p, N);
       fixed[i] = 1;
+      constrained[i] = 1;
     }
   }
 
@@ -175,16 +181,16 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
       }
   }
 
-  // Components of the dual graph. A component with a fixed face or some alignment is "driven"
-  // (one linear solve on the faces); the others take the smallest eigenvector (on the vertices).
+  // Components of the dual graph. A component with a face of parameters::face_constraint_map()
+  // is solved on the faces (one linear solve); the others on the vertices (vertex_connection.h).
   std::vector<std::size_t> parent(nf);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   for(const auto& e : E) parent[internal::find_root(parent, e.i)] = internal::find_root(parent, e.j);
   std::vector<std::size_t> comp(nf);
   for(std::size_t i = 0; i < nf; ++i) comp[i] = internal::find_root(parent, i);
-  std::vector<char> driven(nf, 0);
+  std::vector<char> on_faces(nf, 0);
   for(std::size_t i = 0; i < nf; ++i)
-    if(fixed[i] || alpha[i] > 0) driven[comp[i]] = 1;
+    if(constrained[i]) on_faces[comp[i]] = 1;
 
   // The curvature term s D_f (see parameters::curvature_coupling()), and the shift c that keeps
   // K = S − s D + c M positive definite (S is positive semi-definite): c A_f > s D_f.
@@ -226,30 +232,38 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
     for(face_descriptor f : faces(tm))
     {
       const std::size_t i = get(S.fim, f);
-      if(!driven[comp[i]]) continue; // the undriven ones are solved on the vertices
+      if(!on_faces[comp[i]]) continue; // the others are solved on the vertices
       for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
         curvature[i] += component_coupling[comp[i]] * N * defect[get(vim, v)] * S.basis[i].area / star[get(vim, v)];
       shift = (std::max)(shift, curvature[i] / S.basis[i].area);
     }
   }
 
-  // The undriven components: the smallest eigenvector, on the vertices (vertex_connection.h).
-  std::vector<char> undriven(nf, 0);
-  for(std::size_t i = 0; i < nf; ++i) undriven[i] = !driven[comp[i]];
+  // On the vertices: the smallest eigenvector, or with alignment or the border fixed a linear
+  // solve; the faces along the border keep their exact direction. The eigenvector's faces are
+  // then polished.
+  internal::Vertex_field_problem P;
+  P.selected.resize(nf);
+  for(std::size_t i = 0; i < nf; ++i) P.selected[i] = !on_faces[comp[i]];
+  P.component = comp;
+  P.coupling = component_coupling;
+  P.boundary = boundary;
+  if(weight > 0) { P.alpha = alpha; P.aim = aim; }
+  P.keep = fixed;
   report.timings.emplace_back("components", clock.lap());
-  internal::smoothest_vertex_field(tm, S.vpm, vim, S.fim, him, S.basis, N, undriven, comp, component_coupling,
-                                   internal::use_cholmod(np), z, report.timings);
+  const std::vector<char> eigen_faces =
+    internal::smoothest_vertex_field(tm, S.vpm, vim, S.fim, him, S.basis, N, P, internal::use_cholmod(np), z, report.timings);
   clock.lap(); // the vertex stages have their own timings
-  internal::polish(E, z, N, undriven, 3);
+  internal::polish(E, z, N, eigen_faces, 3);
   report.timings.emplace_back("polish", clock.lap());
 
-  // The driven components: one linear solve on the faces. Unknowns: (Re z, Im z) of every free
+  // The components with constraints: one linear solve on the faces. Unknowns: (Re z, Im z) of every free
   // face, interleaved; K = S_ff + diag(α), − s D + (c + σ) M with the curvature term; S is real
   // symmetric in this form (the block of an edge is −w R(Nκ)).
   std::vector<int> unknown(nf, -1);
   int n = 0;
   for(std::size_t i = 0; i < nf; ++i)
-    if(!fixed[i] && driven[comp[i]]) { unknown[i] = n; n += 2; }
+    if(!fixed[i] && on_faces[comp[i]]) { unknown[i] = n; n += 2; }
   std::vector<Eigen::Triplet<double>> T;
   T.reserve(8 * E.size() + 2 * nf);
   Eigen::VectorXd drive = Eigen::VectorXd::Zero(n);
@@ -259,7 +273,7 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   };
   for(const auto& e : E)
   {
-    if(!driven[comp[e.i]]) continue;
+    if(!on_faces[comp[e.i]]) continue;
     const double c = std::cos(N * e.kappa), s = std::sin(N * e.kappa);
     const int a = unknown[e.i], b = unknown[e.j];
     // w |z_j − R z_i|² = w (|z_i|² + |z_j|² − 2 z_jᵀ R z_i), R = [c −s; s c]

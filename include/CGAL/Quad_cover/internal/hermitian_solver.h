@@ -9,6 +9,7 @@
 // 2 x 2 blocks would have 4 times the fill and 8 times the flops.
 
 #include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/sparse_solver.h>
 
 #include <Eigen/OrderingMethods>
 #include <Eigen/Sparse>
@@ -64,7 +65,11 @@ private:
   class Cholmod
   {
   public:
-    Cholmod() { cholmod_start(&c_); }
+    Cholmod()
+    {
+      cholmod_start(&c_);
+      c_.print = 0; // a matrix that is not positive definite is an answer (the caller shifts it), not a warning
+    }
     ~Cholmod()
     {
       if(L_) cholmod_free_factor(&L_, &c_);
@@ -75,20 +80,7 @@ private:
 
     bool factorize(const Complex_matrix& lower)
     {
-      cholmod_sparse A;
-      A.nrow = A.ncol = std::size_t(lower.rows());
-      A.nzmax = std::size_t(lower.nonZeros());
-      A.p = const_cast<int*>(lower.outerIndexPtr());
-      A.i = const_cast<int*>(lower.innerIndexPtr());
-      A.nz = nullptr;
-      A.x = const_cast<std::complex<double>*>(lower.valuePtr()); // interleaved (re, im), as CHOLMOD_COMPLEX
-      A.z = nullptr;
-      A.stype = -1;
-      A.itype = CHOLMOD_INT;
-      A.xtype = CHOLMOD_COMPLEX;
-      A.dtype = CHOLMOD_DOUBLE;
-      A.sorted = 1;
-      A.packed = 1;
+      cholmod_sparse A = cholmod_lower_view(lower, CHOLMOD_COMPLEX);
       if(L_) cholmod_free_factor(&L_, &c_);
       c_.nmethods = 1; // AMD only (see Cholmod_factor::ordering())
       c_.method[0].ordering = CHOLMOD_AMD;

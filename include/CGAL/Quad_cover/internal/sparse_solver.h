@@ -32,6 +32,28 @@ namespace internal {
 using Sparse_matrix = Eigen::SparseMatrix<double>;
 
 #ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+/// CHOLMOD's view of the lower triangle `H` (compressed, column-major; `xtype` CHOLMOD_REAL, or
+/// CHOLMOD_COMPLEX for std::complex<double> values, interleaved as CHOLMOD stores them).
+template <class Matrix>
+cholmod_sparse cholmod_lower_view(const Matrix& H, int xtype)
+{
+  cholmod_sparse A;
+  A.nrow = A.ncol = std::size_t(H.rows());
+  A.nzmax = std::size_t(H.nonZeros());
+  A.p = const_cast<int*>(H.outerIndexPtr());
+  A.i = const_cast<int*>(H.innerIndexPtr());
+  A.nz = nullptr;
+  A.x = const_cast<typename Matrix::Scalar*>(H.valuePtr());
+  A.z = nullptr;
+  A.stype = -1;
+  A.itype = CHOLMOD_INT;
+  A.xtype = xtype;
+  A.dtype = CHOLMOD_DOUBLE;
+  A.sorted = 1;
+  A.packed = 1;
+  return A;
+}
+
 // CHOLMOD's supernodal LLᵀ of a matrix already in its final order (natural ordering, no
 // postordering), so that "the last k unknowns" stay last in the factor.
 class Cholmod_factor
@@ -110,24 +132,7 @@ public:
   }
 
 private:
-  static cholmod_sparse view(Sparse_matrix& H) // lower triangle, compressed
-  {
-    cholmod_sparse A;
-    A.nrow = A.ncol = std::size_t(H.rows());
-    A.nzmax = std::size_t(H.nonZeros());
-    A.p = H.outerIndexPtr();
-    A.i = H.innerIndexPtr();
-    A.nz = nullptr;
-    A.x = H.valuePtr();
-    A.z = nullptr;
-    A.stype = -1;
-    A.itype = CHOLMOD_INT;
-    A.xtype = CHOLMOD_REAL;
-    A.dtype = CHOLMOD_DOUBLE;
-    A.sorted = 1;
-    A.packed = 1;
-    return A;
-  }
+  static cholmod_sparse view(Sparse_matrix& H) { return cholmod_lower_view(H, CHOLMOD_REAL); }
 
   cholmod_common c_;
   cholmod_factor* L_ = nullptr;

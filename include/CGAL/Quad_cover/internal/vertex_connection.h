@@ -20,6 +20,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
+
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -63,134 +65,28 @@ std::vector<double> vertex_tangent_angles(const TM& tm, const VPM& vpm, const HI
   return angle;
 }
 
-/// The smallest eigenvector of the connection Laplacian of the N-th powers,
-/// `E(u) = Σ_ij w_ij |u_j − r_ij u_i|² − Σ_v s_v N K_v |u_v|²` relative to the vertex areas
-/// (`w_ij` the cotangent weights, at least 1e-4 so that E is positive semi-definite on any mesh;
-/// `r_ij = e^{iN(θ_ji + π − θ_ij)}` the transport; `K_v` the angle defect, `s_v` the curvature
-/// coupling), on the vertices of the faces with `selected[f]`, per connected component; and
-/// from it, per selected face, `z_f` = the mean of its corners' `u_v` transported into the face
-/// basis. Shift-invert subspace iteration on 4 vectors with Rayleigh-Ritz, until the smallest
-/// Ritz value changes by less than 1e-8 relative (at most 50 steps), on one factorization.
-template <class TM, class VPM, class VIM, class FIM, class HIM>
-void smoothest_vertex_field(const TM& tm, const VPM& vpm, const VIM& vim, const FIM& fim, const HIM& him,
-                            const std::vector<Face_basis>& basis, int N, const std::vector<char>& selected,
-                            const std::vector<std::size_t>& face_component, const std::vector<double>& component_coupling,
-                            bool cholmod, std::vector<Complex>& z, std::vector<std::pair<std::string, double>>& timings)
+/// The smallest eigenvector of `A` relative to `diag(mass)` on each component (rows
+/// `[range[c], range[c + 1])`) that is not `driven`, written into `x`; `solver` holds the factor
+/// of `A`. Tiny components are solved densely; the others by shift-invert subspace iteration on
+/// 2 vectors with Rayleigh-Ritz (`Y = A⁻¹ M X` gives `Yᴴ A Y = Yᴴ M X`, no product by `A`), until
+/// the smallest Ritz value changes by less than 1e-8 relative, at most 50 steps. The start, and
+/// so the eigenvector's phase (a rotation of the whole field), comes from the positions relative
+/// to the bounding box, `(p − centre) / diagonal`: the same for the mesh scaled or moved (up to
+/// rounding), and for any vertex order.
+template <class TM, class VPM, class VIM>
+void smallest_eigenvectors(const TM& tm, const VPM& vpm, const VIM& vim, const std::vector<int>& unknown,
+                           const std::vector<int>& range, const std::vector<char>& driven, const Complex_matrix& A,
+                           Hermitian_solver& solver, const std::vector<double>& mass, Eigen::VectorXcd& x)
 {
   using Cx = std::complex<double>;
-  Stage_clock clock;
-  const std::size_t nv = num_vertices(tm);
-  // Unknowns numbered component by component (each a range of rows), in face order within.
-  std::vector<int> unknown(nv, -1);
-  std::vector<std::size_t> seen;           // vertices, in order of first appearance
-  std::vector<std::size_t> rank(num_faces(tm), std::size_t(-1)), count;
-  for(auto f : faces(tm))
-  {
-    const std::size_t i = get(fim, f);
-    if(!selected[i]) continue;
-    if(rank[face_component[i]] == std::size_t(-1)) { rank[face_component[i]] = count.size(); count.push_back(0); }
-    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
-      if(unknown[get(vim, v)] < 0)
-      {
-        unknown[get(vim, v)] = int(rank[face_component[i]]); // its component's rank, for now
-        ++count[rank[face_component[i]]];
-        seen.push_back(get(vim, v));
-      }
-  }
-  std::vector<int> range(count.size() + 1, 0); // rows of the c-th component: [range[c], range[c + 1])
-  for(std::size_t c = 0; c < count.size(); ++c) range[c + 1] = range[c] + int(count[c]);
-  const int n = range.back();
-  {
-    std::vector<int> next(range.begin(), range.end() - 1);
-    for(std::size_t v : seen) unknown[v] = next[std::size_t(unknown[v])]++;
-  }
-  std::vector<double> mass(std::size_t(n), 0.0), defect(std::size_t(n), 2 * CGAL_PI);
-  std::vector<double> coupling(std::size_t(n), 0.0);
-  for(auto f : faces(tm))
-  {
-    const std::size_t i = get(fim, f);
-    if(!selected[i]) continue;
-    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
-    {
-      const std::size_t row = std::size_t(unknown[get(vim, v)]);
-      mass[row] += basis[i].area / 3;
-      coupling[row] = component_coupling[face_component[i]];
-      if(is_border(v, tm)) defect[row] = 0; // border vertices carry no Gaussian curvature
-    }
-  }
-  if(n == 0) return;
-  const std::vector<double> theta = vertex_tangent_angles(tm, vpm, him);
-
-  // E as a Hermitian matrix (lower triangle), with the curvature term and the shift c M that
-  // keeps it positive definite: c A_v > s N K_v.
-  std::vector<Eigen::Triplet<Cx>> T;
-  T.reserve(num_edges(tm) + std::size_t(n));
-  std::vector<double> diagonal(std::size_t(n), 0.0);
-  for(auto f : faces(tm))
-  {
-    if(!selected[get(fim, f)]) continue;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-      if(is_border(opposite(h, tm), tm) || get(him, h) < get(him, opposite(h, tm))) // each edge once
-      {
-        const auto o = opposite(h, tm);
-        double w = 0; // (cot α + cot β) / 2
-        for(auto g : {h, o})
-        {
-          if(is_border(g, tm)) continue;
-          const Vec3 a = to_vec3(get(vpm, source(g, tm))), b = to_vec3(get(vpm, target(g, tm)));
-          const Vec3 c = to_vec3(get(vpm, target(next(g, tm), tm)));
-          const Vec3 u = a - c, t = b - c;
-          w += 0.5 * u.dot(t) / u.cross(t).norm();
-        }
-        if(!(w >= 1e-4)) w = 1e-4;
-        const int i = unknown[get(vim, source(h, tm))], j = unknown[get(vim, target(h, tm))];
-        const Cx r = std::polar(1.0, N * (theta[get(him, o)] + CGAL_PI - theta[get(him, h)])); // u_i → u_j
-        diagonal[std::size_t(i)] += w;
-        diagonal[std::size_t(j)] += w;
-        if(j > i) T.emplace_back(j, i, -w * r);
-        else T.emplace_back(i, j, -w * std::conj(r));
-      }
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-      if(!is_border(target(h, tm), tm)) defect[std::size_t(unknown[get(vim, target(h, tm))])] -= corner_angle(h, tm, vpm);
-  }
-  double total_area = 0, shift = 0;
-  for(double a : mass) total_area += a;
-  std::vector<double> curvature(std::size_t(n), 0.0);
-  for(std::size_t k = 0; k < std::size_t(n); ++k)
-  {
-    curvature[k] = coupling[k] * N * defect[k];
-    shift = (std::max)(shift, curvature[k] / mass[k]);
-  }
-  const double sigma = 1e-6 / total_area; // far below the first non-zero eigenvalue (~ 1/A)
-  for(int k = 0; k < n; ++k)
-    T.emplace_back(k, k, diagonal[std::size_t(k)] - curvature[std::size_t(k)] + sigma * mass[std::size_t(k)]);
-  Complex_matrix A(n, n);
-  A.setFromTriplets(T.begin(), T.end());
-  A.makeCompressed();
-  T = {};
-  timings.emplace_back("vertex_system", clock.lap());
-  // The curvature term can make E indefinite, and a shift slows the iteration down like
-  // (λ1 + c) / (λ2 + c): the smallest shift of 0, c/100 and c that factorizes.
-  Hermitian_solver solver(cholmod);
-  double applied = 0;
-  for(const double c : {0.0, shift / 100, shift})
-  {
-    if(c < applied || (c == applied && c > 0)) continue;
-    for(int k = 0; k < n; ++k) A.coeffRef(k, k) += (c - applied) * mass[std::size_t(k)];
-    applied = c;
-    if(solver.factorize(A)) break;
-    if(c == shift) throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
-  }
-  timings.emplace_back("vertex_factorization", clock.lap());
-
-  // The smallest eigenvector per component; the tiny ones densely.
-  Eigen::VectorXcd x = Eigen::VectorXcd::Zero(n);
-  constexpr int k = 4;
+  constexpr int k = 2;
+  const Eigen::Index n = Eigen::Index(mass.size());
   const Eigen::VectorXd M = Eigen::Map<const Eigen::VectorXd>(mass.data(), n);
   std::vector<std::size_t> large;
   for(std::size_t c = 0; c + 1 < range.size(); ++c)
   {
     const int r = range[c + 1] - range[c];
+    if(driven[c] || r == 0) continue;
     if(r > 2 * k) { large.push_back(c); continue; }
     Eigen::MatrixXcd Kc(r, r);
     for(int a = 0; a < r; ++a)
@@ -200,74 +96,251 @@ void smoothest_vertex_field(const TM& tm, const VPM& vpm, const VIM& vim, const 
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXcd> es(Kc, Mc);
     x.segment(range[c], r) = es.eigenvectors().col(0);
   }
-  if(!large.empty())
+  if(large.empty()) return;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for(auto v : vertices(tm))
+    if(unknown[get(vim, v)] >= 0)
+    {
+      lo = lo.cwiseMin(to_vec3(get(vpm, v)));
+      hi = hi.cwiseMax(to_vec3(get(vpm, v)));
+    }
+  const Vec3 centre = 0.5 * (lo + hi);
+  const double diagonal = (hi - lo).norm();
+  Eigen::MatrixXcd X = Eigen::MatrixXcd::Zero(n, k); // 0 on the driven and tiny components: it stays 0
+  std::vector<char> iterated(range.size(), 0);
+  for(std::size_t c : large) iterated[c] = 1;
+  std::vector<std::size_t> component_of(std::size_t(n), 0);
+  for(std::size_t c = 0; c + 1 < range.size(); ++c)
+    for(int row = range[c]; row < range[c + 1]; ++row) component_of[std::size_t(row)] = c;
+  for(auto v : vertices(tm))
   {
-    // Shift-invert subspace iteration with Rayleigh-Ritz; Y = A⁻¹ M X gives Yᴴ A Y = Yᴴ M X
-    // without a product by A. The start, and so the eigenvector's phase (a rotation of the whole
-    // field), comes from the positions relative to the bounding box, (p − centre) / diagonal:
-    // the same for the mesh scaled or moved (up to rounding), and for any vertex order.
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for(auto v : vertices(tm))
-      if(unknown[get(vim, v)] >= 0)
-      {
-        lo = lo.cwiseMin(to_vec3(get(vpm, v)));
-        hi = hi.cwiseMax(to_vec3(get(vpm, v)));
-      }
-    const Vec3 centre = 0.5 * (lo + hi);
-    const double diagonal = (hi - lo).norm();
-    Eigen::MatrixXcd X = Eigen::MatrixXcd::Zero(n, k);
-    for(auto v : vertices(tm))
+    const int row = unknown[get(vim, v)];
+    if(row < 0 || !iterated[component_of[std::size_t(row)]]) continue;
+    const Vec3 p = (to_vec3(get(vpm, v)) - centre) / diagonal;
+    for(int j = 0; j < k; ++j)
+      X(row, j) = std::polar(1.0, (7.0 + j) * p.x() + (11.0 - j) * p.y() + (13.0 + 2 * j) * p.z());
+  }
+  std::vector<double> ritz(range.size(), 0.0);
+  for(int it = 0; it < 50; ++it)
+  {
+    const Eigen::MatrixXcd MX = M.asDiagonal() * X;
+    const Eigen::MatrixXcd Y = solver.solve(MX);
+    if(!Y.allFinite()) throw Numerical_failure("the smoothest-field eigenvector iteration diverged");
+    bool converged = true;
+    for(std::size_t c : large)
     {
-      const int row = unknown[get(vim, v)];
-      if(row < 0) continue;
-      const Vec3 p = (to_vec3(get(vpm, v)) - centre) / diagonal;
-      for(int j = 0; j < k; ++j)
-        X(row, j) = std::polar(1.0, (7.0 + j) * p.x() + (11.0 - j) * p.y() + (13.0 + 2 * j) * p.z());
+      const int b = range[c], r = range[c + 1] - range[c];
+      const auto Yc = Y.middleRows(b, r);
+      Eigen::MatrixXcd H = Yc.adjoint() * MX.middleRows(b, r);
+      Eigen::MatrixXcd G = Yc.adjoint() * (M.segment(b, r).asDiagonal() * Yc);
+      H = 0.5 * (H + H.adjoint()).eval();
+      G = 0.5 * (G + G.adjoint()).eval();
+      Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXcd> es(H, G);
+      if(es.info() != Eigen::Success) throw Numerical_failure("the smoothest-field Rayleigh-Ritz step failed");
+      X.middleRows(b, r) = Yc * es.eigenvectors();
+      const double lambda = es.eigenvalues()[0];
+      if(!(std::abs(lambda - ritz[c]) <= 1e-8 * std::abs(lambda))) converged = false;
+      ritz[c] = lambda;
     }
-    std::vector<double> ritz(range.size(), 0.0);
-    for(int it = 0; it < 50; ++it)
+    if(converged) break;
+  }
+  for(std::size_t c : large) x.segment(range[c], range[c + 1] - range[c]) = X.col(0).segment(range[c], range[c + 1] - range[c]);
+}
+
+/// What the vertex-based smoothest field solves, per face index.
+struct Vertex_field_problem
+{
+  std::vector<char> selected;              ///< faces solved on the vertices
+  std::vector<std::size_t> component;      ///< per face, the root face of its connected component
+  std::vector<double> coupling;            ///< per root face, the curvature coupling s of its component
+  bool boundary = false;                   ///< fix the border vertices along the border
+  std::vector<double> alpha;               ///< per face, its soft alignment weight (0: none)
+  std::vector<Complex> aim;                ///< per face, the unit N-th power it is pulled towards
+  std::vector<char> keep;                  ///< faces whose z is already set (aligned with the border)
+};
+
+/// The field on the vertices of the faces `P.selected`, per connected component, minimizing
+/// `E(u) = Σ_ij w_ij |u_j − r_ij u_i|² − Σ_v s_v N K_v |u_v|² + Σ_v α_v |u_v − q_v|²`
+/// (`w_ij` the cotangent weights, at least 1e-4 so that E is positive semi-definite on any mesh;
+/// `r_ij = e^{iN(θ_ji + π − θ_ij)}` the transport; `K_v` the angle defect, `s_v` the curvature
+/// coupling; `α_v`, `q_v` the faces' alignment gathered at their corners):
+/// - on a component with alignment or fixed border vertices (`u_v = 1`: along the border in the
+///   scaled tangent space), the solution of the linear system;
+/// - on the others, the smallest eigenvector relative to the vertex areas, by shift-invert
+///   subspace iteration on 2 vectors with Rayleigh-Ritz, until the smallest Ritz value changes
+///   by less than 1e-8 relative (at most 50 steps).
+/// One factorization for all. Then per selected face not in `P.keep`, `z_f` = the mean of its
+/// corners' `u_v` transported into the face basis. Returns, per face, whether its component took
+/// the eigenvector.
+template <class TM, class VPM, class VIM, class FIM, class HIM>
+std::vector<char> smoothest_vertex_field(const TM& tm, const VPM& vpm, const VIM& vim, const FIM& fim, const HIM& him,
+                                         const std::vector<Face_basis>& basis, int N, const Vertex_field_problem& P,
+                                         bool cholmod, std::vector<Complex>& z,
+                                         std::vector<std::pair<std::string, double>>& timings)
+{
+  using Cx = std::complex<double>;
+  Stage_clock clock;
+  const std::size_t nv = num_vertices(tm), nf = num_faces(tm);
+  std::vector<char> eigen_faces(nf, 0);
+  const std::vector<double> theta = vertex_tangent_angles(tm, vpm, him);
+  auto to_face = [&](typename boost::graph_traits<TM>::halfedge_descriptor h, std::size_t f) { // u at source(h) → face f
+    const Vec3 d = to_vec3(get(vpm, target(h, tm))) - to_vec3(get(vpm, source(h, tm)));
+    return std::polar(1.0, N * (basis[f].angle_of(d) - theta[get(him, h)]));
+  };
+
+  // Fixed vertices (on the border, with P.boundary) and the free ones, numbered component by
+  // component (each a range of rows), in face order within.
+  std::vector<int> unknown(nv, -1);
+  std::vector<char> fixed(nv, 0);
+  std::vector<std::size_t> seen;           // free vertices, in order of first appearance
+  std::vector<std::size_t> rank(nf, std::size_t(-1)), count, root;
+  for(auto f : faces(tm))
+  {
+    const std::size_t i = get(fim, f);
+    if(!P.selected[i]) continue;
+    const std::size_t c = P.component[i];
+    if(rank[c] == std::size_t(-1)) { rank[c] = count.size(); count.push_back(0); root.push_back(c); }
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
     {
-      const Eigen::MatrixXcd MX = M.asDiagonal() * X;
-      const Eigen::MatrixXcd Y = solver.solve(MX);
-      if(!Y.allFinite()) throw Numerical_failure("the smoothest-field eigenvector iteration diverged");
-      bool converged = true;
-      for(std::size_t c : large)
-      {
-        const int b = range[c], r = range[c + 1] - range[c];
-        const auto Yc = Y.middleRows(b, r);
-        Eigen::MatrixXcd H = Yc.adjoint() * MX.middleRows(b, r);
-        Eigen::MatrixXcd G = Yc.adjoint() * (M.segment(b, r).asDiagonal() * Yc);
-        H = 0.5 * (H + H.adjoint()).eval();
-        G = 0.5 * (G + G.adjoint()).eval();
-        Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXcd> es(H, G);
-        if(es.info() != Eigen::Success) throw Numerical_failure("the smoothest-field Rayleigh-Ritz step failed");
-        X.middleRows(b, r) = Yc * es.eigenvectors();
-        const double lambda = es.eigenvalues()[0];
-        if(!(std::abs(lambda - ritz[c]) <= 1e-8 * std::abs(lambda))) converged = false;
-        ritz[c] = lambda;
-      }
-      if(converged) break;
+      const std::size_t iv = get(vim, v);
+      if(unknown[iv] >= 0 || fixed[iv]) continue;
+      if(P.boundary && is_border(v, tm)) { fixed[iv] = 1; continue; }
+      unknown[iv] = int(rank[c]); // its component's rank, for now
+      ++count[rank[c]];
+      seen.push_back(iv);
     }
-    for(std::size_t c : large) x.segment(range[c], range[c + 1] - range[c]) = X.col(0).segment(range[c], range[c + 1] - range[c]);
+  }
+  std::vector<int> range(count.size() + 1, 0); // rows of the c-th component: [range[c], range[c + 1])
+  for(std::size_t c = 0; c < count.size(); ++c) range[c + 1] = range[c] + int(count[c]);
+  const int n = range.back();
+  {
+    std::vector<int> next(range.begin(), range.end() - 1);
+    for(std::size_t v : seen) unknown[v] = next[std::size_t(unknown[v])]++;
+  }
+  std::vector<double> mass(std::size_t(n), 0.0), defect(std::size_t(n), 2 * CGAL_PI), coupling(std::size_t(n), 0.0);
+  std::vector<double> alpha(std::size_t(n), 0.0);
+  Eigen::VectorXcd b = Eigen::VectorXcd::Zero(n); // the right-hand side: alignment and fixed neighbours
+  std::vector<char> driven(count.size(), 0);
+  for(auto f : faces(tm))
+  {
+    const std::size_t i = get(fim, f);
+    if(!P.selected[i]) continue;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+    {
+      const auto v = source(h, tm);
+      if(fixed[get(vim, v)]) { driven[rank[P.component[i]]] = 1; continue; }
+      const std::size_t row = std::size_t(unknown[get(vim, v)]);
+      mass[row] += basis[i].area / 3;
+      coupling[row] = P.coupling[P.component[i]];
+      if(is_border(v, tm)) defect[row] = 0; // border vertices carry no Gaussian curvature
+      if(!P.alpha.empty() && P.alpha[i] > 0)
+      {
+        alpha[row] += P.alpha[i] / 3;
+        b[Eigen::Index(row)] += P.alpha[i] / 3 * std::conj(to_face(h, i)) * P.aim[i]; // q_f in v's tangent space
+        driven[rank[P.component[i]]] = 1;
+      }
+    }
+  }
+  for(int k = 0; k < n; ++k)
+    if(alpha[std::size_t(k)] > 0 && std::abs(b[k]) > 0) b[k] = alpha[std::size_t(k)] * b[k] / std::abs(b[k]); // α_v q_v, |q_v| = 1
+
+  // E as a Hermitian matrix (lower triangle), with the curvature term and the shift c M that
+  // keeps it positive definite: c A_v > s N K_v.
+  std::vector<Eigen::Triplet<Cx>> T;
+  T.reserve(num_edges(tm) + std::size_t(n));
+  std::vector<double> diagonal(alpha);
+  for(auto f : faces(tm))
+  {
+    if(!P.selected[get(fim, f)]) continue;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+    {
+      const auto o = opposite(h, tm);
+      if(!(is_border(o, tm) || get(him, h) < get(him, o))) continue; // each edge once
+      double w = 0; // (cot α + cot β) / 2
+      for(auto g : {h, o})
+      {
+        if(is_border(g, tm)) continue;
+        const Vec3 a = to_vec3(get(vpm, source(g, tm))), bb = to_vec3(get(vpm, target(g, tm)));
+        const Vec3 c = to_vec3(get(vpm, target(next(g, tm), tm)));
+        const Vec3 u = a - c, t = bb - c;
+        w += 0.5 * u.dot(t) / u.cross(t).norm();
+      }
+      if(!(w >= 1e-4)) w = 1e-4;
+      const std::size_t si = get(vim, source(h, tm)), sj = get(vim, target(h, tm));
+      const Cx r = std::polar(1.0, N * (theta[get(him, o)] + CGAL_PI - theta[get(him, h)])); // u_i → u_j
+      if(fixed[si] && fixed[sj]) continue;
+      const int i = unknown[si], j = unknown[sj];
+      if(fixed[si]) { diagonal[std::size_t(j)] += w; b[j] += w * r; continue; }           // u_i = 1
+      if(fixed[sj]) { diagonal[std::size_t(i)] += w; b[i] += w * std::conj(r); continue; } // u_j = 1
+      diagonal[std::size_t(i)] += w;
+      diagonal[std::size_t(j)] += w;
+      if(j > i) T.emplace_back(j, i, -w * r);
+      else T.emplace_back(i, j, -w * std::conj(r));
+    }
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+      if(!fixed[get(vim, target(h, tm))] && !is_border(target(h, tm), tm))
+        defect[std::size_t(unknown[get(vim, target(h, tm))])] -= corner_angle(h, tm, vpm);
+  }
+  double total_area = 0, shift = 0;
+  for(double a : mass) total_area += a;
+  std::vector<double> curvature(std::size_t(n), 0.0);
+  for(std::size_t k = 0; k < std::size_t(n); ++k)
+  {
+    curvature[k] = coupling[k] * N * defect[k];
+    shift = (std::max)(shift, curvature[k] / mass[k]);
+  }
+  Eigen::VectorXcd x = Eigen::VectorXcd::Zero(n);
+  if(n > 0)
+  {
+    const double sigma = 1e-6 / total_area; // far below the first non-zero eigenvalue (~ 1/A)
+    for(int k = 0; k < n; ++k)
+      T.emplace_back(k, k, diagonal[std::size_t(k)] - curvature[std::size_t(k)] + sigma * mass[std::size_t(k)]);
+    Complex_matrix A(n, n);
+    A.setFromTriplets(T.begin(), T.end());
+    A.makeCompressed();
+    T = {};
+    timings.emplace_back("vertex_system", clock.lap());
+    // The curvature term can make E indefinite, and a shift slows the iteration down like
+    // (λ1 + c) / (λ2 + c): the smallest shift of 0, c/100 and c that factorizes.
+    Hermitian_solver solver(cholmod);
+    double applied = 0;
+    for(const double c : {0.0, shift / 100, shift})
+    {
+      if(c < applied || (c == applied && c > 0)) continue;
+      for(int k = 0; k < n; ++k) A.coeffRef(k, k) += (c - applied) * mass[std::size_t(k)];
+      applied = c;
+      if(solver.factorize(A)) break;
+      if(c == shift) throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
+    }
+    timings.emplace_back("vertex_factorization", clock.lap());
+    if(std::any_of(driven.begin(), driven.end(), [](char c) { return c != 0; }))
+    {
+      x = solver.solve(b); // 0 on the undriven components, whose right-hand side is 0
+      if(!x.allFinite()) throw Numerical_failure("the smoothest-field solve is not finite");
+      timings.emplace_back("vertex_solve", clock.lap());
+    }
+    smallest_eigenvectors(tm, vpm, vim, unknown, range, driven, A, solver, mass, x);
+    timings.emplace_back("eigenvector", clock.lap());
   }
 
   // per face: the mean of its corners' values in the face basis
   for(auto f : faces(tm))
   {
     const std::size_t i = get(fim, f);
-    if(!selected[i]) continue;
+    if(!P.selected[i]) continue;
+    eigen_faces[i] = !driven[rank[P.component[i]]];
+    if(!P.keep.empty() && P.keep[i]) continue;
     Cx s = 0;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
     {
-      const Vec3 d = to_vec3(get(vpm, target(h, tm))) - to_vec3(get(vpm, source(h, tm)));
-      const Cx u = x[unknown[get(vim, source(h, tm))]];
-      s += std::polar(1.0, N * (basis[i].angle_of(d) - theta[get(him, h)])) * u;
+      const std::size_t iv = get(vim, source(h, tm));
+      s += to_face(h, i) * (fixed[iv] ? Cx(1) : x[unknown[iv]]);
     }
     if(!std::isfinite(s.real()) || !std::isfinite(s.imag()))
       throw Numerical_failure("the smoothest-field solve is not finite");
     z[i] = s;
   }
-  timings.emplace_back("eigenvector", clock.lap());
+  return eigen_faces;
 }
 
 } // namespace internal

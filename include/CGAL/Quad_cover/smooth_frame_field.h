@@ -17,6 +17,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -218,7 +219,8 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
     for(std::size_t i = 0; i < nf; ++i) component_coupling[i] = (comp[i] == i && closed[i] && chi[i] == 0) ? 1.0 : 0.0;
   }
   double shift = 0;
-  if(automatic_coupling || coupling != 0)
+  const bool any_on_faces = std::any_of(on_faces.begin(), on_faces.end(), [](char c) { return c != 0; });
+  if(any_on_faces && (automatic_coupling || coupling != 0)) // the face form's term; the vertices have their own
   {
     std::vector<double> defect(num_vertices(tm), 2 * CGAL_PI), star(num_vertices(tm), 0.0);
     for(face_descriptor f : faces(tm))

@@ -193,13 +193,13 @@ std::vector<char> smoothest_vertex_field(const TM& tm, const VPM& vpm, const VIM
   std::vector<int> unknown(nv, -1);
   std::vector<char> fixed(nv, 0);
   std::vector<std::size_t> seen;           // free vertices, in order of first appearance
-  std::vector<std::size_t> rank(nf, std::size_t(-1)), count, root;
+  std::vector<std::size_t> rank(nf, std::size_t(-1)), count;
   for(auto f : faces(tm))
   {
     const std::size_t i = get(fim, f);
     if(!P.selected[i]) continue;
     const std::size_t c = P.component[i];
-    if(rank[c] == std::size_t(-1)) { rank[c] = count.size(); count.push_back(0); root.push_back(c); }
+    if(rank[c] == std::size_t(-1)) { rank[c] = count.size(); count.push_back(0); }
     for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
     {
       const std::size_t iv = get(vim, v);

@@ -35,6 +35,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <array>
@@ -53,6 +54,13 @@ double peak_rss_mib()
   rusage u;
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss / 1024.0;
+}
+
+// The allocator settings the in-process runs have (GLIBC_TUNABLES, empty if unset).
+std::string tunables()
+{
+  const char* t = std::getenv("GLIBC_TUNABLES");
+  return t ? t : "";
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t)
@@ -163,7 +171,7 @@ void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh
        << ", \"field_s\": " << t_field;
   for(const auto& st : r.parameterization.timings) line << ", \"" << st.first << "_s\": " << st.second;
   line << ", \"total_s\": " << total << ", \"laplacian_s\": " << lap << ", \"ratio_to_laplacian\": " << total / lap
-       << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";
+       << ", \"peak_rss_mib\": " << peak_rss_mib() << ", \"glibc_tunables\": \"" << tunables() << "\"}";
   std::cout << line.str() << std::endl;
 }
 
@@ -203,7 +211,7 @@ void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
   line << ", \"flipped_faces_stiffened\": " << stiffened_flips << ", \"stiffening_rounds\": " << rounds
        << ", \"stiffening_s\": " << t_stiff;
   line << ", \"total_s\": " << total << ", \"laplacian_s\": " << lap << ", \"ratio_to_laplacian\": " << total / lap
-       << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";
+       << ", \"peak_rss_mib\": " << peak_rss_mib() << ", \"glibc_tunables\": \"" << tunables() << "\"}";
   std::cout << line.str() << std::endl;
 }
 
@@ -235,7 +243,7 @@ void run_fields(const std::string& name, Mesh& mesh)
   time("geodesic", 1, [&] { return QC::geodesic_polar_frame_field(mesh, *vertices(mesh).begin(), frames); });
   const double lap = laplacian_seconds(mesh);
   out << "}, \"laplacian_seconds\": " << lap << ", \"ratio_slowest\": " << slowest / lap
-      << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";
+      << ", \"peak_rss_mib\": " << peak_rss_mib() << ", \"glibc_tunables\": \"" << tunables() << "\"}";
   std::cout << out.str() << std::endl;
 }
 

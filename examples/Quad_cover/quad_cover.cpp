@@ -27,6 +27,9 @@
 #include <string>
 #include <sys/stat.h>
 #include <vector>
+#if defined(__linux__) && defined(__GLIBC__)
+#include <unistd.h>
+#endif
 
 namespace QC = CGAL::Quad_cover;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -766,10 +769,30 @@ int run(const Options& o)
   return failed.empty() ? 0 : 5;
 }
 
+// A run on a large mesh allocates and frees several GiB (sparse factors, assembly buffers). By
+// default glibc returns large freed blocks to the system and maps new memory in 4 KiB pages, so
+// every new block is paid for again in page faults: a third of a million-face run on a virtual
+// machine. On Linux with glibc the tool therefore restarts itself once with malloc told to keep
+// freed memory for reuse (mmap_max=0, trim_threshold) and to use transparent huge pages
+// (hugetlb=1). A GLIBC_TUNABLES already in the environment (even empty) is left alone.
+void restart_with_reusing_allocator(char** argv)
+{
+#if defined(__linux__) && defined(__GLIBC__)
+  if(std::getenv("GLIBC_TUNABLES") != nullptr) return; // the caller's settings, or restarted already
+  if(::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736", 0) != 0)
+    return;
+  ::execv("/proc/self/exe", argv);
+  ::unsetenv("GLIBC_TUNABLES"); // no restart (no /proc): go on with the default allocator
+#else
+  (void)argv;
+#endif
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+  restart_with_reusing_allocator(argv);
   Options o;
   try
   {

@@ -9,6 +9,7 @@
 #include <CGAL/Quad_cover/errors.h>
 #include <CGAL/Quad_cover/frame_field.h>
 #include <CGAL/Quad_cover/gradient_frame_field.h>
+#include <CGAL/Quad_cover/internal/cotangent_laplacian.h>
 #include <CGAL/Quad_cover/internal/sparse_solver.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -37,80 +38,55 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
 {
   Stage_clock clock;
   const int nv = int(num_vertices(tm));
-  std::vector<Eigen::Triplet<double>> L, Lpinned;
-  L.reserve(12 * basis.size());
-  Lpinned.reserve(12 * basis.size() + 1);
-  Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
-  std::vector<std::array<int, 3>> corner(basis.size());
-  double edge_sum = 0;
-  for(auto f : faces(tm))
-  {
-    const std::size_t fi = get(fim, f);
-    const auto h = halfedge(f, tm);
-    corner[fi] = {int(get(vim, source(h, tm))), int(get(vim, target(h, tm))), int(get(vim, target(next(h, tm), tm)))};
-    const Face_basis& B = basis[fi];
-    for(int k = 0; k < 3; ++k)
-    {
-      const Vec3 a = B.p[(k + 1) % 3] - B.p[k], b = B.p[(k + 2) % 3] - B.p[k];
-      const double w = 0.5 * a.dot(b) / a.cross(b).norm(); // ½ cot of the corner k
-      const int i = corner[fi][(k + 1) % 3], j = corner[fi][(k + 2) % 3];
-      // L, and L with the row and column of the source zeroed (kept as explicit zeros, so that
-      // both matrices have one sparsity pattern and share the symbolic factorization)
-      const double off = (i != int(s) && j != int(s)) ? -w : 0.0;
-      L.emplace_back(i, j, -w);
-      L.emplace_back(j, i, -w);
-      L.emplace_back(i, i, w);
-      L.emplace_back(j, j, w);
-      Lpinned.emplace_back(i, j, off);
-      Lpinned.emplace_back(j, i, off);
-      Lpinned.emplace_back(i, i, i != int(s) ? w : 0.0);
-      Lpinned.emplace_back(j, j, j != int(s) ? w : 0.0);
-      mass[corner[fi][k]] += B.area / 3;
-      edge_sum += (B.p[(k + 1) % 3] - B.p[k]).norm();
-    }
-  }
-  Lpinned.emplace_back(int(s), int(s), 1.0);
-  for(int i = 0; i < nv; ++i)
-    if(mass[i] == 0) { L.emplace_back(i, i, 1.0); Lpinned.emplace_back(i, i, 1.0); } // isolated: φ = 0
+  const Cotangent_laplacian C = cotangent_laplacian(tm, vim, fim, basis);
   // The heat of one backward step decays like e^{−d/√t} with the distance d: with √t at least
   // 1/100 of the bounding-box diagonal it stays above double's underflow up to d ≈ 7 diagonals.
   Vec3 lo = basis[0].p[0], hi = lo;
   for(const auto& B : basis)
     for(const auto& p : B.p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-  const double h = (std::max)(edge_sum / (3.0 * double(basis.size())), (hi - lo).norm() / 100);
+  const double h = (std::max)(C.mean_edge, (hi - lo).norm() / 100);
   const double t = h * h;
 
-  Sparse_matrix A(nv, nv), P(nv, nv);
-  A.setFromTriplets(L.begin(), L.end());
-  P.setFromTriplets(Lpinned.begin(), Lpinned.end());
-  Sparse_matrix D(nv, nv);
-  D.setIdentity();
-  D.diagonal() = mass;
-  A = D + t * A;
+  // A = M + t L; P = L with the source's row and column replaced by those of the identity (the
+  // same pattern, so both share the symbolic factorization); isolated vertices: φ = 0
+  Sparse_matrix A = t * C.L, P = C.L;
+  for(int i = 0; i < nv; ++i)
+  {
+    const std::size_t d = std::size_t(C.diagonal[std::size_t(i)]);
+    A.valuePtr()[d] += C.mass[i];
+    if(C.mass[i] == 0) A.valuePtr()[d] = P.valuePtr()[d] = 1.0;
+  }
+  const int src = int(s);
+  for(int k = P.outerIndexPtr()[src]; k < P.outerIndexPtr()[src + 1]; ++k)
+  {
+    const int j = P.innerIndexPtr()[k];
+    P.valuePtr()[k] = j == src ? 1.0 : 0.0;
+    if(j != src) P.valuePtr()[C.position(src, j)] = 0.0;
+  }
 
   Spd_solver solver(cholmod);
   if(!solver.factorize(A, 0, false, {}))
     throw Numerical_failure("the sparse factorization of the heat-flow system failed");
   Eigen::VectorXd delta = Eigen::VectorXd::Zero(nv);
-  delta[int(s)] = 1;
+  delta[src] = 1;
   const Eigen::VectorXd u = solver.solve(delta);
   timings.emplace_back("heat", clock.lap());
 
   Eigen::VectorXd b = Eigen::VectorXd::Zero(nv);
-  for(std::size_t fi = 0; fi < basis.size(); ++fi)
+  for(auto f : faces(tm))
   {
+    const std::size_t fi = get(fim, f);
+    const auto hf = halfedge(f, tm);
+    const int corner[3] = {int(get(vim, source(hf, tm))), int(get(vim, target(hf, tm))), int(get(vim, target(next(hf, tm), tm)))};
     const Face_basis& B = basis[fi];
-    const Vec3 g = gradient(B, {u[corner[fi][0]], u[corner[fi][1]], u[corner[fi][2]]});
+    const Vec3 g = gradient(B, {u[corner[0]], u[corner[1]], u[corner[2]]});
     if(!is_finite(g) || g.norm() == 0) continue;
     const Vec3 X = -g.normalized();
     for(int k = 0; k < 3; ++k) // A_f ∇ψ_k = ½ n × (p_{k+2} − p_{k+1})
-      b[corner[fi][k]] += 0.5 * X.dot(B.n.cross(B.p[(k + 2) % 3] - B.p[(k + 1) % 3]));
+      b[corner[k]] += 0.5 * X.dot(B.n.cross(B.p[(k + 2) % 3] - B.p[(k + 1) % 3]));
   }
-  b[int(s)] = 0;
-  P.makeCompressed();
-  A.makeCompressed();
-  const bool same_pattern = P.nonZeros() == A.nonZeros(); // the source's diagonal entry is in both
-  if(!solver.factorize(P, 0, same_pattern, {}))
+  b[src] = 0;
+  if(!solver.factorize(P, 0, true, {}))
     throw Numerical_failure("the sparse factorization of the distance (Poisson) system failed");
   const Eigen::VectorXd phi = solver.solve(b);
   timings.emplace_back("poisson", clock.lap());
@@ -198,7 +174,7 @@ Frame_field_report geodesic_polar_frame_field(const TriangleMesh& tm,
     T > 0 ? internal::diffused(tm, vim, S.fim, S.basis, distance, T, internal::use_cholmod(np)) : std::vector<double>();
   if(T > 0) timings.emplace_back("smoothing", clock.lap());
   auto dm = boost::make_iterator_property_map(T > 0 ? smoothed.begin() : distance.begin(), vim);
-  Frame_field_report report = frames_from_gradient(tm, dm, frames, np);
+  Frame_field_report report = internal::gradient_frames(tm, S, dm, frames, np);
   timings.emplace_back("gradient", clock.lap());
   report.timings = timings;
   return report;

@@ -7,6 +7,7 @@
 /// (or of a coordinate) and its 90° rotation, or the rotation field about an axis.
 
 #include <CGAL/Quad_cover/frame_field.h>
+#include <CGAL/Quad_cover/internal/cotangent_laplacian.h>
 #include <CGAL/Quad_cover/internal/fill_directions.h>
 #include <CGAL/Quad_cover/internal/sparse_solver.h>
 
@@ -48,37 +49,14 @@ std::vector<double> diffused(const TM& tm, const VIM& vim, const FIM& fim, const
                              const std::vector<double>& z, double T, bool cholmod)
 {
   const int nv = int(num_vertices(tm));
-  std::vector<Eigen::Triplet<double>> L;
-  L.reserve(12 * basis.size() + std::size_t(nv));
-  Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
-  double edge_sum = 0;
-  for(auto f : faces(tm))
-  {
-    const Face_basis& B = basis[get(fim, f)];
-    const auto h = halfedge(f, tm);
-    const int c[3] = {int(get(vim, source(h, tm))), int(get(vim, target(h, tm))), int(get(vim, target(next(h, tm), tm)))};
-    for(int k = 0; k < 3; ++k)
-    {
-      const Vec3 a = B.p[(k + 1) % 3] - B.p[k], b = B.p[(k + 2) % 3] - B.p[k];
-      const double w = 0.5 * a.dot(b) / a.cross(b).norm(); // ½ cot of corner k
-      const int i = c[(k + 1) % 3], j = c[(k + 2) % 3];
-      L.emplace_back(i, j, -w);
-      L.emplace_back(j, i, -w);
-      L.emplace_back(i, i, w);
-      L.emplace_back(j, j, w);
-      mass[c[k]] += B.area / 3;
-      edge_sum += a.norm();
-    }
-  }
-  const double h = edge_sum / (3.0 * double(basis.size()));
-  Sparse_matrix A(nv, nv);
-  A.setFromTriplets(L.begin(), L.end());
-  A *= T * h * h;
+  const Cotangent_laplacian C = cotangent_laplacian(tm, vim, fim, basis);
+  const double h = C.mean_edge;
+  Sparse_matrix A = (T * h * h) * C.L;
   Eigen::VectorXd b(nv);
   for(int i = 0; i < nv; ++i)
   {
-    const double m = mass[i] > 0 ? mass[i] : 1.0; // isolated: f = z
-    A.coeffRef(i, i) += m;
+    const double m = C.mass[i] > 0 ? C.mass[i] : 1.0; // isolated: f = z
+    A.valuePtr()[C.diagonal[std::size_t(i)]] += m;
     b[i] = m * z[std::size_t(i)];
   }
   Spd_solver solver(cholmod);
@@ -117,6 +95,41 @@ struct Builder_setup
 
 } // namespace internal
 
+namespace internal {
+
+// frames_from_gradient() on a mesh already checked, with its setup.
+template <class TriangleMesh, class NP, class VertexScalarMap, class FaceFrameMap>
+Frame_field_report gradient_frames(const TriangleMesh& tm, const Builder_setup<TriangleMesh, NP>& S,
+                                   const VertexScalarMap& f, FaceFrameMap frames, const NP& np)
+{
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  for(auto v : vertices(tm))
+    if(!is_isolated(v, tm) && !std::isfinite(double(get(f, v))))
+      throw Invalid_input(name("vertex", v, vim) + ": the scalar function is not finite there");
+
+  std::vector<Vec3> dir(num_faces(tm), Vec3::Zero());
+  for(auto fd : faces(tm))
+  {
+    const std::size_t i = get(S.fim, fd);
+    const auto h = halfedge(fd, tm);
+    const std::array<double, 3> val = {double(get(f, source(h, tm))), double(get(f, target(h, tm))),
+                                       double(get(f, target(next(h, tm), tm)))};
+    const Vec3 g = gradient(S.basis[i], val);
+    double longest = 0, scale = 0;
+    for(int k = 0; k < 3; ++k)
+    {
+      longest = (std::max)(longest, (S.basis[i].p[(k + 1) % 3] - S.basis[i].p[k]).norm());
+      scale = (std::max)(scale, std::abs(val[k]));
+    }
+    if(g.norm() * longest > 1e-12 * scale && is_finite(g))
+      dir[i] = g.normalized();
+  }
+  return write_unit_frames(tm, S.fim, S.basis, dir, frames,
+                           static_cast<const typename Builder_setup<TriangleMesh, NP>::Vector_3*>(nullptr));
+}
+
+} // namespace internal
+
 /// \ingroup PkgQuadCoverRef
 /// Builds the frame field `K0 = ∇f / |∇f|`, `K1 = n × K0` of a per-vertex scalar function `f`
 /// (symmetry order 1). A face on which `f` is constant (relative variation below 1e-12) has no
@@ -136,31 +149,8 @@ template <class TriangleMesh, class VertexScalarMap, class FaceFrameMap,
 Frame_field_report frames_from_gradient(const TriangleMesh& tm, const VertexScalarMap& f, FaceFrameMap frames,
                                         const NamedParameters& np = CGAL::parameters::default_values())
 {
-  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  for(auto v : vertices(tm))
-    if(!internal::is_isolated(v, tm) && !std::isfinite(double(get(f, v))))
-      throw Invalid_input(internal::name("vertex", v, vim) + ": the scalar function is not finite there");
-
-  std::vector<internal::Vec3> dir(num_faces(tm), internal::Vec3::Zero());
-  for(auto fd : faces(tm))
-  {
-    const std::size_t i = get(S.fim, fd);
-    const auto h = halfedge(fd, tm);
-    const std::array<double, 3> val = {double(get(f, source(h, tm))), double(get(f, target(h, tm))),
-                                       double(get(f, target(next(h, tm), tm)))};
-    const internal::Vec3 g = internal::gradient(S.basis[i], val);
-    double longest = 0, scale = 0;
-    for(int k = 0; k < 3; ++k)
-    {
-      longest = (std::max)(longest, (S.basis[i].p[(k + 1) % 3] - S.basis[i].p[k]).norm());
-      scale = (std::max)(scale, std::abs(val[k]));
-    }
-    if(g.norm() * longest > 1e-12 * scale && internal::is_finite(g))
-      dir[i] = g.normalized();
-  }
-  return internal::write_unit_frames(tm, S.fim, S.basis, dir, frames,
-                                     static_cast<const typename decltype(S)::Vector_3*>(nullptr));
+  const internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
+  return internal::gradient_frames(tm, S, f, frames, np);
 }
 
 /// \ingroup PkgQuadCoverRef
@@ -207,7 +197,7 @@ Frame_field_report height_frame_field(const TriangleMesh& tm, Axis axis, FaceFra
   const double seconds = clock.lap();
   auto smoothed = boost::make_function_property_map<vertex_descriptor>(
     [&f, vim](vertex_descriptor v) { return f[get(vim, v)]; });
-  Frame_field_report report = frames_from_gradient(tm, smoothed, frames, np);
+  Frame_field_report report = internal::gradient_frames(tm, S, smoothed, frames, np);
   report.timings.insert(report.timings.begin(), {"smoothing", seconds});
   return report;
 }

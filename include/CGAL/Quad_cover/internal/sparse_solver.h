@@ -266,6 +266,12 @@ private:
   // P_ = the lower triangle of H in the new order.
   void permuted(const Sparse_matrix& H)
   {
+    if(!own_order_) // the identity: a copy of the lower triangle
+    {
+      P_ = H.triangularView<Eigen::Lower>();
+      P_.makeCompressed();
+      return;
+    }
     std::vector<Eigen::Triplet<double>> T;
     T.reserve(std::size_t(H.nonZeros()) / 2 + std::size_t(H.rows()));
     for(int c = 0; c < H.outerSize(); ++c)

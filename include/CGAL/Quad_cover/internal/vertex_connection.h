@@ -17,6 +17,7 @@
 #include <CGAL/Quad_cover/internal/geometry.h>
 #include <CGAL/Quad_cover/internal/hermitian_solver.h>
 #include <CGAL/Quad_cover/internal/mesh_checks.h>
+#include <CGAL/Quad_cover/internal/parallel_for.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -32,37 +33,67 @@ namespace Quad_cover {
 namespace internal {
 
 /// The scaled angle of every halfedge `h` in the tangent space of `source(h)` (indexed by `him`);
-/// halfedges on the border get the angle of their edge seen from their source as well.
-template <class TM, class VPM, class HIM>
-std::vector<double> vertex_tangent_angles(const TM& tm, const VPM& vpm, const HIM& him)
+/// halfedges on the border get the angle of their edge seen from their source as well. `total`
+/// receives, per vertex index, the sum of the corner angles at the vertex. In parallel over the
+/// vertices (each writes only its own outgoing halfedges).
+template <class TM, class VPM, class VIM, class HIM>
+std::vector<double> vertex_tangent_angles(const TM& tm, const VPM& vpm, const VIM& vim, const HIM& him,
+                                          std::vector<double>& total)
 {
+  using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
   using halfedge_descriptor = typename boost::graph_traits<TM>::halfedge_descriptor;
   std::vector<double> angle(num_halfedges(tm), 0.0);
-  std::vector<halfedge_descriptor> fan;
-  std::vector<double> sum;
-  for(auto v : vertices(tm))
-  {
-    if(is_isolated(v, tm)) continue;
-    // start at the outgoing edge whose clockwise neighbour is the border (any one if interior)
-    halfedge_descriptor start = opposite(halfedge(v, tm), tm);
-    bool border = false;
-    for(auto h : CGAL::halfedges_around_source(v, tm))
-      if(is_border(opposite(h, tm), tm) && !is_border(h, tm)) { start = h; border = true; break; }
-    fan.clear();
-    sum.assign(1, 0.0);
-    halfedge_descriptor h = start;
-    do
+  total.assign(num_vertices(tm), 0.0);
+  const std::vector<vertex_descriptor> all(vertices(tm).begin(), vertices(tm).end());
+  parallel_for(all.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
+    std::vector<halfedge_descriptor> fan;
+    std::vector<double> sum;
+    for(std::size_t iv = first; iv < last; ++iv)
     {
-      fan.push_back(h);
-      if(is_border(h, tm)) break;                       // the last edge of a border vertex
-      sum.push_back(sum.back() + corner_angle(prev(h, tm), tm, vpm)); // the corner of face(h) at v
-      h = opposite(prev(h, tm), tm);                     // next outgoing edge, counter-clockwise
-    } while(h != start);
-    const double total = border ? sum[fan.size() - 1] : sum.back();
-    const double scale = (border ? CGAL_PI : 2 * CGAL_PI) / total;
-    for(std::size_t k = 0; k < fan.size(); ++k) angle[get(him, fan[k])] = scale * sum[k];
-  }
+      const vertex_descriptor v = all[iv];
+      if(is_isolated(v, tm)) continue;
+      // start at the outgoing edge whose clockwise neighbour is the border (any one if interior)
+      halfedge_descriptor start = opposite(halfedge(v, tm), tm);
+      bool border = false;
+      for(auto h : CGAL::halfedges_around_source(v, tm))
+        if(is_border(opposite(h, tm), tm) && !is_border(h, tm)) { start = h; border = true; break; }
+      fan.clear();
+      sum.assign(1, 0.0);
+      halfedge_descriptor h = start;
+      do
+      {
+        fan.push_back(h);
+        if(is_border(h, tm)) break;                       // the last edge of a border vertex
+        sum.push_back(sum.back() + corner_angle(prev(h, tm), tm, vpm)); // the corner of face(h) at v
+        h = opposite(prev(h, tm), tm);                     // next outgoing edge, counter-clockwise
+      } while(h != start);
+      const double angles = border ? sum[fan.size() - 1] : sum.back();
+      total[get(vim, v)] = angles;
+      const double scale = (border ? CGAL_PI : 2 * CGAL_PI) / angles;
+      for(std::size_t k = 0; k < fan.size(); ++k) angle[get(him, fan[k])] = scale * sum[k];
+    }
+  });
   return angle;
+}
+
+/// Half the cotangent of the corner opposite each non-border halfedge `g` in `face(g)` (at
+/// `target(next(g))`), indexed by `him`; 0 on border halfedges. In parallel over the faces.
+template <class TM, class VPM, class HIM>
+std::vector<double> half_cotangents(const TM& tm, const VPM& vpm, const HIM& him)
+{
+  using face_descriptor = typename boost::graph_traits<TM>::face_descriptor;
+  std::vector<double> w(num_halfedges(tm), 0.0);
+  const std::vector<face_descriptor> all(faces(tm).begin(), faces(tm).end());
+  parallel_for(all.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
+    for(std::size_t i = first; i < last; ++i)
+      for(auto g : CGAL::halfedges_around_face(halfedge(all[i], tm), tm))
+      {
+        const Vec3 c = to_vec3(get(vpm, target(next(g, tm), tm)));
+        const Vec3 u = to_vec3(get(vpm, source(g, tm))) - c, t = to_vec3(get(vpm, target(g, tm))) - c;
+        w[get(him, g)] = 0.5 * u.dot(t) / u.cross(t).norm();
+      }
+  });
+  return w;
 }
 
 /// The smallest eigenvector of `A` relative to `diag(mass)` on each component (rows
@@ -182,7 +213,9 @@ std::vector<char> smoothest_vertex_field(const TM& tm, const VPM& vpm, const VIM
   Stage_clock clock;
   const std::size_t nv = num_vertices(tm), nf = num_faces(tm);
   std::vector<char> eigen_faces(nf, 0);
-  const std::vector<double> theta = vertex_tangent_angles(tm, vpm, him);
+  std::vector<double> angle_sum;
+  const std::vector<double> theta = vertex_tangent_angles(tm, vpm, vim, him, angle_sum);
+  const std::vector<double> half_cot = half_cotangents(tm, vpm, him);
   auto to_face = [&](typename boost::graph_traits<TM>::halfedge_descriptor h, std::size_t f) { // u at source(h) → face f
     const Vec3 d = to_vec3(get(vpm, target(h, tm))) - to_vec3(get(vpm, source(h, tm)));
     return std::polar(1.0, N * (basis[f].angle_of(d) - theta[get(him, h)]));
@@ -256,15 +289,7 @@ std::vector<char> smoothest_vertex_field(const TM& tm, const VPM& vpm, const VIM
     {
       const auto o = opposite(h, tm);
       if(!(is_border(o, tm) || get(him, h) < get(him, o))) continue; // each edge once
-      double w = 0; // (cot α + cot β) / 2
-      for(auto g : {h, o})
-      {
-        if(is_border(g, tm)) continue;
-        const Vec3 a = to_vec3(get(vpm, source(g, tm))), bb = to_vec3(get(vpm, target(g, tm)));
-        const Vec3 c = to_vec3(get(vpm, target(next(g, tm), tm)));
-        const Vec3 u = a - c, t = bb - c;
-        w += 0.5 * u.dot(t) / u.cross(t).norm();
-      }
+      double w = half_cot[get(him, h)] + half_cot[get(him, o)]; // (cot α + cot β) / 2
       if(!(w >= 1e-4)) w = 1e-4;
       const std::size_t si = get(vim, source(h, tm)), sj = get(vim, target(h, tm));
       const Cx r = std::polar(1.0, N * (theta[get(him, o)] + CGAL_PI - theta[get(him, h)])); // u_i → u_j
@@ -277,10 +302,9 @@ std::vector<char> smoothest_vertex_field(const TM& tm, const VPM& vpm, const VIM
       if(j > i) T.emplace_back(j, i, -w * r);
       else T.emplace_back(i, j, -w * std::conj(r));
     }
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-      if(!fixed[get(vim, target(h, tm))] && !is_border(target(h, tm), tm))
-        defect[std::size_t(unknown[get(vim, target(h, tm))])] -= corner_angle(h, tm, vpm);
   }
+  for(auto v : vertices(tm))
+    if(unknown[get(vim, v)] >= 0 && !is_border(v, tm)) defect[std::size_t(unknown[get(vim, v)])] -= angle_sum[get(vim, v)];
   double total_area = 0, shift = 0;
   for(double a : mass) total_area += a;
   std::vector<double> curvature(std::size_t(n), 0.0);

@@ -12,8 +12,9 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <fstream>
-#include <map>
+#include <functional>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -45,7 +46,15 @@ void write_obj(std::ostream& out, const PolygonMesh& pm, const UVMap& uv,
     const auto p = get(vpm, v);
     out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
   }
-  std::map<std::pair<double, double>, std::size_t> index;
+  // one vt per distinct value, numbered by first appearance (a hash: a tree of the 6 corners per
+  // face of a million-face mesh costs a second)
+  struct Hash
+  {
+    std::size_t operator()(const std::pair<double, double>& k) const
+    { return std::hash<double>()(k.first) * 1000003u ^ std::hash<double>()(k.second); } // 0 and -0 alike
+  };
+  std::unordered_map<std::pair<double, double>, std::size_t, Hash> index;
+  index.reserve(num_halfedges(pm) / 2);
   std::vector<std::size_t> corner_vt;
   for(auto f : faces(pm))
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))

@@ -60,12 +60,12 @@ std::string soup_fault(std::size_t num_points, const PolygonRange& polygons)
   {
     std::size_t j = i;
     while(j < E.size() && E[j].lo == E[i].lo && E[j].hi == E[i].hi) ++j;
-    const std::string edge = "edge " + std::to_string(E[i].lo) + "-" + std::to_string(E[i].hi);
+    auto edge = [&] { return "edge " + std::to_string(E[i].lo) + "-" + std::to_string(E[i].hi); };
     if(j - i > 2)
     {
       if(many_count++ == 0)
       {
-        many = edge + " is non-manifold (it is in " + std::to_string(j - i) + " faces: ";
+        many = edge() + " is non-manifold (it is in " + std::to_string(j - i) + " faces: ";
         for(std::size_t k = i; k < j && k < i + 4; ++k) many += (k > i ? ", " : "") + std::to_string(E[k].face);
         many += j - i > 4 ? ", ...)" : ")";
       }
@@ -74,7 +74,7 @@ std::string soup_fault(std::size_t num_points, const PolygonRange& polygons)
     {
       if(same_count++ == 0)
         same = "faces " + std::to_string(E[i].face) + " and " + std::to_string(E[i + 1].face) +
-               " are oriented inconsistently (both use " + edge + " in the same direction)";
+               " are oriented inconsistently (both use " + edge() + " in the same direction)";
     }
     i = j;
   }

@@ -49,7 +49,8 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
 
   // A = M + t L; P = L with the source's row and column replaced by those of the identity (the
   // same pattern, so both share the symbolic factorization); isolated vertices: φ = 0
-  Sparse_matrix A = t * C.L, P = C.L;
+  Sparse_matrix A = C.L, P = C.L; // copies: the positions of C.diagonal hold in both
+  A.coeffs() *= t;
   for(int i = 0; i < nv; ++i)
   {
     const std::size_t d = std::size_t(C.diagonal[std::size_t(i)]);

@@ -51,7 +51,8 @@ std::vector<double> diffused(const TM& tm, const VIM& vim, const FIM& fim, const
   const int nv = int(num_vertices(tm));
   const Cotangent_laplacian C = cotangent_laplacian(tm, vim, fim, basis);
   const double h = C.mean_edge;
-  Sparse_matrix A = (T * h * h) * C.L;
+  Sparse_matrix A = C.L; // a copy: the positions of C.diagonal hold
+  A.coeffs() *= T * h * h;
   Eigen::VectorXd b(nv);
   for(int i = 0; i < nv; ++i)
   {

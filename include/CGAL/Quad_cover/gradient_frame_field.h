@@ -94,10 +94,6 @@ struct Builder_setup
   }
 };
 
-} // namespace internal
-
-namespace internal {
-
 // frames_from_gradient() on a mesh already checked, with its setup.
 template <class TriangleMesh, class NP, class VertexScalarMap, class FaceFrameMap>
 Frame_field_report gradient_frames(const TriangleMesh& tm, const Builder_setup<TriangleMesh, NP>& S,

@@ -46,8 +46,8 @@ void write_obj(std::ostream& out, const PolygonMesh& pm, const UVMap& uv,
     const auto p = get(vpm, v);
     out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
   }
-  // one vt per distinct value, numbered by first appearance (a hash: a tree of the 6 corners per
-  // face of a million-face mesh costs a second)
+  // one vt per distinct value, numbered by first appearance (hashed: a tree over the corners of
+  // a million-face mesh costs a second)
   struct Hash
   {
     std::size_t operator()(const std::pair<double, double>& k) const

@@ -37,6 +37,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <algorithm>
 #include <map>
 #include <array>
 #include <iostream>
@@ -275,7 +278,22 @@ void run_pipeline(const std::string& tool, const std::string& field, Mesh& mesh)
   const double s = seconds_since(t);
   std::cout << "{\"benchmark\": \"pipeline\", \"field\": \"" << field << "\", \"faces\": " << num_faces(mesh)
             << ", \"exit_code\": " << (WIFEXITED(status) ? WEXITSTATUS(status) : -1) << ", \"seconds\": " << s
-            << ", \"peak_rss_mib\": " << u.ru_maxrss / 1024.0 << "}" << std::endl;
+            << ", \"peak_rss_mib\": " << u.ru_maxrss / 1024.0;
+  // the tool's own stage times, copied from its report
+  std::ifstream in(d + "/report.json");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for(const std::string key : {"\"timings\"", "\"field_timings\"", "\"parameterization_timings\""})
+  {
+    const std::size_t a = report.find(key + ": {");
+    const std::size_t b = a == std::string::npos ? a : report.find('}', a);
+    if(b != std::string::npos)
+    {
+      std::string block = report.substr(a, b + 1 - a);
+      block.erase(std::remove(block.begin(), block.end(), '\n'), block.end());
+      std::cout << ", " << block;
+    }
+  }
+  std::cout << "}" << std::endl;
   for(const char* f : {"/mesh.off", "/out.obj", "/out.mtl", "/out.png", "/report.json"}) std::remove((d + f).c_str());
   rmdir(dir);
 }

@@ -616,6 +616,9 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
   json_list(out, failed, [&](const std::string& f) { out << json_string(f); });
   out << ",\n  \"timings\": {";
   for(std::size_t i = 0; i < stages.size(); ++i) out << (i ? ", " : "") << json_string(stages[i].first) << ": " << number(stages[i].second);
+  out << "},\n  \"field_timings\": {";
+  for(std::size_t i = 0; i < field.timings.size(); ++i)
+    out << (i ? ", " : "") << json_string(field.timings[i].first) << ": " << number(field.timings[i].second);
   out << "},\n  \"parameterization_timings\": {";
   for(std::size_t i = 0; i < solved.timings.size(); ++i)
     out << (i ? ", " : "") << json_string(solved.timings[i].first) << ": " << number(solved.timings[i].second);

@@ -8,9 +8,7 @@
 
 #include <CGAL/Quad_cover/singularities.h>
 
-#include <CGAL/boost/graph/Dual.h>
-#include <boost/graph/filtered_graph.hpp>
-#include <boost/graph/kruskal_min_spanning_tree.hpp>
+#include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
 #include <functional>
@@ -36,26 +34,16 @@ struct Cut_graph_report
   std::vector<long> cut_mesh_euler_characteristic;
 };
 
-namespace internal {
-
-template <class TM>
-struct Interior_edge
-{
-  const TM* tm = nullptr;
-  template <class E> bool operator()(const E& e) const { return !is_border(e, *tm); }
-};
-
-} // namespace internal
-
 /// \ingroup PkgQuadCoverRef
 /// Combs the frame field and computes the cut graph.
 ///
 /// 1. Tree-cotree: a shortest-path forest grown from the singular and boundary vertices, then a
-///    spanning tree of the dual graph (Kruskal, Boost.Graph on `CGAL::Dual`, border edges left
-///    out) that avoids that forest and prefers edges that close long loops (as Erickson and
-///    Whittlesey's greedy system of loops): the cut joins the singularities and boundary loops
-///    by short paths of short edges. One tree per connected component; nothing depends on the
-///    vertex order.
+///    spanning tree of the dual graph (Kruskal's algorithm with Boost's disjoint sets, border
+///    edges left out) that avoids that forest and prefers edges that close long loops (as
+///    Erickson and Whittlesey's greedy system of loops): the cut joins the singularities and
+///    boundary loops by short paths of short edges. One tree per connected component; the
+///    forest does not depend on the vertex order, and ties in the dual tree go to the lower
+///    edge index.
 /// 2. Combing: each face's frame is re-indexed by a rotation `s_f` (its combed frame is
 ///    `(K_{f,s_f}, K_{f,s_f+1})`) so that every dual-tree edge has matching 0. The period jumps
 ///    are rewritten in place: `p'_ij = p_ij + s_i − s_j` (exact; indices do not change).
@@ -177,20 +165,44 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
     const std::size_t k = internal::edge_key(h, tm, him);
     key[k] = in_spt[k] ? sigma : -sigma;
   }
-  auto order_key = boost::make_function_property_map<edge_descriptor>(
-    [&](edge_descriptor e) { return key[internal::edge_key(halfedge(e, tm), tm, him)]; });
-  CGAL::Dual<TriangleMesh> dual(tm);
-  boost::filtered_graph<CGAL::Dual<TriangleMesh>, internal::Interior_edge<TriangleMesh>> interior_dual(
-    dual, internal::Interior_edge<TriangleMesh>{&tm});
-  std::vector<edge_descriptor> tree;
-  boost::kruskal_minimum_spanning_tree(interior_dual, std::back_inserter(tree),
-                                       boost::weight_map(order_key).vertex_index_map(fim));
+  // Kruskal's algorithm on the dual graph (faces, joined across interior edges): the edges sorted
+  // once by (key, edge index), Boost's disjoint sets on the faces. Ties go to the lower edge
+  // index, so the tree does not depend on a heap's order.
+  struct Dual_edge
+  {
+    double key;
+    std::size_t index;
+    halfedge_descriptor h;
+  };
+  std::vector<Dual_edge> order;
+  order.reserve(ne / 2);
+  for(edge_descriptor e : edges(tm))
+    if(!is_border(e, tm))
+    {
+      const halfedge_descriptor h = halfedge(e, tm);
+      const std::size_t k = internal::edge_key(h, tm, him);
+      order.push_back({key[k], k, h});
+    }
+  std::sort(order.begin(), order.end(), [](const Dual_edge& a, const Dual_edge& b) {
+    return a.key < b.key || (a.key == b.key && a.index < b.index);
+  });
+  std::vector<std::size_t> set_rank(nf, 0), set_parent(nf, 0);
+  boost::disjoint_sets<std::size_t*, std::size_t*> sets(set_rank.data(), set_parent.data());
+  for(std::size_t f = 0; f < nf; ++f) sets.make_set(f);
   std::vector<char> in_tree(ne, 0);
-  for(edge_descriptor e : tree) in_tree[internal::edge_key(halfedge(e, tm), tm, him)] = 1;
+  std::size_t tree_edges = 0;
+  for(const Dual_edge& d : order)
+  {
+    const std::size_t a = sets.find_set(std::size_t(get(fim, face(d.h, tm)))), b = sets.find_set(std::size_t(get(fim, face(opposite(d.h, tm), tm))));
+    if(a == b) continue;
+    sets.link(a, b);
+    in_tree[d.index] = 1;
+    ++tree_edges;
+  }
 
   // 2. Combing: breadth-first over the tree, s_j = s_i + p_ij (mod 4); components on the way.
   Cut_graph_report report;
-  report.dual_tree_edges = tree.size();
+  report.dual_tree_edges = tree_edges;
   std::vector<int> s(nf, -1), component(nf, -1);
   std::vector<face_descriptor> queue;
   for(face_descriptor root : faces(tm))

@@ -593,15 +593,7 @@ private:
     {
       if(extension && extension->skip_face[std::size_t(f)]) continue;
       const Face_data& F = face_[std::size_t(f)];
-      Eigen::Matrix2d K;
-      K.row(0) = s * F.k[0].transpose();
-      K.row(1) = s * F.k[1].transpose();
-      const double scale = s * s * F.k[0].norm() * F.k[1].norm();
-      if(!(K.determinant() > 1e-3 * scale)) // no positive frame: the cross field of K0
-      {
-        K.row(1) = Eigen::Vector2d(-K(0, 1), K(0, 0)).transpose() * (F.k[1].norm() / F.k[0].norm());
-        if(!(K.determinant() > 0)) K = s * F.k[0].norm() * Eigen::Matrix2d::Identity();
-      }
+      const Eigen::Matrix2d K = frame_metric(F, s);
       internal::Untangle_element E;
       for(int i = 0; i < 3; ++i) point_of_wedge(F.wedge[i], Eigen::Matrix2d::Identity(), E.corner[std::size_t(i)]);
       E.B = F.D.transpose() * K.inverse();
@@ -639,6 +631,12 @@ private:
       return;
     }
     const std::vector<Eigen::Vector2d> w = wedge_values(y);
+    if(!extension && flipped_face_list(w).empty()) // nothing to do: no elements (most maps, and the largest meshes)
+    {
+      R.min_det_before = R.min_det_after = min_frame_det(w, s);
+      R.seconds = clock.lap();
+      return;
+    }
     const std::size_t faces_in = extension ? std::size_t(std::count(extension->skip_face.begin(), extension->skip_face.end(), 0))
                                            : std::size_t(M_->nf);
     internal::Untangler U(untangle_elements(s, w, extension), vertex_of_unknown_, M_->nv);
@@ -821,6 +819,38 @@ private:
     Eigen::Vector2d k[2];
     int wedge[3];
   };
+
+  // The frame of face F at density s, K = s (K0; K1), made positive: J = ∇(u, v) K⁻¹ is the
+  // Jacobian in the frame metric (J = I is the ideal).
+  static Eigen::Matrix2d frame_metric(const Face_data& F, double s)
+  {
+    Eigen::Matrix2d K;
+    K.row(0) = s * F.k[0].transpose();
+    K.row(1) = s * F.k[1].transpose();
+    const double scale = s * s * F.k[0].norm() * F.k[1].norm();
+    if(!(K.determinant() > 1e-3 * scale)) // no positive frame: the cross field of K0
+    {
+      K.row(1) = Eigen::Vector2d(-K(0, 1), K(0, 0)).transpose() * (F.k[1].norm() / F.k[0].norm());
+      if(!(K.determinant() > 0)) K = s * F.k[0].norm() * Eigen::Matrix2d::Identity();
+    }
+    return K;
+  }
+
+  // The smallest det J over the faces, J = ∇(u, v) K⁻¹ (the untangler's measure, without its
+  // elements).
+  double min_frame_det(const std::vector<Eigen::Vector2d>& w, double s) const
+  {
+    double d = std::numeric_limits<double>::infinity();
+    for(int f = 0; f < M_->nf; ++f)
+    {
+      const Face_data& F = face_[std::size_t(f)];
+      const Eigen::Matrix<double, 3, 2> B = F.D.transpose() * frame_metric(F, s).inverse();
+      Eigen::Matrix2d J = Eigen::Matrix2d::Zero();
+      for(int i = 0; i < 3; ++i) J += w[std::size_t(F.wedge[i])] * B.row(i);
+      d = (std::min)(d, J.determinant());
+    }
+    return M_->nf > 0 ? d : 1;
+  }
 
   template <class FaceFrameMap, class FIM>
   void prepare_faces(const FaceFrameMap& frames, const std::vector<int>& rotation, const FIM& fim)

@@ -6,6 +6,7 @@
 /// Transport angles, period jumps and matchings of a frame field (DESIGN §1, paper §3).
 
 #include <CGAL/Quad_cover/frame_field.h>
+#include <CGAL/Quad_cover/internal/parallel_for.h>
 
 #include <cmath>
 #include <sstream>
@@ -52,6 +53,8 @@ void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, Pe
   using CGAL::parameters::get_parameter;
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  using edge_descriptor = typename boost::graph_traits<TriangleMesh>::edge_descriptor;
 
   const auto vpm = internal::normalized_point_map(tm, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, tm)));
@@ -69,15 +72,20 @@ void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, Pe
   // θ_f and the face bases, once per face.
   std::vector<internal::Face_basis> basis(num_faces(tm));
   std::vector<double> theta(num_faces(tm));
-  for(auto f : faces(tm))
-  {
-    const std::size_t i = get(fim, f);
-    basis[i] = internal::face_basis(f, tm, vpm);
-    const internal::Vec3 k0 = basis[i].project(internal::to_vec3(get(frames, f).k0));
-    if(!internal::is_finite(k0) || k0.norm() == 0)
-      throw Invalid_input(internal::name("face", f, fim) + ": its frame vector K0 is zero, not finite or normal to the face");
-    theta[i] = basis[i].angle_of(k0);
-  }
+  // (in parallel: each face writes only its own entries; the first error in face order is thrown)
+  const std::vector<face_descriptor> all_faces(faces(tm).begin(), faces(tm).end());
+  internal::parallel_for(all_faces.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
+    for(std::size_t k = first; k < last; ++k)
+    {
+      const face_descriptor f = all_faces[k];
+      const std::size_t i = get(fim, f);
+      basis[i] = internal::face_basis(f, tm, vpm);
+      const internal::Vec3 k0 = basis[i].project(internal::to_vec3(get(frames, f).k0));
+      if(!internal::is_finite(k0) || k0.norm() == 0)
+        throw Invalid_input(internal::name("face", f, fim) + ": its frame vector K0 is zero, not finite or normal to the face");
+      theta[i] = basis[i].angle_of(k0);
+    }
+  });
 
   std::vector<int> p(num_halfedges(tm), 0);
   if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::period_jump_map_t>::value)
@@ -99,35 +107,39 @@ void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, Pe
   }
   auto basis_of = [&](auto f) -> const internal::Face_basis& { return basis[get(fim, f)]; };
   const double quarter = CGAL_PI / 2;
-  for(auto e : edges(tm))
-  {
-    const halfedge_descriptor h = halfedge(e, tm);
-    if(is_border_edge(h, tm)) continue;
-    const std::size_t i = get(fim, face(h, tm)), j = get(fim, face(opposite(h, tm), tm));
-    const double kappa = internal::transport_angle(h, tm, vpm, him, basis_of);
-    const double delta = (theta[i] + kappa - theta[j]) / quarter; // in quarter turns
-    if(!std::isfinite(delta))
-      throw Numerical_failure(internal::edge_name(h, tm, vim) + ": the frame rotation across it is not finite");
-    int pij;
-    if(given)
+  // (in parallel: each edge writes only its own two halfedges)
+  const std::vector<edge_descriptor> all_edges(edges(tm).begin(), edges(tm).end());
+  internal::parallel_for(all_edges.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
+    for(std::size_t k = first; k < last; ++k)
     {
-      const int r = get(given_r, h), r_opp = get(given_r, opposite(h, tm));
-      if(r < 0 || r > 3 || matching(r + r_opp) != 0)
+      const halfedge_descriptor h = halfedge(all_edges[k], tm);
+      if(is_border_edge(h, tm)) continue;
+      const std::size_t i = get(fim, face(h, tm)), j = get(fim, face(opposite(h, tm), tm));
+      const double kappa = internal::transport_angle(h, tm, vpm, him, basis_of);
+      const double delta = (theta[i] + kappa - theta[j]) / quarter; // in quarter turns
+      if(!std::isfinite(delta))
+        throw Numerical_failure(internal::edge_name(h, tm, vim) + ": the frame rotation across it is not finite");
+      int pij;
+      if(given)
       {
-        std::ostringstream s;
-        s << internal::edge_name(h, tm, vim) << ": the given matchings " << r << ", " << r_opp << " are not in 0..3 or not opposite mod 4";
-        throw Invalid_input(s.str());
+        const int r = get(given_r, h), r_opp = get(given_r, opposite(h, tm));
+        if(r < 0 || r > 3 || matching(r + r_opp) != 0)
+        {
+          std::ostringstream s;
+          s << internal::edge_name(h, tm, vim) << ": the given matchings " << r << ", " << r_opp << " are not in 0..3 or not opposite mod 4";
+          throw Invalid_input(s.str());
+        }
+        pij = r + 4 * int(std::lround((delta - r) / 4));
       }
-      pij = r + 4 * int(std::lround((delta - r) / 4));
+      else
+      {
+        const int step = 4 / N; // quarter turns per symmetry step
+        pij = step * int(std::lround(delta / step));
+      }
+      p[get(him, h)] = pij;
+      p[get(him, opposite(h, tm))] = -pij; // never rounded twice: p_ji = −p_ij exactly
     }
-    else
-    {
-      const int step = 4 / N; // quarter turns per symmetry step
-      pij = step * int(std::lround(delta / step));
-    }
-    p[get(him, h)] = pij;
-    p[get(him, opposite(h, tm))] = -pij; // never rounded twice: p_ji = −p_ij exactly
-  }
+  });
   for(auto h : halfedges(tm))
     put(period_jumps, h, p[get(him, h)]);
 }

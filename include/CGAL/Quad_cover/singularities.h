@@ -6,6 +6,7 @@
 /// Exact singularity indices, types and classes of the vertices (DESIGN §1, paper §5.1).
 
 #include <CGAL/Quad_cover/period_jumps.h>
+#include <CGAL/Quad_cover/internal/parallel_for.h>
 
 #include <vector>
 
@@ -89,41 +90,49 @@ compute_singularities(const TriangleMesh& tm, const PeriodJumpMap& period_jumps,
       throw Invalid_input(internal::edge_name(h, tm, vim) + ": its period jumps are not opposite (p_ji ≠ −p_ij)");
   }
 
+  // the face bases and the vertex indices in parallel (each writes only its own entries)
   std::vector<internal::Face_basis> basis(num_faces(tm));
-  for(auto f : faces(tm)) basis[get(fim, f)] = internal::face_basis(f, tm, vpm);
+  const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> all_faces(faces(tm).begin(), faces(tm).end());
+  internal::parallel_for(all_faces.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
+    for(std::size_t i = first; i < last; ++i) basis[get(fim, all_faces[i])] = internal::face_basis(all_faces[i], tm, vpm);
+  });
 
   auto basis_of = [&](auto f) -> const internal::Face_basis& { return basis[get(fim, f)]; };
-  std::vector<Singularity<vertex_descriptor>> result;
-  std::vector<std::pair<vertex_descriptor, int>> quarter;
-  quarter.reserve(num_vertices(tm));
-  for(vertex_descriptor v : vertices(tm))
-  {
-    if(internal::is_isolated(v, tm) || is_border(v, tm)) { quarter.emplace_back(v, 0); continue; }
-    double angle_sum = 0, kappa_sum = 0;
-    int p_sum = 0, r_sum = 0;
-    // h points to v; crossing edge(h) from face(h) to face(opposite(h)) turns counter-clockwise
-    // about v.
-    for(auto h : CGAL::halfedges_around_target(v, tm))
+  const std::vector<vertex_descriptor> all(vertices(tm).begin(), vertices(tm).end());
+  std::vector<int> quarter(all.size(), 0), turn(all.size(), 0); // 4·ind(v), Σ r_ij mod 4
+  internal::parallel_for(all.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
+    for(std::size_t i = first; i < last; ++i)
     {
-      angle_sum += internal::corner_angle(h, tm, vpm);
-      kappa_sum += internal::transport_angle(h, tm, vpm, him, basis_of);
-      p_sum += get(period_jumps, h);
-      r_sum += matching(get(period_jumps, h));
+      const vertex_descriptor v = all[i];
+      if(internal::is_isolated(v, tm) || is_border(v, tm)) continue;
+      double angle_sum = 0, kappa_sum = 0;
+      int p_sum = 0, r_sum = 0;
+      // h points to v; crossing edge(h) from face(h) to face(opposite(h)) turns counter-clockwise
+      // about v.
+      for(auto h : CGAL::halfedges_around_target(v, tm))
+      {
+        angle_sum += internal::corner_angle(h, tm, vpm);
+        kappa_sum += internal::transport_angle(h, tm, vpm, him, basis_of);
+        p_sum += get(period_jumps, h);
+        r_sum += matching(get(period_jumps, h));
+      }
+      const double w = (2 * CGAL_PI - angle_sum - kappa_sum) / (2 * CGAL_PI);
+      const long W = std::lround(w);
+      if(!(std::abs(w - double(W)) < 0.25))
+        throw Numerical_failure(internal::name("vertex", v, vim) +
+                                ": angle defect and transport angles disagree (the connection is not well defined there)");
+      quarter[i] = int(4 * W + p_sum);
+      turn[i] = matching(r_sum);
     }
-    const double w = (2 * CGAL_PI - angle_sum - kappa_sum) / (2 * CGAL_PI);
-    const long W = std::lround(w);
-    if(!(std::abs(w - double(W)) < 0.25))
-      throw Numerical_failure(internal::name("vertex", v, vim) +
-                              ": angle defect and transport angles disagree (the connection is not well defined there)");
-    const int q = int(4 * W + p_sum);
-    quarter.emplace_back(v, q);
-    if(q != 0) result.push_back({v, q, matching(r_sum)});
-  }
+  });
+  std::vector<Singularity<vertex_descriptor>> result;
+  for(std::size_t i = 0; i < all.size(); ++i)
+    if(quarter[i] != 0) result.push_back({all[i], quarter[i], turn[i]});
   constexpr bool wants_map = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::singularity_index_map_t>::value;
   if constexpr(wants_map)
   {
     auto out = get_parameter(np, internal_np::singularity_index_map);
-    for(const auto& vq : quarter) put(out, vq.first, vq.second);
+    for(std::size_t i = 0; i < all.size(); ++i) put(out, all[i], quarter[i]);
   }
   return result;
 }

@@ -495,7 +495,8 @@ void solve_cut_open(S& sol, const FrameMap& frames, const std::vector<double>& u
                                                   parameters::rounding(choose_parameter(get_parameter(np, internal_np::rounding), Rounding::direct)),
                                                   parameters::stiffening_rounds(choose_parameter(get_parameter(np, internal_np::stiffening_rounds), 0)),
                                                   parameters::untangle(choose_parameter(get_parameter(np, internal_np::untangle), true)),
-                                                  CGAL::Named_function_parameters<const Untangle_extension*, internal_np::untangle_extension_t>(&extension)));
+                                                  CGAL::Named_function_parameters<const Untangle_extension*, internal_np::untangle_extension_t>(
+                                                    sol.stars.empty() ? nullptr : &extension)));
   quad_texture(sol, solver);
   report_on_input(sol, C, solver);
 }

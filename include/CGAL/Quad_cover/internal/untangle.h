@@ -79,6 +79,7 @@ struct Untangle_options
   int patience = 12;        // steps without fewer inverted elements before a region is given up
   double work_budget = 40;  // Newton steps over all movable unknowns, at most (the relief pass apart),
   double least_work = 2e6;  // but never less than this many unknowns over all Newton steps (small meshes)
+  double relief_budget = 1; // the relief pass's Newton steps over all movable unknowns, at most (or least_work)
   bool cholmod = false;
 };
 
@@ -153,9 +154,8 @@ public:
     double radius = options.first_radius;
     Eigen::VectorXd best = y;
     std::size_t fewest = bad.size();
-    work_left_ = (std::max)(options.least_work,
-                            options.work_budget * double(std::count_if(vertex_of_unknown_.begin(), vertex_of_unknown_.end(),
-                                                                       [](int v) { return v >= 0; })));
+    movable_ = double(std::count_if(vertex_of_unknown_.begin(), vertex_of_unknown_.end(), [](int v) { return v >= 0; }));
+    work_left_ = (std::max)(options.least_work, options.work_budget * movable_);
     for(int round = 0; round < options.rounds && !bad.empty(); ++round, radius *= 2)
     {
       const std::vector<int> region = grow(bad, radius);
@@ -283,8 +283,16 @@ private:
     std::vector<char> stuck(std::size_t(nv_), 0);
     for(std::size_t e : inverted_elements(y))
       for(int v : elements_[e].vertices) stuck[std::size_t(v)] = 1;
+    // On a mesh much finer than the grid, the disk of relief_radius cells holds a large part of
+    // the mesh, and its steps would cost many factorizations of the mesh: the relief then keeps
+    // to the nearest vertices its budget allows (grow() lists them by distance).
+    std::vector<int> near = grow(seeds, o.relief_radius);
+    const double steps = double((std::max)(1, o.relief_steps * o.newton_steps));
+    const double per_vertex = (std::max)(1.0, movable_ / double((std::max)(1, nv_)));
+    const double most = (std::max)(o.least_work, o.relief_budget * movable_) / (steps * per_vertex);
+    if(double(near.size()) > most) near.resize(std::size_t(most));
     std::vector<int> region;
-    for(int v : grow(seeds, o.relief_radius))
+    for(int v : near)
       if(!stuck[std::size_t(v)]) region.push_back(v);
     Untangle_options relief = o;
     relief.first_eps = 1e-9;
@@ -484,7 +492,8 @@ private:
   {
     Spd_solver solver(o.cholmod);
     bool analysed = false;
-    Eigen::VectorXd g, step, trial;
+    Eigen::VectorXd g, step, start(Eigen::Index(P.unknown.size()));
+    const double scale = 1 + y.cwiseAbs().maxCoeff(); // of the whole map: the steps' tolerance
     double eps = o.first_eps;
     int clean_iterations = 0, stalled = 0;
     std::size_t fewest = std::numeric_limits<std::size_t>::max();
@@ -525,19 +534,22 @@ private:
         const double F0 = evaluate(P, y, eps, o.theta).F;
         double alpha = 1;
         bool moved = false;
+        // backtracking; only the free unknowns change, so only they are saved and restored
+        // (y has the size of the whole map)
+        for(std::size_t i = 0; i < P.unknown.size(); ++i) start[Eigen::Index(i)] = y[P.unknown[i]];
         for(int k = 0; k < 40; ++k, alpha *= 0.5)
         {
-          trial = y;
-          for(std::size_t i = 0; i < P.unknown.size(); ++i) trial[P.unknown[i]] += alpha * step[Eigen::Index(i)];
-          const double F1 = evaluate(P, trial, eps, o.theta).F;
+          for(std::size_t i = 0; i < P.unknown.size(); ++i) y[P.unknown[i]] = start[Eigen::Index(i)] + alpha * step[Eigen::Index(i)];
+          const double F1 = evaluate(P, y, eps, o.theta).F;
           if(std::isfinite(F1) && F1 <= F0 + 1e-4 * alpha * slope)
           {
-            y = trial;
             moved = true;
             break;
           }
         }
-        if(!moved || alpha * step.cwiseAbs().maxCoeff() < 1e-12 * (1 + y.cwiseAbs().maxCoeff())) break;
+        if(!moved)
+          for(std::size_t i = 0; i < P.unknown.size(); ++i) y[P.unknown[i]] = start[Eigen::Index(i)];
+        if(!moved || alpha * step.cwiseAbs().maxCoeff() < 1e-12 * scale) break;
       }
       const Sums S = evaluate(P, y, eps, o.theta);
       // Done when nothing near the region is inverted (exactly) with some margin, after a few
@@ -572,6 +584,7 @@ private:
   std::vector<std::vector<Term>> terms_;
   std::vector<int> vertex_of_unknown_;
   int nv_ = 0;
+  double movable_ = 0; // unknowns that may move
   std::vector<std::size_t> first_, incident_;
   mutable double work_left_ = std::numeric_limits<double>::infinity(); // Untangle_options::work_budget
 };

@@ -5,6 +5,9 @@
 #include "test_util.h"
 
 #include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Quad_cover/internal/jet_fitting.h>
+#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/Random.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -244,6 +247,54 @@ BOOST_AUTO_TEST_CASE(curvature_field_on_ellipsoid_and_cylinder)
   }
   BOOST_TEST_MESSAGE("cylinder: worst deviation " << worst << "°");
   BOOST_CHECK_LT(worst, 5.0);
+}
+
+// The package's fixed-size jet fit is CGAL's Monge_via_jet_fitting (degrees 2, 2), computed
+// without its generic matrices: the same principal curvatures and directions on patches of
+// random quadrics, with and without noise, in any position.
+BOOST_AUTO_TEST_CASE(jet_fit_matches_cgal_monge_via_jet_fitting)
+{
+  using SC = CGAL::Simple_cartesian<double>;
+  CGAL::Random rng(7);
+  Eigen::Matrix<double, Eigen::Dynamic, 6> rows;
+  double worst_k = 0, worst_d = 0;
+  for(int trial = 0; trial < 200; ++trial)
+  {
+    // z = a x² + b xy + c y² + d x + e y (+ noise), rotated and moved
+    const double a = rng.get_double(-2, 2), b = rng.get_double(-2, 2), c = rng.get_double(-2, 2);
+    const double d = rng.get_double(-0.5, 0.5), e = rng.get_double(-0.5, 0.5), noise = trial % 2 ? 1e-3 : 0;
+    const Eigen::Matrix3d Q = Eigen::Quaterniond(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1),
+                                                 rng.get_double(-1, 1)).normalized().toRotationMatrix();
+    const Vec3 shift(rng.get_double(-10, 10), rng.get_double(-10, 10), rng.get_double(-10, 10));
+    const int n = 8 + trial % 25;
+    std::vector<Vec3> pts;
+    std::vector<SC::Point_3> cgal_pts;
+    for(int i = 0; i < n; ++i)
+    {
+      const double x = i ? rng.get_double(-0.1, 0.1) : 0, y = i ? rng.get_double(-0.1, 0.1) : 0;
+      const Vec3 p = Q * Vec3(x, y, a * x * x + b * x * y + c * y * y + d * x + e * y + noise * rng.get_double(-1, 1)) + shift;
+      pts.push_back(p);
+      cgal_pts.emplace_back(p.x(), p.y(), p.z());
+    }
+    const Vec3 given = Q.col(2);
+    QC::internal::Jet_curvatures jet;
+    BOOST_REQUIRE(QC::internal::fit_jet2(pts, given, rows, jet));
+    CGAL::Monge_via_jet_fitting<SC> fit;
+    auto monge = fit(cgal_pts.begin(), cgal_pts.end(), 2, 2);
+    monge.comply_wrt_given_normal(SC::Vector_3(given.x(), given.y(), given.z()));
+    const double k1 = monge.principal_curvatures(0), k2 = monge.principal_curvatures(1);
+    const double scale = 1 + std::abs(k1) + std::abs(k2);
+    worst_k = (std::max)({worst_k, std::abs(jet.k_max - k1) / scale, std::abs(jet.k_min - k2) / scale});
+    const auto dm = monge.maximal_principal_direction();
+    const Vec3 dmax(dm.x(), dm.y(), dm.z());
+    if(std::abs(k1 - k2) > 1e-3 * scale) // directions are defined away from umbilics
+      worst_d = (std::max)(worst_d, 1 - std::abs(dmax.dot(jet.d_max)));
+    const auto nm = monge.normal_direction();
+    BOOST_CHECK_GT(Vec3(nm.x(), nm.y(), nm.z()).dot(jet.normal), 1 - 1e-9);
+  }
+  BOOST_TEST_MESSAGE("jet fit against CGAL: curvature " << worst_k << ", direction 1 - |cos| " << worst_d);
+  BOOST_CHECK_LT(worst_k, 1e-8);
+  BOOST_CHECK_LT(worst_d, 1e-8);
 }
 
 // Soft alignment: a larger weight pulls the smoothest field towards the curvature directions.

@@ -12,8 +12,7 @@
 #include <CGAL/Quad_cover/internal/fill_directions.h>
 #include <CGAL/Quad_cover/internal/parallel_for.h>
 
-#include <CGAL/Monge_via_jet_fitting.h>
-#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Quad_cover/internal/jet_fitting.h>
 
 #include <cmath>
 #include <limits>
@@ -25,16 +24,16 @@ namespace internal {
 
 /// Per face, `c_f e^{iNθ_f}`: the mean over its corners of the corner vertex's principal
 /// direction of larger |κ| (N-th power, in the face basis) weighted by the vertex's anisotropy
-/// `|κ1 − κ2| / (|κ1| + |κ2| + 1/L)`. The principal directions come from
-/// `CGAL::Monge_via_jet_fitting` (degree 2) on the vertex's rings, grown until they hold at
-/// least 16 points (at most 4 rings), oriented by the area-weighted vertex normal.
+/// `|κ1 − κ2| / (|κ1| + |κ2| + 1/L)`. The principal directions come from the degree-2 jet
+/// (`fit_jet2()`, the computation of `CGAL::Monge_via_jet_fitting`) on the vertex's rings,
+/// grown until they hold at least 16 points (at most 4 rings), oriented by the area-weighted
+/// vertex normal.
 template <class TM, class VPM, class VIM, class FIM>
 std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& vim, const FIM& fim,
                                       const std::vector<Face_basis>& basis, int N,
                                       std::vector<std::pair<std::string, double>>* timings = nullptr)
 {
   Stage_clock clock;
-  using SC = CGAL::Simple_cartesian<double>;
   using vertex_descriptor = typename boost::graph_traits<TM>::vertex_descriptor;
   constexpr std::size_t min_points = 16, min_fit = 6; // a degree-2 jet has 6 coefficients
   constexpr int max_rings = 4;
@@ -56,13 +55,14 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
   std::vector<Vec3> d1(nv, Vec3::Zero());
   std::vector<double> anisotropy(nv, 0.0);
   const std::vector<vertex_descriptor> all(vertices(tm).begin(), vertices(tm).end());
-  auto point = [&](vertex_descriptor v) { const Vec3 p = to_vec3(get(vpm, v)); return SC::Point_3(p.x(), p.y(), p.z()); };
+  auto point = [&](vertex_descriptor v) { return to_vec3(get(vpm, v)); };
   // One fit per vertex, independent of the others: in parallel, each chunk with its own scratch.
   parallel_for(all.size(), 2048, [&](std::size_t begin, std::size_t end, std::size_t) {
     std::vector<std::size_t> stamp(nv, std::size_t(-1));
     std::vector<vertex_descriptor> ring, next;
-    std::vector<SC::Point_3> pts;
-    CGAL::Monge_via_jet_fitting<SC> fit;
+    std::vector<Vec3> pts;
+    Eigen::Matrix<double, Eigen::Dynamic, 6> rows;
+    Jet_curvatures jet;
     for(std::size_t k = begin; k < end; ++k)
     {
       const vertex_descriptor v = all[k];
@@ -86,15 +86,10 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
         ring.swap(next);
       }
       if(pts.size() < min_fit) continue;
-      auto monge = fit(pts.begin(), pts.end(), 2, 2);
-      const Vec3 n = normal[iv].normalized();
-      monge.comply_wrt_given_normal(SC::Vector_3(n.x(), n.y(), n.z()));
-      const double k1 = monge.principal_curvatures(0), k2 = monge.principal_curvatures(1);
+      if(!fit_jet2(pts, normal[iv].normalized(), rows, jet)) continue;
+      const double k1 = jet.k_max, k2 = jet.k_min;
       // The direction of the larger |κ| (the most curved one), whatever the normal's orientation.
-      const SC::Vector_3 d = std::abs(k1) >= std::abs(k2) ? monge.maximal_principal_direction()
-                                                          : monge.minimal_principal_direction();
-      const Vec3 dir(d.x(), d.y(), d.z());
-      if(!std::isfinite(k1) || !std::isfinite(k2) || !is_finite(dir)) continue;
+      const Vec3 dir = std::abs(k1) >= std::abs(k2) ? jet.d_max : jet.d_min;
       d1[iv] = dir;
       anisotropy[iv] = std::abs(k1 - k2) / (std::abs(k1) + std::abs(k2) + inv_scale);
     }
@@ -124,9 +119,9 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
 /// The principal curvature field (`--field curvature` of the command-line tool), symmetry
 /// order 4 (or 2): `K0` along the principal direction of larger absolute curvature (around a
 /// cylinder, not along it), `K1 = n × K0`.
-/// The principal directions are estimated per vertex by `CGAL::Monge_via_jet_fitting`
-/// (degree 2 jet, on the vertex's rings grown until they hold at least 16 points, at most 4
-/// rings), and averaged per face through their `N`-th powers in the face plane, each vertex
+/// The principal directions are estimated per vertex by a degree 2 jet fit (Cazals and
+/// Pouget's osculating jet, computed as `CGAL::Monge_via_jet_fitting` does, on fixed-size
+/// matrices; on the vertex's rings grown until they hold at least 16 points, at most 4 rings), and averaged per face through their `N`-th powers in the face plane, each vertex
 /// weighted by its anisotropy (see `parameters::confidence_map()`). Faces without a reliable
 /// direction (every corner umbilic or flat) are filled from their neighbours with the same
 /// symmetry. On a surface that is umbilic almost everywhere (a sphere) the field is noise: use

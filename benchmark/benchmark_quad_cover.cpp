@@ -12,7 +12,8 @@
 //   with weight 100, geodesic polar field from the first vertex), each with its singularity
 //   count and the seconds of its stages (Frame_field_report::timings).
 //   --pipeline FIELD: run the quad_cover tool (beside this program) on an icosphere file with
-//   --field FIELD, --out and --report, and print its wall seconds and peak memory.
+//   --field FIELD, --out and --report, and print its wall seconds, peak memory and the stage
+//   times of its report (timings, field_timings, parameterization_timings).
 //   --stiffening R: also solve with up to R stiffening rounds and report the flipped faces with
 //   and without (default 3; 0 skips it); --subdivide K: Loop-subdivide each mesh file K times.
 //   generated cases: torus (around:z, N = 1, no singularity), sphere (height:z, N = 1, two +1

@@ -5,6 +5,9 @@
 
 #include <CGAL/boost/graph/Seam_mesh.h>
 
+#include <limits>
+#include <string>
+
 #include <map>
 #include <set>
 
@@ -159,6 +162,35 @@ BOOST_AUTO_TEST_CASE(torus_rotation_field_has_no_singularity_and_cut_of_cycle_ra
     if(a.seams[e]) { cut_vertices.insert(source(halfedge(e, m), m)); cut_vertices.insert(target(halfedge(e, m), m)); }
   BOOST_CHECK_EQUAL(long(a.cut.cut_edges) - long(cut_vertices.size()) + 1, 2);
   check_analysis(m, a, "torus around:z");
+
+  // edge weights that would break the shortest paths are refused, naming the edge, and the
+  // period jumps are left as they were
+  auto weight = m.add_property_map<edge_descriptor, double>("e:weight", 1.0).first;
+  auto seams = m.add_property_map<edge_descriptor, bool>("e:other_seam", false).first;
+  const edge_descriptor bad = *std::next(edges(m).begin(), 17);
+  for(double w : {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+  {
+    weight[bad] = w;
+    std::vector<int> before;
+    for(auto h : halfedges(m)) before.push_back(a.jumps[h]);
+    bool refused = false;
+    try
+    {
+      QC::compute_cut_graph(m, a.jumps, a.singularities, seams, QC::parameters::edge_weight_map(weight));
+    }
+    catch(const QC::Invalid_input& e)
+    {
+      refused = std::string(e.what()).find("edge_weight_map") != std::string::npos &&
+                std::string(e.what()).find("edge") == 0;
+    }
+    BOOST_CHECK(refused);
+    std::size_t k = 0;
+    bool same = true;
+    for(auto h : halfedges(m)) same = same && before[k++] == a.jumps[h];
+    BOOST_CHECK(same);
+  }
+  weight[bad] = 0; // zero lengths are allowed
+  BOOST_CHECK_NO_THROW(QC::compute_cut_graph(m, a.jumps, a.singularities, seams, QC::parameters::edge_weight_map(weight)));
 }
 
 BOOST_AUTO_TEST_CASE(sin_cos_graph_has_plus_one_at_extrema_and_minus_one_at_saddles)

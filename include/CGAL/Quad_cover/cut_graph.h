@@ -11,10 +11,12 @@
 #include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <iterator>
 #include <limits>
 #include <queue>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -66,7 +68,8 @@ struct Cut_graph_report
 /// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `edge_index_map`,
 ///        `halfedge_index_map`, `vertex_index_map`, `parameters::edge_weight_map()`,
 ///        `parameters::face_rotation_map()`
-/// \throws Invalid_input if the mesh is invalid
+/// \throws Invalid_input if the mesh is invalid, or a value of `parameters::edge_weight_map()`
+///         is negative or not finite
 template <class TriangleMesh, class PeriodJumpMap, class SingularityRange, class SeamMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_jumps,
@@ -101,6 +104,13 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
     return (internal::to_vec3(get(vpm, target(h, tm))) - internal::to_vec3(get(vpm, source(h, tm)))).norm();
   });
   const auto weight = choose_parameter(get_parameter(np, internal_np::edge_weight_map), length);
+  for(edge_descriptor e : edges(tm)) // a negative or NaN length would break the shortest paths
+  {
+    const double w = double(get(weight, e));
+    if(!(w >= 0) || !std::isfinite(w))
+      throw Invalid_input(internal::edge_name(halfedge(e, tm), tm, vim) + ": its edge_weight_map value " + std::to_string(w) +
+                          " is not a non-negative finite length");
+  }
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   std::vector<vertex_descriptor> by_point(vertices(tm).begin(), vertices(tm).end());
   std::vector<internal::Vec3> point(nv);

@@ -263,7 +263,6 @@ struct Seam_writer
 template <class TriangleMesh>
 class Seamless_parameterizer
 {
-  using GT = typename GetGeomTraits<TriangleMesh>::type;
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
@@ -290,7 +289,7 @@ public:
   Seamless_parameterizer(const TriangleMesh& tm, const FaceFrameMap& frames,
                          const NamedParameters& np = CGAL::parameters::default_values())
     : tm_(tm),
-      solver_(use_cholmod(CGAL::parameters::choose_parameter(
+      solver_(internal::use_cholmod(CGAL::parameters::choose_parameter(
         CGAL::parameters::get_parameter(np, internal_np::linear_solver), Linear_solver::automatic)))
   {
     using CGAL::parameters::choose_parameter;
@@ -331,7 +330,7 @@ public:
       singular[get(vim, s.vertex)] = 1;
       singular_index_.push_back(int(get(vim, s.vertex)));
     }
-    solver_cholmod_ = use_cholmod(choose_parameter(get_parameter(np, internal_np::linear_solver), Linear_solver::automatic));
+    solver_cholmod_ = internal::use_cholmod(choose_parameter(get_parameter(np, internal_np::linear_solver), Linear_solver::automatic));
     L_ = internal::build_seamless_layout(*M_, seam, jump, type, singular, integer_singularities_);
     E_ = internal::eliminate_relations(L_.relations);
     number_unknowns();
@@ -493,7 +492,11 @@ public:
   /// reference corner and `τ` a combination of the cut paths' translations. Two corners `h1`,
   /// `h2` at one vertex are therefore related by the grid automorphism
   /// `x ↦ J^(ρ2 − ρ1) (x − uv(h1)) + uv(h2)`. `h` must not be a border halfedge.
-  int corner_rotation(halfedge_descriptor h) const { return L_.wedges[L_.wedge_of[halfedge_index_(h)]].rho; }
+  int corner_rotation(halfedge_descriptor h) const
+  {
+    CGAL_precondition(!is_border(h, tm_));
+    return L_.wedges[L_.wedge_of[halfedge_index_(h)]].rho;
+  }
 
   /// The singular vertices of the field.
   const std::vector<Singularity<vertex_descriptor>>& singularities() const { return singularities_; }
@@ -511,8 +514,6 @@ public:
   std::size_t number_of_unknowns() const { return std::size_t(n_); }
 
 private:
-  static bool use_cholmod(Linear_solver s) { return internal::use_cholmod(s); }
-
   int ref_index(int k, int c) const { return decoupled_ ? k + c * half_ : 2 * k + c; }
 
   // The transitions, checks and corner values of the map y (y0: the first pass, for the gaps
@@ -1036,6 +1037,7 @@ private:
         double dist = 2;
         for(int k = 0; k < nF; ++k)
           if(!done[k] && std::abs(cur[k] - std::round(cur[k])) < dist) { dist = std::abs(cur[k] - std::round(cur[k])); best = k; }
+        if(best < 0) throw Numerical_failure("the greedy rounding met a value that is not finite");
         done[best] = 1;
         c[best] = std::round(cur[best]);
         const int m = int(set.size());

@@ -104,8 +104,9 @@ template <class PMap>
 Option<PMap, internal_np::face_rotation_map_t> face_rotation_map(const PMap& m)
 { return Option<PMap, internal_np::face_rotation_map_t>(m); }
 
-/// A readable edge property map (value `double`, positive) of lengths for the cut graph, which
-/// follows shortest paths for these lengths. Default: the Euclidean edge length.
+/// A readable edge property map (value `double`, non-negative and finite, else
+/// `Invalid_input` names the edge) of lengths for the cut graph, which follows shortest paths
+/// for these lengths. Default: the Euclidean edge length.
 template <class PMap>
 Option<PMap, internal_np::edge_weight_map_t> edge_weight_map(const PMap& m)
 { return Option<PMap, internal_np::edge_weight_map_t>(m); }

@@ -67,7 +67,7 @@ inline double dot(const std::array<double, 3>& a, const std::array<double, 3>& b
 inline int texture_class(Texture_pattern pattern, double u, double v, double line_u, double line_v)
 {
   const double fu = u - std::floor(u), fv = v - std::floor(v);
-  if(pattern != Texture_pattern::checker && (std::min(fu, 1 - fu) < line_u || std::min(fv, 1 - fv) < line_v)) return 0;
+  if(pattern != Texture_pattern::checker && ((std::min)(fu, 1 - fu) < line_u || (std::min)(fv, 1 - fv) < line_v)) return 0;
   if(pattern == Texture_pattern::grid) return 2;
   return ((long long)std::floor(u) + (long long)std::floor(v)) % 2 == 0 ? 2 : 1;
 }
@@ -152,7 +152,7 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
     const Point3d p = internal::point_at(vpm, v);
     if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw Invalid_input(std::string(who) + ": a vertex has a coordinate that is not finite");
-    for(int c = 0; c < 3; ++c) { lo[c] = std::min(lo[c], p[c]); hi[c] = std::max(hi[c], p[c]); }
+    for(int c = 0; c < 3; ++c) { lo[c] = (std::min)(lo[c], p[c]); hi[c] = (std::max)(hi[c], p[c]); }
   }
   // Without a view direction: from the side of the shortest extent `a` (z on ties), tilted.
   const bool automatic_view = CGAL::parameters::is_default_parameter<NamedParameters, internal_np::view_direction_t>::value;
@@ -185,10 +185,10 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
     if(isolated(v)) continue;
     const Point3d p = internal::point_at(vpm, v);
     const double x = internal::dot(p, right), y = internal::dot(p, up);
-    xmin = std::min(xmin, x); xmax = std::max(xmax, x); ymin = std::min(ymin, y); ymax = std::max(ymax, y);
+    xmin = (std::min)(xmin, x); xmax = (std::max)(xmax, x); ymin = (std::min)(ymin, y); ymax = (std::max)(ymax, y);
   }
-  const double extent = std::max({xmax - xmin, ymax - ymin, 1e-300});
-  const double scale = 0.92 * std::min(W / std::max(xmax - xmin, extent * 1e-6), H / std::max(ymax - ymin, extent * 1e-6));
+  const double extent = (std::max)({xmax - xmin, ymax - ymin, 1e-300});
+  const double scale = 0.92 * (std::min)(W / (std::max)(xmax - xmin, extent * 1e-6), H / (std::max)(ymax - ymin, extent * 1e-6));
   const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
   auto project = [&](const Point3d& p) -> Point3d {
     return {{0.5 * W + scale * (internal::dot(p, right) - cx), 0.5 * H - scale * (internal::dot(p, up) - cy), -internal::dot(p, eye)}};
@@ -233,7 +233,7 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
         {
           const double gx = ((T[1][c] - T[0][c]) * (S[2][1] - S[0][1]) - (T[2][c] - T[0][c]) * (S[1][1] - S[0][1])) / area;
           const double gy = ((T[2][c] - T[0][c]) * (S[1][0] - S[0][0]) - (T[1][c] - T[0][c]) * (S[2][0] - S[0][0])) / area;
-          w = std::min(0.2, 0.6 * ss * std::sqrt(gx * gx + gy * gy));
+          w = (std::min)(0.2, 0.6 * ss * std::sqrt(gx * gx + gy * gy));
         }
         line_width.push_back(float(w));
       }
@@ -247,10 +247,10 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
         edge_height.push_back(len > 0 ? float(std::abs(area) / len) : 0.f);
       }
     if(!(std::abs(area) > 1e-12)) continue; // seen edge-on
-    const int x0 = std::max(0, int(std::floor(std::min({S[0][0], S[1][0], S[2][0]}))));
-    const int x1 = std::min(W - 1, int(std::ceil(std::max({S[0][0], S[1][0], S[2][0]}))));
-    const int y0 = std::max(0, int(std::floor(std::min({S[0][1], S[1][1], S[2][1]}))));
-    const int y1 = std::min(H - 1, int(std::ceil(std::max({S[0][1], S[1][1], S[2][1]}))));
+    const int x0 = (std::max)(0, int(std::floor((std::min)({S[0][0], S[1][0], S[2][0]}))));
+    const int x1 = (std::min)(W - 1, int(std::ceil((std::max)({S[0][0], S[1][0], S[2][0]}))));
+    const int y0 = (std::max)(0, int(std::floor((std::min)({S[0][1], S[1][1], S[2][1]}))));
+    const int y1 = (std::min)(H - 1, int(std::ceil((std::max)({S[0][1], S[1][1], S[2][1]}))));
     const double inv = 1 / area;
     for(int y = y0; y <= y1; ++y)
       for(int x = x0; x <= x1; ++x)
@@ -281,12 +281,12 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
   {
     if(face_of[k] == std::uint32_t(-1)) continue;
     const double b0 = std::clamp(double(bary[k][0]), 0.0, 1.0), b1 = std::clamp(double(bary[k][1]), 0.0, 1.0);
-    const std::array<double, 2> t = evaluate_uv(pm, uv, face_list[face_of[k]], {{b0, b1, std::max(0.0, 1 - b0 - b1)}});
+    const std::array<double, 2> t = evaluate_uv(pm, uv, face_list[face_of[k]], {{b0, b1, (std::max)(0.0, 1 - b0 - b1)}});
     int c = internal::texture_class(pattern, t[0], t[1], line_width[2 * face_of[k]], line_width[2 * face_of[k] + 1]);
     if(edges)
     {
       const float* e = &edge_height[3 * std::size_t(face_of[k])];
-      const double d = std::min({b0 * e[0], b1 * e[1], std::max(0.0, 1 - b0 - b1) * e[2]});
+      const double d = (std::min)({b0 * e[0], b1 * e[1], (std::max)(0.0, 1 - b0 - b1) * e[2]});
       if(d < 0.5 * ss) c = 3;
     }
     for(int i = 0; i < 3; ++i) big[3 * k + i] = float(tone[c][i] * shade[face_of[k]]);
@@ -296,7 +296,7 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
   if(marks)
   {
     const double tolerance = 0.01 * extent; // depths are in model units (x and y in samples)
-    const int radius = std::max(2, std::min(W, H) / 110);
+    const int radius = (std::max)(2, (std::min)(W, H) / 110);
     for(const internal::Map_singularity& s : internal::map_singularities(pm, uv, np))
     {
       ++report.marks;
@@ -309,12 +309,12 @@ Render_report render_png(const std::string& path, const PolygonMesh& pm, const U
       ++report.visible_marks;
       const double colour[3] = {s.quarter_index < 0 ? 30.0 : 220.0, s.quarter_index < 0 ? 90.0 : (s.quarter_index % 4 == 0 ? 20.0 : 150.0),
                                 s.quarter_index < 0 ? 230.0 : 20.0};
-      for(int y = std::max(0, qy - radius); y <= std::min(H - 1, qy + radius); ++y)
-        for(int x = std::max(0, qx - radius); x <= std::min(W - 1, qx + radius); ++x)
+      for(int y = (std::max)(0, qy - radius); y <= (std::min)(H - 1, qy + radius); ++y)
+        for(int x = (std::max)(0, qx - radius); x <= (std::min)(W - 1, qx + radius); ++x)
         {
           const int d2 = (x - qx) * (x - qx) + (y - qy) * (y - qy);
           if(d2 > radius * radius) continue;
-          const bool rim = d2 > (radius - std::max(1, radius / 4)) * (radius - std::max(1, radius / 4));
+          const bool rim = d2 > (radius - (std::max)(1, radius / 4)) * (radius - (std::max)(1, radius / 4));
           for(int i = 0; i < 3; ++i) big[3 * (std::size_t(y) * std::size_t(W) + std::size_t(x)) + i] = rim ? 0.f : float(colour[i]);
         }
     }

@@ -87,16 +87,16 @@ Texture_svg_report write_texture_svg(const std::string& path, const PolygonMesh&
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
     {
       const Point2d t = internal::uv_at(uv, h);
-      umin = std::min(umin, t[0]); umax = std::max(umax, t[0]); vmin = std::min(vmin, t[1]); vmax = std::max(vmax, t[1]);
+      umin = (std::min)(umin, t[0]); umax = (std::max)(umax, t[0]); vmin = (std::min)(vmin, t[1]); vmax = (std::max)(vmax, t[1]);
     }
-  const double span = std::max({umax - umin, vmax - vmin, 1e-12});
+  const double span = (std::max)({umax - umin, vmax - vmin, 1e-12});
   umin -= 0.02 * span; umax += 0.02 * span; vmin -= 0.02 * span; vmax += 0.02 * span;
-  const double du = std::max(umax - umin, 1e-12), dv = std::max(vmax - vmin, 1e-12);
-  const double scale = std::min(size[0] / du, size[1] / dv);
+  const double du = (std::max)(umax - umin, 1e-12), dv = (std::max)(vmax - vmin, 1e-12);
+  const double scale = (std::min)(size[0] / du, size[1] / dv);
   Texture_svg_report report;
   report.width = du * scale;
   report.height = dv * scale;
-  const double line = std::max(0.3, std::min(1.0, 2000.0 / std::sqrt(double(num_faces(pm)) + 1) / 40)); // stroke width
+  const double line = (std::max)(0.3, (std::min)(1.0, 2000.0 / std::sqrt(double(num_faces(pm)) + 1) / 40)); // stroke width
 
   internal::Output_file file(path, who);
   std::ostream& out = file.stream();
@@ -112,7 +112,7 @@ Texture_svg_report write_texture_svg(const std::string& path, const PolygonMesh&
       << " .t{fill:#fff} .q{fill:#aaa} .cut{stroke:#d01010;stroke-width:" << 2.5 * line << "}"
       << " .border{stroke:#000;stroke-width:" << 2 * line << "} .grid{stroke:#1f4fbf;stroke-width:" << line
       << ";stroke-opacity:0.7} .sing{stroke:#000;stroke-width:" << line << "} text{font-family:sans-serif;font-size:"
-      << std::max(8.0, std::min(size[0], size[1]) / 60.0) << "px}</style>\n";
+      << (std::max)(8.0, (std::min)(size[0], size[1]) / 60.0) << "px}</style>\n";
   out << "<rect width=\"" << report.width << "\" height=\"" << report.height << "\" fill=\"#f4f4f4\"/>\n<g id=\"faces\">\n";
   for(auto f : faces(pm))
   {
@@ -129,10 +129,10 @@ Texture_svg_report write_texture_svg(const std::string& path, const PolygonMesh&
     out << "\" class=\"" << (quad ? 'q' : 't') << "\"/>\n";
   }
   out << "</g>\n<g id=\"grid\" class=\"grid\">\n";
-  const double range = std::max(umax - umin, vmax - vmin);
+  const double range = (std::max)(umax - umin, vmax - vmin);
   // At most about 400 lines per direction, whatever the range (steps and positions in double:
   // the coordinates may exceed any integer type).
-  report.grid_step = std::max(1.0, std::ceil(range / 400));
+  report.grid_step = (std::max)(1.0, std::ceil(range / 400));
   const double s = report.grid_step;
   const double u0 = std::ceil(umin / s), v0 = std::ceil(vmin / s);
   for(double k = 0; k <= 401 && (u0 + k) * s <= umax; ++k, ++report.grid_lines)
@@ -154,7 +154,7 @@ Texture_svg_report write_texture_svg(const std::string& path, const PolygonMesh&
   if(marks)
   {
     out << "<g id=\"singularities\">\n";
-    const double r = std::max(3.0, std::min(size[0], size[1]) / 150.0);
+    const double r = (std::max)(3.0, (std::min)(size[0], size[1]) / 150.0);
     for(const internal::Map_singularity& m : internal::map_singularities(pm, uv, np))
     {
       ++report.singularities;

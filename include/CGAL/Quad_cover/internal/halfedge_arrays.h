@@ -30,8 +30,6 @@ struct Halfedge_arrays
   int source(int h) const { return target[opposite[h]]; }
   int prev(int h) const { return next[next[h]]; } // triangles only
   bool is_border(int h) const { return face[h] < 0; }
-  bool is_border_edge(int h) const { return face[h] < 0 || face[opposite[h]] < 0; }
-  int edge_key(int h) const { return h < opposite[h] ? h : opposite[h]; }
   /// the next halfedge pointing to target(h), counter-clockwise about it (h not border).
   int ccw_in(int h) const { return prev(opposite[h]); }
 

@@ -48,7 +48,7 @@ inline void write_png(const std::string& path, Rgb_image& image, const char* who
 inline void write_grid_texture(const std::string& path, int size, const char* who)
 {
   Rgb_image image(size, size);
-  const int half_line = std::max(1, size / 64);
+  const int half_line = (std::max)(1, size / 64);
   for(int y = 0; y < size; ++y)
     for(int x = 0; x < size; ++x)
     {

@@ -121,7 +121,8 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
 /// cylinder, not along it), `K1 = n × K0`.
 /// The principal directions are estimated per vertex by a degree 2 jet fit (Cazals and
 /// Pouget's osculating jet, computed as `CGAL::Monge_via_jet_fitting` does, on fixed-size
-/// matrices; on the vertex's rings grown until they hold at least 16 points, at most 4 rings), and averaged per face through their `N`-th powers in the face plane, each vertex
+/// matrices) on the vertex's rings, grown until they hold at least 16 points (at most 4
+/// rings), and averaged per face through their `N`-th powers in the face plane, each vertex
 /// weighted by its anisotropy (see `parameters::confidence_map()`). Faces without a reliable
 /// direction (every corner umbilic or flat) are filled from their neighbours with the same
 /// symmetry. On a surface that is umbilic almost everywhere (a sphere) the field is noise: use

@@ -89,8 +89,7 @@ struct Builder_setup
   {
     const GT gt = CGAL::parameters::choose_parameter<GT>(CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits));
     check_triangle_mesh(tm, vpm, gt, np);
-    basis.resize(num_faces(tm));
-    for(auto f : faces(tm)) basis[get(fim, f)] = face_basis(f, tm, vpm);
+    basis = face_bases(tm, vpm, fim);
   }
 };
 

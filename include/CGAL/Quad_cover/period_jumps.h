@@ -70,16 +70,15 @@ void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, Pe
                                         CGAL::Constant_property_map<halfedge_descriptor, int>(0));
 
   // θ_f and the face bases, once per face.
-  std::vector<internal::Face_basis> basis(num_faces(tm));
+  const std::vector<internal::Face_basis> basis = internal::face_bases(tm, vpm, fim);
   std::vector<double> theta(num_faces(tm));
-  // (in parallel: each face writes only its own entries; the first error in face order is thrown)
+  // (in parallel: each face writes only its own entry; the first error in face order is thrown)
   const std::vector<face_descriptor> all_faces(faces(tm).begin(), faces(tm).end());
   internal::parallel_for(all_faces.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
     for(std::size_t k = first; k < last; ++k)
     {
       const face_descriptor f = all_faces[k];
       const std::size_t i = get(fim, f);
-      basis[i] = internal::face_basis(f, tm, vpm);
       const internal::Vec3 k0 = basis[i].project(internal::to_vec3(get(frames, f).k0));
       if(!internal::is_finite(k0) || k0.norm() == 0)
         throw Invalid_input(internal::name("face", f, fim) + ": its frame vector K0 is zero, not finite or normal to the face");

@@ -6,6 +6,7 @@
 /// Exact singularity indices, types and classes of the vertices (DESIGN §1, paper §5.1).
 
 #include <CGAL/Quad_cover/period_jumps.h>
+#include <CGAL/Quad_cover/internal/geometry.h>
 #include <CGAL/Quad_cover/internal/parallel_for.h>
 
 #include <vector>
@@ -90,14 +91,10 @@ compute_singularities(const TriangleMesh& tm, const PeriodJumpMap& period_jumps,
       throw Invalid_input(internal::edge_name(h, tm, vim) + ": its period jumps are not opposite (p_ji ≠ −p_ij)");
   }
 
-  // the face bases and the vertex indices in parallel (each writes only its own entries)
-  std::vector<internal::Face_basis> basis(num_faces(tm));
-  const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> all_faces(faces(tm).begin(), faces(tm).end());
-  internal::parallel_for(all_faces.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
-    for(std::size_t i = first; i < last; ++i) basis[get(fim, all_faces[i])] = internal::face_basis(all_faces[i], tm, vpm);
-  });
+  const std::vector<internal::Face_basis> basis = internal::face_bases(tm, vpm, fim);
 
   auto basis_of = [&](auto f) -> const internal::Face_basis& { return basis[get(fim, f)]; };
+  // the vertex indices in parallel (each vertex writes only its own entries)
   const std::vector<vertex_descriptor> all(vertices(tm).begin(), vertices(tm).end());
   std::vector<int> quarter(all.size(), 0), turn(all.size(), 0); // 4·ind(v), Σ r_ij mod 4
   internal::parallel_for(all.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {

@@ -5,6 +5,8 @@
 // Double-precision face frames, angles and gradients shared by the stages. All floating-point
 // geometry of the package goes through here; exact predicates live in mesh_checks.h.
 
+#include <CGAL/Quad_cover/internal/parallel_for.h>
+
 #include <CGAL/number_utils.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -14,6 +16,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 namespace CGAL {
 namespace Quad_cover {
@@ -69,6 +72,19 @@ Face_basis face_basis(typename boost::graph_traits<TM>::face_descriptor f, const
   const auto h = halfedge(f, tm);
   return triangle_basis(to_vec3(get(vpm, source(h, tm))), to_vec3(get(vpm, target(h, tm))),
                     to_vec3(get(vpm, target(next(h, tm), tm))));
+}
+
+/// The basis of every face, by face index, computed on the machine's cores (each face by one
+/// call, so the result does not depend on the thread count).
+template <class TM, class VPM, class FIM>
+std::vector<Face_basis> face_bases(const TM& tm, const VPM& vpm, const FIM& fim)
+{
+  std::vector<Face_basis> basis(num_faces(tm));
+  const std::vector<typename boost::graph_traits<TM>::face_descriptor> all(faces(tm).begin(), faces(tm).end());
+  parallel_for(all.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
+    for(std::size_t i = first; i < last; ++i) basis[get(fim, all[i])] = face_basis(all[i], tm, vpm);
+  });
+  return basis;
 }
 
 /// The gradient of the linear interpolant of (f0, f1, f2) on the corners of `B`:

@@ -15,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -51,13 +52,11 @@ inline bool fit_jet2(const std::vector<Vec3>& points, const Vec3& given_normal, 
 
   // Least squares in preconditioned coordinates (CGAL's fill_matrix and solve_linear_system):
   // the monomials x^(k-i) y^i / ((k-i)! i! h^k) with h the mean of |x| and |y|.
-  thread_local std::vector<Vec3> local;
-  local.resize(n);
   double h = 0;
-  for(std::size_t i = 0; i < n; ++i)
+  for(const Vec3& p : points)
   {
-    local[i] = R * (points[i] - points[0]);
-    h += std::abs(local[i].x()) + std::abs(local[i].y());
+    const Vec3 q = R * (p - points[0]);
+    h += std::abs(q.x()) + std::abs(q.y());
   }
   h /= double(2 * n);
   if(!(h > 0)) return false;
@@ -65,9 +64,10 @@ inline bool fit_jet2(const std::vector<Vec3>& points, const Vec3& given_normal, 
   Eigen::VectorXd z(static_cast<Eigen::Index>(n));
   for(std::size_t i = 0; i < n; ++i)
   {
-    const double x = local[i].x() / h, y = local[i].y() / h;
+    const Vec3 q = R * (points[i] - points[0]);
+    const double x = q.x() / h, y = q.y() / h;
     rows.row(Eigen::Index(i)) << 1, x, y, 0.5 * x * x, x * y, 0.5 * y * y;
-    z[Eigen::Index(i)] = local[i].z();
+    z[Eigen::Index(i)] = q.z();
   }
   Eigen::Matrix<double, 6, 1> A = rows.colPivHouseholderQr().solve(z);
   A[1] /= h;

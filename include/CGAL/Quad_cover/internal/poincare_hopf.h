@@ -80,8 +80,7 @@ std::vector<Component_index_sum> index_sums(const TM& tm, const VPM& vpm, const 
       if(!is_border(h, tm)) return comp[get(fim, face(h, tm))];
     return -1;
   };
-  std::vector<Face_basis> basis(num_faces(tm));
-  for(face_descriptor f : faces(tm)) basis[get(fim, f)] = face_basis(f, tm, vpm);
+  const std::vector<Face_basis> basis = face_bases(tm, vpm, fim);
   auto basis_of = [&](auto f) -> const Face_basis& { return basis[get(fim, f)]; };
   auto theta = [&](face_descriptor f) { return basis_of(f).angle_of(basis_of(f).project(to_vec3(get(frames, f).k0))); };
   for(auto v : vertices(tm))

@@ -146,12 +146,11 @@ struct Quad_star_solution
 template <class TM, class VPM, class FrameOf, class FIM, class HIM>
 std::vector<double> frame_rotations(const TM& tm, const VPM& vpm, const FrameOf& frame_of, const FIM& fim, const HIM& him)
 {
-  std::vector<Face_basis> basis(num_faces(tm));
+  const std::vector<Face_basis> basis = face_bases(tm, vpm, fim);
   std::vector<double> theta(num_faces(tm));
   for(auto f : faces(tm))
   {
-    Face_basis& B = basis[get(fim, f)];
-    B = face_basis(f, tm, vpm);
+    const Face_basis& B = basis[get(fim, f)];
     theta[get(fim, f)] = B.angle_of(B.project(to_vec3(frame_of(f).k0)));
   }
   auto basis_of = [&](auto f) -> const Face_basis& { return basis[get(fim, f)]; };

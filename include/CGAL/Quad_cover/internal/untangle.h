@@ -172,7 +172,7 @@ public:
       if(!progress || int(region.size()) >= nv_ || R.budget_spent) break; // wider regions do not help, or everything was free
     }
     y = best;
-    work_left_ = std::numeric_limits<double>::infinity(); // the relief pass is bounded by its steps
+    work_left_ = std::numeric_limits<double>::infinity(); // the relief pass is bounded by its steps and region (relieve())
     if(options.relief_radius > 0 && R.inverted_before > 0) relieve(y, first_bad, options, R);
     R.inverted = inverted_elements(y);
     R.inverted_after = R.inverted.size();

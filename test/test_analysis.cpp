@@ -147,6 +147,58 @@ BOOST_AUTO_TEST_CASE(height_field_read_with_symmetry_four_is_misread_at_valence_
   check_analysis(m, a, "icosahedron, N = 4");
 }
 
+BOOST_AUTO_TEST_CASE(the_symmetry_order_travels_with_the_field)
+{
+  // The mistake this guards against: a gradient field's frames analysed without
+  // parameters::symmetry_order(1) used to be read as a cross field (N = 4), which misses the
+  // +1 poles of the icosahedron (test above). The frames now carry N = 1 themselves.
+  Mesh m;
+  QC::make_icosphere(m, 0);
+  auto frames = frame_map(m);
+  QC::height_frame_field(m, QC::Axis::z, frames);
+  for(auto f : faces(m)) BOOST_CHECK_EQUAL(frames[f].symmetry_order, 1);
+  auto jumps = m.add_property_map<halfedge_descriptor, int>("h:jumps_no_order", 0).first;
+  QC::compute_period_jumps(m, frames, jumps); // no symmetry order given
+  const auto sing = QC::compute_singularities(m, jumps);
+  BOOST_REQUIRE_EQUAL(sing.size(), 2u);
+  for(const auto& s : sing)
+  {
+    BOOST_CHECK_EQUAL(s.quarter_index, 4);
+    BOOST_CHECK_CLOSE(std::abs(m.point(s.vertex).z()), 1.0, 1e-9);
+  }
+  BOOST_CHECK_EQUAL(QC::smoothness_energy(m, frames), QC::smoothness_energy(m, frames, QC::parameters::symmetry_order(1)));
+
+  // An explicit order may add symmetry (a vector field read as a cross field), never remove it.
+  auto message = [&](auto&& f) -> std::string {
+    try { f(); } catch(const QC::Invalid_input& e) { return e.what(); }
+    return "";
+  };
+  BOOST_CHECK_EQUAL(message([&] { QC::compute_period_jumps(m, frames, jumps, QC::parameters::symmetry_order(2)); }), "");
+  // The whole solve reads it too (it rebuilds `m`, so last): both poles become quad stars.
+  auto uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv_no_order").first;
+  const auto r = QC::parameterize_with_quad_stars(m, frames, uv);
+  BOOST_CHECK_EQUAL(r.stars.size(), 2u);
+  Mesh c;
+  QC::make_icosphere(c, 1);
+  auto cross = frame_map(c);
+  QC::smoothest_frame_field(c, cross);
+  auto cj = c.add_property_map<halfedge_descriptor, int>("h:jumps", 0).first;
+  BOOST_CHECK_NE(message([&] { QC::compute_period_jumps(c, cross, cj, QC::parameters::symmetry_order(1)); })
+                   .find("cannot be read with symmetry order 1"), std::string::npos);
+  BOOST_CHECK_NE(message([&] { QC::smoothness_energy(c, cross, QC::parameters::symmetry_order(2)); })
+                   .find("cannot be read with symmetry order 2"), std::string::npos);
+  // One field, one order: a frame that says otherwise is named.
+  Frame odd = cross[face_descriptor(7)];
+  odd.symmetry_order = 1;
+  put(cross, face_descriptor(7), odd);
+  BOOST_CHECK_NE(message([&] { QC::compute_period_jumps(c, cross, cj); }).find("face 7: its frame has symmetry order 1"),
+                 std::string::npos);
+  odd.symmetry_order = 3;
+  put(cross, face_descriptor(0), odd);
+  BOOST_CHECK_NE(message([&] { QC::compute_period_jumps(c, cross, cj); }).find("symmetry order 3 is not one of 1, 2, 4"),
+                 std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(torus_rotation_field_has_no_singularity_and_cut_of_cycle_rank_two)
 {
   Mesh m;

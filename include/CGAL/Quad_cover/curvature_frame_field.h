@@ -147,7 +147,7 @@ Frame_field_report curvature_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
+  internal::Mesh_setup<TriangleMesh, NamedParameters> S(tm, np);
   using Vector_3 = typename decltype(S)::Vector_3;
   const int N = choose_parameter(get_parameter(np, internal_np::symmetry_order), 4);
   if(N != 2 && N != 4)
@@ -169,7 +169,7 @@ Frame_field_report curvature_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   {
     const std::size_t i = get(S.fim, f);
     put(frames, f, Frame<Vector_3>{internal::to_vector<Vector_3>(dir[i]),
-                                   internal::to_vector<Vector_3>(S.basis[i].rotate(dir[i]))});
+                                   internal::to_vector<Vector_3>(S.basis[i].rotate(dir[i])), N});
   }
   if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::confidence_map_t>::value)
   {

@@ -10,6 +10,7 @@
 #include <CGAL/Quad_cover/internal/geometry.h>
 #include <CGAL/Quad_cover/internal/mesh_checks.h>
 #include <CGAL/Quad_cover/internal/normalized_points.h>
+#include <CGAL/Quad_cover/internal/setup.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/property_map.h>
@@ -17,7 +18,6 @@
 #include <CGAL/Origin.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
-#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -30,11 +30,18 @@ namespace Quad_cover {
 /// \ingroup PkgQuadCoverRef
 /// The frame of one face (DESIGN §1): two tangent vectors `K0`, `K1`. The ordered list
 /// `(K0, K1, −K0, −K1)` is written `K_{f,m}`, `m` mod 4. Lengths act as sizing.
+///
+/// The frame carries the symmetry order `N` of its field, so that the analysis reads a
+/// gradient field's poles with `N = 1` without being told: the builders write it,
+/// `compute_period_jumps()` and everything built on it read it (see there for overriding it).
 template <class Vector_3>
 struct Frame
 {
   Vector_3 k0; ///< the first frame vector `K0`
   Vector_3 k1; ///< the second frame vector `K1` (for a cross field `K1 = n × K0`)
+  /// the symmetry order `N` of the field: 1 (a vector field, `K0` is a direction), 2 (a line
+  /// field, `±K0` are one), 4 (a cross field, the default: `K_{f,m}` for all `m` are one)
+  int symmetry_order = 4;
 
   /// returns `K_{f,m}` for `m` taken mod 4.
   Vector_3 operator[](int m) const
@@ -73,21 +80,6 @@ struct Frame_field_report
 
 namespace internal {
 
-class Stage_clock
-{
-public:
-  double lap()
-  {
-    const auto now = std::chrono::steady_clock::now();
-    const double s = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-    return s;
-  }
-
-private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
-
 template <class Vector_3>
 Vector_3 to_vector(const Vec3& v)
 { return Vector_3(v.x(), v.y(), v.z()); }
@@ -101,6 +93,48 @@ inline void check_symmetry_order(int n)
     std::ostringstream s;
     s << "symmetry order " << n << " is not one of 1, 2, 4";
     throw Invalid_input(s.str());
+  }
+}
+
+// The symmetry order the analysis reads a field with: the one its frames carry (all faces
+// must agree), or `parameters::symmetry_order()` when given, which may only add symmetry (a
+// vector field read as a cross field: N a multiple of the frames' order). Invalid_input else.
+template <class TriangleMesh, class FaceFrameMap, class FIM, class NP>
+int field_symmetry_order(const TriangleMesh& tm, const FaceFrameMap& frames, const FIM& fim, const NP& np)
+{
+  int field = 0;
+  typename boost::graph_traits<TriangleMesh>::face_descriptor first{};
+  for(auto f : faces(tm))
+  {
+    const int n = get(frames, f).symmetry_order;
+    if(field == 0)
+    {
+      check_symmetry_order(n);
+      field = n;
+      first = f;
+    }
+    else if(n != field)
+    {
+      std::ostringstream s;
+      s << name("face", f, fim) << ": its frame has symmetry order " << n << ", " << name("face", first, fim)
+        << "'s has " << field << " (a field has one symmetry order)";
+      throw Invalid_input(s.str());
+    }
+  }
+  if constexpr(CGAL::parameters::is_default_parameter<NP, internal_np::symmetry_order_t>::value)
+    return field == 0 ? 4 : field;
+  else
+  {
+    const int given = CGAL::parameters::get_parameter(np, internal_np::symmetry_order);
+    check_symmetry_order(given);
+    if(field != 0 && given % field != 0)
+    {
+      std::ostringstream s;
+      s << "the field has symmetry order " << field << " (its frames say so); it cannot be read with symmetry order "
+        << given << ", only with a multiple of " << field;
+      throw Invalid_input(s.str());
+    }
+    return given;
   }
 }
 
@@ -181,7 +215,7 @@ Frame_field_report frames_from_vectors(const TriangleMesh& tm, const VectorMap& 
       if(pa.stableNormalized().cross(pb.stableNormalized()).norm() <= 1e-12)
         throw Invalid_input(internal::name("face", f, fim) + ": its frame vectors K0 and K1 are parallel");
     }
-    out.emplace_back(f, Frame<Vector_3>{internal::to_vector<Vector_3>(pa), internal::to_vector<Vector_3>(pb)});
+    out.emplace_back(f, Frame<Vector_3>{internal::to_vector<Vector_3>(pa), internal::to_vector<Vector_3>(pb), report.symmetry_order});
   }
   for(const auto& fk : out)
     put(frames, fk.first, fk.second);

@@ -138,7 +138,7 @@ Frame_field_report geodesic_polar_frame_field(const TriangleMesh& tm,
                                               const NamedParameters& np = CGAL::parameters::default_values())
 {
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np); // checks the mesh
+  internal::Mesh_setup<TriangleMesh, NamedParameters> S(tm, np); // checks the mesh
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   { // one connected component: every vertex reachable from the source
     if(internal::is_isolated(origin, tm))

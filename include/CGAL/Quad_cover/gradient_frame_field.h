@@ -35,7 +35,7 @@ Frame_field_report write_unit_frames(const TM& tm, const FIM& fim, const std::ve
   for(auto f : faces(tm))
   {
     const std::size_t i = get(fim, f);
-    put(frames, f, Frame<Vector_3>{to_vector<Vector_3>(dir[i]), to_vector<Vector_3>(basis[i].rotate(dir[i]))});
+    put(frames, f, Frame<Vector_3>{to_vector<Vector_3>(dir[i]), to_vector<Vector_3>(basis[i].rotate(dir[i])), 1});
   }
   return report;
 }
@@ -73,29 +73,9 @@ std::vector<double> diffused(const TM& tm, const VIM& vim, const FIM& fim, const
   return out;
 }
 
-template <class TM, class NP>
-struct Builder_setup
-{
-  using GT = typename GetGeomTraits<TM, NP>::type;
-  using Vector_3 = typename GT::Vector_3;
-  Normalized_point_map<typename GetVertexPointMap<TM, NP>::const_type> vpm; // see normalized_points.h
-  typename CGAL::GetInitializedFaceIndexMap<TM, NP>::const_type fim;
-  std::vector<Face_basis> basis;
-
-  Builder_setup(const TM& tm, const NP& np)
-    : vpm(normalized_point_map(tm, CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                                      get_const_property_map(CGAL::vertex_point, tm)))),
-      fim(CGAL::get_initialized_face_index_map(tm, np))
-  {
-    const GT gt = CGAL::parameters::choose_parameter<GT>(CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits));
-    check_triangle_mesh(tm, vpm, gt, np);
-    basis = face_bases(tm, vpm, fim);
-  }
-};
-
 // frames_from_gradient() on a mesh already checked, with its setup.
 template <class TriangleMesh, class NP, class VertexScalarMap, class FaceFrameMap>
-Frame_field_report gradient_frames(const TriangleMesh& tm, const Builder_setup<TriangleMesh, NP>& S,
+Frame_field_report gradient_frames(const TriangleMesh& tm, const Mesh_setup<TriangleMesh, NP>& S,
                                    const VertexScalarMap& f, FaceFrameMap frames, const NP& np)
 {
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
@@ -121,7 +101,7 @@ Frame_field_report gradient_frames(const TriangleMesh& tm, const Builder_setup<T
       dir[i] = g.normalized();
   }
   return write_unit_frames(tm, S.fim, S.basis, dir, frames,
-                           static_cast<const typename Builder_setup<TriangleMesh, NP>::Vector_3*>(nullptr));
+                           static_cast<const typename Mesh_setup<TriangleMesh, NP>::Vector_3*>(nullptr));
 }
 
 } // namespace internal
@@ -145,7 +125,7 @@ template <class TriangleMesh, class VertexScalarMap, class FaceFrameMap,
 Frame_field_report frames_from_gradient(const TriangleMesh& tm, const VertexScalarMap& f, FaceFrameMap frames,
                                         const NamedParameters& np = CGAL::parameters::default_values())
 {
-  const internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
+  const internal::Mesh_setup<TriangleMesh, NamedParameters> S(tm, np);
   return internal::gradient_frames(tm, S, f, frames, np);
 }
 
@@ -183,7 +163,7 @@ Frame_field_report height_frame_field(const TriangleMesh& tm, Axis axis, FaceFra
       [vpm, a](vertex_descriptor v) { return internal::to_vec3(get(vpm, v))[a]; });
     return frames_from_gradient(tm, height, frames, np);
   }
-  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np); // checks the mesh first
+  internal::Mesh_setup<TriangleMesh, NamedParameters> S(tm, np); // checks the mesh first
   internal::Stage_clock clock;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   std::vector<double> z(num_vertices(tm), 0.0);
@@ -209,7 +189,7 @@ template <class TriangleMesh, class FaceFrameMap,
 Frame_field_report rotation_frame_field(const TriangleMesh& tm, Axis axis, FaceFrameMap frames,
                                         const NamedParameters& np = CGAL::parameters::default_values())
 {
-  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
+  internal::Mesh_setup<TriangleMesh, NamedParameters> S(tm, np);
   internal::Vec3 lo = S.basis[0].p[0], hi = lo;
   for(const auto& B : S.basis)
     for(const auto& p : B.p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }

@@ -20,6 +20,72 @@ namespace Quad_cover {
 /// The matching `r = p mod 4` (in 0..3) of a period jump `p` given in quarter turns.
 inline int matching(int period_jump) { return ((period_jump % 4) + 4) % 4; }
 
+namespace internal {
+
+// θ_f, the angle of K0 in the face's basis, by face index (in parallel: each face writes only
+// its own entry; the first error in face order is thrown).
+template <class TriangleMesh, class Setup, class FaceFrameMap>
+std::vector<double> frame_angles(const TriangleMesh& tm, const Setup& S, const FaceFrameMap& frames)
+{
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  std::vector<double> theta(num_faces(tm));
+  const std::vector<face_descriptor> all_faces(faces(tm).begin(), faces(tm).end());
+  parallel_for(all_faces.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
+    for(std::size_t k = first; k < last; ++k)
+    {
+      const face_descriptor f = all_faces[k];
+      const std::size_t i = get(S.fim, f);
+      const Vec3 k0 = S.basis[i].project(to_vec3(get(frames, f).k0));
+      if(!is_finite(k0) || k0.norm() == 0)
+        throw Invalid_input(name("face", f, S.fim) + ": its frame vector K0 is zero, not finite or normal to the face");
+      theta[i] = S.basis[i].angle_of(k0);
+    }
+  });
+  return theta;
+}
+
+// parameters::period_jump_map(): the caller's jumps, checked antisymmetric, by halfedge index.
+template <class TriangleMesh, class Setup, class GivenJumps>
+std::vector<int> given_period_jumps(const TriangleMesh& tm, const Setup& S, const GivenJumps& given)
+{
+  std::vector<int> p(num_halfedges(tm), 0);
+  for(auto e : edges(tm))
+  {
+    const auto h = halfedge(e, tm);
+    if(is_border_edge(h, tm)) continue;
+    const int a = get(given, h), b = get(given, opposite(h, tm));
+    if(a != -b)
+      throw Invalid_input(edge_name(h, tm, S.vim) + ": the given period jumps " + std::to_string(a) + ", " +
+                          std::to_string(b) + " are not opposite");
+    p[get(S.him, h)] = a;
+    p[get(S.him, opposite(h, tm))] = b;
+  }
+  return p;
+}
+
+// p_ij from the frame rotation `delta` across the edge, in quarter turns: the nearest multiple
+// of 4/N, or with given matchings r_ij, r_ji the nearest integer ≡ r_ij (mod 4).
+template <class Halfedge, class TriangleMesh, class Setup, class GivenMatchings>
+int period_jump_of(double delta, int N, Halfedge h, const TriangleMesh& tm, const Setup& S,
+                   const GivenMatchings* given_r)
+{
+  if(!given_r)
+  {
+    const int step = 4 / N; // quarter turns per symmetry step
+    return step * int(std::lround(delta / step));
+  }
+  const int r = get(*given_r, h), r_opp = get(*given_r, opposite(h, tm));
+  if(r < 0 || r > 3 || matching(r + r_opp) != 0)
+  {
+    std::ostringstream s;
+    s << edge_name(h, tm, S.vim) << ": the given matchings " << r << ", " << r_opp << " are not in 0..3 or not opposite mod 4";
+    throw Invalid_input(s.str());
+  }
+  return r + 4 * int(std::lround((delta - r) / 4));
+}
+
+} // namespace internal
+
 /// \ingroup PkgQuadCoverRef
 /// Computes the period jump `p_ij` of every interior edge, in quarter turns, and writes it on
 /// both halfedges: on `h` it is the jump from `face(h)` = i to `face(opposite(h))` = j,
@@ -32,16 +98,22 @@ inline int matching(int period_jump) { return ((period_jump % 4) + 4) % 4; }
 /// integer nearest to `(θ_i + κ_ij − θ_j)/(π/2)` among those `≡ r_ij (mod 4)`, and the symmetry
 /// order is not used. With `parameters::period_jump_map()` the jumps are copied as they are.
 ///
+/// The symmetry order `N` is the one the frames carry (`Frame::symmetry_order`, written by the
+/// builders), so that a gradient field is read as one without being told.
+/// `parameters::symmetry_order()` overrides it with a multiple of it: a vector field may be
+/// read as a line or cross field, a cross field never as a vector field.
+///
 /// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
 /// \tparam PeriodJumpMap a `WritablePropertyMap` from halfedges to `int`
 /// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
 /// \param frames the frame of each face
 /// \param period_jumps receives the period jump of each halfedge, in quarter turns
 /// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `halfedge_index_map`,
-///        `parameters::symmetry_order()` (default 4), `parameters::matching_map()`,
+///        `parameters::symmetry_order()` (default: the frames'), `parameters::matching_map()`,
 ///        `parameters::period_jump_map()`
 /// \throws Invalid_input if the mesh is invalid, a frame vector `K0` is zero or not finite, the
-///         symmetry order is not 1, 2 or 4, or a given matching is not in 0..3 or not
+///         frames' symmetry orders differ or one is not 1, 2 or 4, the given symmetry order is
+///         not a multiple of the frames', or a given matching is not in 0..3 or not
 ///         antisymmetric (`r_ji ≠ −r_ij mod 4`), or given period jumps are not antisymmetric;
 ///         the message names the face or edge
 template <class TriangleMesh, class FaceFrameMap, class PeriodJumpMap,
@@ -49,98 +121,42 @@ template <class TriangleMesh, class FaceFrameMap, class PeriodJumpMap,
 void compute_period_jumps(const TriangleMesh& tm, const FaceFrameMap& frames, PeriodJumpMap period_jumps,
                           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
-  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   using edge_descriptor = typename boost::graph_traits<TriangleMesh>::edge_descriptor;
+  const internal::Mesh_setup<TriangleMesh, NamedParameters> S(tm, np);
+  const int N = internal::field_symmetry_order(tm, frames, S.fim, np);
+  const std::vector<double> theta = internal::frame_angles(tm, S, frames);
 
-  const auto vpm = internal::normalized_point_map(tm, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm)));
-  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
-  internal::check_triangle_mesh(tm, vpm, gt, np);
-  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  const int N = choose_parameter(get_parameter(np, internal_np::symmetry_order), 4);
-  internal::check_symmetry_order(N);
-  constexpr bool given = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::matching_map_t>::value;
-  const auto given_r = choose_parameter(get_parameter(np, internal_np::matching_map),
-                                        CGAL::Constant_property_map<halfedge_descriptor, int>(0));
-
-  // θ_f and the face bases, once per face.
-  const std::vector<internal::Face_basis> basis = internal::face_bases(tm, vpm, fim);
-  std::vector<double> theta(num_faces(tm));
-  // (in parallel: each face writes only its own entry; the first error in face order is thrown)
-  const std::vector<face_descriptor> all_faces(faces(tm).begin(), faces(tm).end());
-  internal::parallel_for(all_faces.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
-    for(std::size_t k = first; k < last; ++k)
-    {
-      const face_descriptor f = all_faces[k];
-      const std::size_t i = get(fim, f);
-      const internal::Vec3 k0 = basis[i].project(internal::to_vec3(get(frames, f).k0));
-      if(!internal::is_finite(k0) || k0.norm() == 0)
-        throw Invalid_input(internal::name("face", f, fim) + ": its frame vector K0 is zero, not finite or normal to the face");
-      theta[i] = basis[i].angle_of(k0);
-    }
-  });
-
-  std::vector<int> p(num_halfedges(tm), 0);
+  std::vector<int> p;
   if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::period_jump_map_t>::value)
+    p = internal::given_period_jumps(tm, S, CGAL::parameters::get_parameter(np, internal_np::period_jump_map));
+  else
   {
-    const auto given_p = get_parameter(np, internal_np::period_jump_map);
-    for(auto e : edges(tm))
-    {
-      const halfedge_descriptor h = halfedge(e, tm);
-      if(is_border_edge(h, tm)) continue;
-      const int a = get(given_p, h), b = get(given_p, opposite(h, tm));
-      if(a != -b)
-        throw Invalid_input(internal::edge_name(h, tm, vim) + ": the given period jumps " + std::to_string(a) + ", " +
-                            std::to_string(b) + " are not opposite");
-      p[get(him, h)] = a;
-      p[get(him, opposite(h, tm))] = b;
-    }
-    for(auto h : halfedges(tm)) put(period_jumps, h, p[get(him, h)]);
-    return;
+    constexpr bool given = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::matching_map_t>::value;
+    const auto given_r = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::matching_map),
+                                                            CGAL::Constant_property_map<halfedge_descriptor, int>(0));
+    auto basis_of = [&](auto f) -> const internal::Face_basis& { return S.basis_of(f); };
+    p.assign(num_halfedges(tm), 0);
+    // (in parallel: each edge writes only its own two halfedges)
+    const std::vector<edge_descriptor> all_edges(edges(tm).begin(), edges(tm).end());
+    internal::parallel_for(all_edges.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
+      for(std::size_t k = first; k < last; ++k)
+      {
+        const halfedge_descriptor h = halfedge(all_edges[k], tm);
+        if(is_border_edge(h, tm)) continue;
+        const std::size_t i = get(S.fim, face(h, tm)), j = get(S.fim, face(opposite(h, tm), tm));
+        const double kappa = internal::transport_angle(h, tm, S.vpm, S.him, basis_of);
+        const double delta = (theta[i] + kappa - theta[j]) / (CGAL_PI / 2); // in quarter turns
+        if(!std::isfinite(delta))
+          throw Numerical_failure(internal::edge_name(h, tm, S.vim) + ": the frame rotation across it is not finite");
+        const int pij = internal::period_jump_of(delta, N, h, tm, S, given ? &given_r : nullptr);
+        p[get(S.him, h)] = pij;
+        p[get(S.him, opposite(h, tm))] = -pij; // never rounded twice: p_ji = −p_ij exactly
+      }
+    });
   }
-  auto basis_of = [&](auto f) -> const internal::Face_basis& { return basis[get(fim, f)]; };
-  const double quarter = CGAL_PI / 2;
-  // (in parallel: each edge writes only its own two halfedges)
-  const std::vector<edge_descriptor> all_edges(edges(tm).begin(), edges(tm).end());
-  internal::parallel_for(all_edges.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
-    for(std::size_t k = first; k < last; ++k)
-    {
-      const halfedge_descriptor h = halfedge(all_edges[k], tm);
-      if(is_border_edge(h, tm)) continue;
-      const std::size_t i = get(fim, face(h, tm)), j = get(fim, face(opposite(h, tm), tm));
-      const double kappa = internal::transport_angle(h, tm, vpm, him, basis_of);
-      const double delta = (theta[i] + kappa - theta[j]) / quarter; // in quarter turns
-      if(!std::isfinite(delta))
-        throw Numerical_failure(internal::edge_name(h, tm, vim) + ": the frame rotation across it is not finite");
-      int pij;
-      if(given)
-      {
-        const int r = get(given_r, h), r_opp = get(given_r, opposite(h, tm));
-        if(r < 0 || r > 3 || matching(r + r_opp) != 0)
-        {
-          std::ostringstream s;
-          s << internal::edge_name(h, tm, vim) << ": the given matchings " << r << ", " << r_opp << " are not in 0..3 or not opposite mod 4";
-          throw Invalid_input(s.str());
-        }
-        pij = r + 4 * int(std::lround((delta - r) / 4));
-      }
-      else
-      {
-        const int step = 4 / N; // quarter turns per symmetry step
-        pij = step * int(std::lround(delta / step));
-      }
-      p[get(him, h)] = pij;
-      p[get(him, opposite(h, tm))] = -pij; // never rounded twice: p_ji = −p_ij exactly
-    }
-  });
   for(auto h : halfedges(tm))
-    put(period_jumps, h, p[get(him, h)]);
+    put(period_jumps, h, p[get(S.him, h)]);
 }
 
 } // namespace Quad_cover

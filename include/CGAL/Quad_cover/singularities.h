@@ -9,6 +9,8 @@
 #include <CGAL/Quad_cover/internal/geometry.h>
 #include <CGAL/Quad_cover/internal/parallel_for.h>
 
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -48,6 +50,37 @@ struct Singularity
   Singularity_class kind() const { return singularity_class(quarter_index); }
 };
 
+namespace internal {
+
+// 4·ind(v) and Σ r_ij mod 4 of one interior vertex (DESIGN §1): the angle defect with the
+// transport angles gives the integer W, ind(v) = W + Σ p_ij / 4 exactly. Numerical_failure
+// when the connection's winding is not close to an integer.
+template <class TriangleMesh, class Setup, class PeriodJumpMap>
+std::pair<int, int> vertex_index(typename boost::graph_traits<TriangleMesh>::vertex_descriptor v,
+                                 const TriangleMesh& tm, const Setup& S, const PeriodJumpMap& period_jumps)
+{
+  auto basis_of = [&](auto f) -> const Face_basis& { return S.basis_of(f); };
+  double angle_sum = 0, kappa_sum = 0;
+  int p_sum = 0, r_sum = 0;
+  // h points to v; crossing edge(h) from face(h) to face(opposite(h)) turns counter-clockwise
+  // about v.
+  for(auto h : CGAL::halfedges_around_target(v, tm))
+  {
+    angle_sum += corner_angle(h, tm, S.vpm);
+    kappa_sum += transport_angle(h, tm, S.vpm, S.him, basis_of);
+    p_sum += get(period_jumps, h);
+    r_sum += matching(get(period_jumps, h));
+  }
+  const double w = (2 * CGAL_PI - angle_sum - kappa_sum) / (2 * CGAL_PI);
+  const long W = std::lround(w);
+  if(!(std::abs(w - double(W)) < 0.25))
+    throw Numerical_failure(name("vertex", v, S.vim) +
+                            ": angle defect and transport angles disagree (the connection is not well defined there)");
+  return {int(4 * W + p_sum), matching(r_sum)};
+}
+
+} // namespace internal
+
 /// \ingroup PkgQuadCoverRef
 /// Computes the index of every interior vertex `v` from the period jumps, exactly:
 /// `4·ind(v) = 4·W_v + Σ_k p_k`, with `W_v = round((K_v − Σ_k κ_k) / 2π)`, `K_v` the angle defect
@@ -71,64 +104,28 @@ std::vector<Singularity<typename boost::graph_traits<TriangleMesh>::vertex_descr
 compute_singularities(const TriangleMesh& tm, const PeriodJumpMap& period_jumps,
                       const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-
-  const auto vpm = internal::normalized_point_map(tm, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                    get_const_property_map(CGAL::vertex_point, tm)));
-  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
-  internal::check_triangle_mesh(tm, vpm, gt, np);
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
-
+  const internal::Mesh_setup<TriangleMesh, NamedParameters> S(tm, np);
   for(auto e : edges(tm))
   {
     const auto h = halfedge(e, tm);
     if(get(period_jumps, h) != -get(period_jumps, opposite(h, tm)))
-      throw Invalid_input(internal::edge_name(h, tm, vim) + ": its period jumps are not opposite (p_ji ≠ −p_ij)");
+      throw Invalid_input(internal::edge_name(h, tm, S.vim) + ": its period jumps are not opposite (p_ji ≠ −p_ij)");
   }
-
-  const std::vector<internal::Face_basis> basis = internal::face_bases(tm, vpm, fim);
-
-  auto basis_of = [&](auto f) -> const internal::Face_basis& { return basis[get(fim, f)]; };
   // the vertex indices in parallel (each vertex writes only its own entries)
   const std::vector<vertex_descriptor> all(vertices(tm).begin(), vertices(tm).end());
   std::vector<int> quarter(all.size(), 0), turn(all.size(), 0); // 4·ind(v), Σ r_ij mod 4
   internal::parallel_for(all.size(), 4096, [&](std::size_t first, std::size_t last, std::size_t) {
     for(std::size_t i = first; i < last; ++i)
-    {
-      const vertex_descriptor v = all[i];
-      if(internal::is_isolated(v, tm) || is_border(v, tm)) continue;
-      double angle_sum = 0, kappa_sum = 0;
-      int p_sum = 0, r_sum = 0;
-      // h points to v; crossing edge(h) from face(h) to face(opposite(h)) turns counter-clockwise
-      // about v.
-      for(auto h : CGAL::halfedges_around_target(v, tm))
-      {
-        angle_sum += internal::corner_angle(h, tm, vpm);
-        kappa_sum += internal::transport_angle(h, tm, vpm, him, basis_of);
-        p_sum += get(period_jumps, h);
-        r_sum += matching(get(period_jumps, h));
-      }
-      const double w = (2 * CGAL_PI - angle_sum - kappa_sum) / (2 * CGAL_PI);
-      const long W = std::lround(w);
-      if(!(std::abs(w - double(W)) < 0.25))
-        throw Numerical_failure(internal::name("vertex", v, vim) +
-                                ": angle defect and transport angles disagree (the connection is not well defined there)");
-      quarter[i] = int(4 * W + p_sum);
-      turn[i] = matching(r_sum);
-    }
+      if(!internal::is_isolated(all[i], tm) && !is_border(all[i], tm))
+        std::tie(quarter[i], turn[i]) = internal::vertex_index(all[i], tm, S, period_jumps);
   });
   std::vector<Singularity<vertex_descriptor>> result;
   for(std::size_t i = 0; i < all.size(); ++i)
     if(quarter[i] != 0) result.push_back({all[i], quarter[i], turn[i]});
-  constexpr bool wants_map = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::singularity_index_map_t>::value;
-  if constexpr(wants_map)
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::singularity_index_map_t>::value)
   {
-    auto out = get_parameter(np, internal_np::singularity_index_map);
+    auto out = CGAL::parameters::get_parameter(np, internal_np::singularity_index_map);
     for(std::size_t i = 0; i < all.size(); ++i) put(out, all[i], quarter[i]);
   }
   return result;

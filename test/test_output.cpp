@@ -3,6 +3,8 @@
 #define BOOST_TEST_MODULE quad_cover_output
 #include "test_util.h"
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
 #include <boost/gil.hpp>
 #include <boost/gil/extension/io/png.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -260,7 +262,7 @@ BOOST_AUTO_TEST_CASE(png_render_decodes_and_shows_the_vortex)
     // The pole is at the image centre; the sphere's radius is 0.46 h.
     // Several circles, as one may run along a cell border: the fewest flips count.
     flips[extended] = std::size_t(-1);
-    for(double f : {0.15, 0.2, 0.3, 0.35}) flips[extended] = std::min(flips[extended], flips_on_circle(v, w / 2.0, h / 2.0, f * 0.46 * h));
+    for(double f : {0.15, 0.2, 0.3, 0.35}) flips[extended] = (std::min)(flips[extended], flips_on_circle(v, w / 2.0, h / 2.0, f * 0.46 * h));
   }
   BOOST_TEST_MESSAGE("checker flips around the pole: classic " << flips[0] << ", extended " << flips[1]);
   BOOST_CHECK_GE(flips[1], 24u); // the period of v around the pole (38 here): one cell per unit
@@ -376,6 +378,28 @@ BOOST_AUTO_TEST_CASE(output_file_policy)
   const fs::path big = dir / "big.obj";
   BOOST_CHECK_THROW(QC::write_tessellated_obj(big.string(), S.m, S.uv, QC::parameters::tessellation_level(1024)), QC::Invalid_input);
   BOOST_CHECK(!fs::exists(big) && !fs::exists(dir / "big.obj.part"));
+}
+
+// Genericity: a uv map of exact points (Exact_predicates_exact_constructions_kernel) gives the
+// same OBJ as the double map it was copied from.
+BOOST_AUTO_TEST_CASE(obj_with_exact_uv_map)
+{
+  using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+  const Solved_sphere& S = extended_sphere();
+  Mesh m = S.m;
+  const UV uv = m.property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+  auto exact_uv = m.add_property_map<halfedge_descriptor, EK::Point_2>("h:exact_uv", EK::Point_2(0, 0)).first;
+  for(auto h : halfedges(m)) exact_uv[h] = EK::Point_2(uv[h].x(), uv[h].y());
+  std::ostringstream from_double, from_exact;
+  QC::write_obj(from_double, m, uv);
+  QC::write_obj(from_exact, m, exact_uv);
+  BOOST_CHECK_GT(from_double.str().size(), 100u);
+  BOOST_CHECK(from_exact.str() == from_double.str());
+  const std::string path = out_path("sphere_exact_uv.obj");
+  QC::write_obj(path, m, exact_uv);
+  const Obj o = read_obj(path);
+  BOOST_CHECK_EQUAL(o.f.size(), num_faces(m));
+  BOOST_CHECK_GT(o.vt.size(), 0u);
 }
 
 // Genericity: a mesh with a vertex point map given explicitly (here the mesh's own, scaled

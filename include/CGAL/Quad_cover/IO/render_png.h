@@ -9,6 +9,7 @@
 #include <CGAL/Quad_cover/errors.h>
 #include <CGAL/Quad_cover/evaluate.h>
 #include <CGAL/Quad_cover/parameters.h>
+#include <CGAL/Quad_cover/internal/mesh_checks.h>
 #include <CGAL/Quad_cover/internal/output_faces.h>
 #include <CGAL/Quad_cover/internal/png_image.h>
 
@@ -72,6 +73,338 @@ inline int texture_class(Texture_pattern pattern, double u, double v, double lin
   return ((long long)std::floor(u) + (long long)std::floor(v)) % 2 == 0 ? 2 : 1;
 }
 
+// The options of render_png(), checked: the image size, the samples per pixel side, the texture
+// and what is drawn over it.
+struct Render_options
+{
+  std::array<int, 2> size{{800, 600}};
+  int ss = 2; // samples per pixel side
+  Texture_pattern pattern = Texture_pattern::checker_grid;
+  bool marks = false;
+  bool edges = false;
+};
+
+template <class NamedParameters>
+Render_options render_options(const NamedParameters& np, const char* who)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Render_options o;
+  o.size = choose_parameter(get_parameter(np, internal_np::image_size), std::array<int, 2>{{800, 600}});
+  const bool ss_given = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::supersampling_t>::value;
+  o.ss = choose_parameter(get_parameter(np, internal_np::supersampling), 2);
+  o.pattern = choose_parameter(get_parameter(np, internal_np::texture_pattern), Texture_pattern::checker_grid);
+  o.marks = choose_parameter(get_parameter(np, internal_np::mark_singularities), false);
+  o.edges = choose_parameter(get_parameter(np, internal_np::draw_edges), false);
+  const std::array<int, 2>& size = o.size;
+  if(size[0] < 1 || size[1] < 1 || size[0] > 16384 || size[1] > 16384)
+    throw Invalid_input(std::string(who) + ": the image size must be 1 to 16384 pixels in each direction, not " +
+                        std::to_string(size[0]) + " x " + std::to_string(size[1]));
+  if(o.ss < 1 || o.ss > 4) throw Invalid_input(std::string(who) + ": the supersampling factor must be 1 to 4, not " + std::to_string(o.ss));
+  // At most 2^27 samples (about 3.5 GiB of buffers): the default supersampling is lowered to fit.
+  const double max_samples = double(1 << 27);
+  if(!ss_given && double(size[0]) * size[1] * o.ss * o.ss > max_samples) o.ss = 1;
+  if(double(size[0]) * size[1] * o.ss * o.ss > max_samples)
+    throw Invalid_input(std::string(who) + ": " + std::to_string(size[0]) + " x " + std::to_string(size[1]) + " pixels with " +
+                        std::to_string(o.ss) + " x " + std::to_string(o.ss) + " samples each exceed 2^27 samples; lower the size or the supersampling");
+  return o;
+}
+
+// The orthographic view: the unit direction `eye` towards the viewer, the screen basis `right`,
+// `up`, and the fit of the projected surface into the `W × H` samples.
+struct Render_view
+{
+  std::array<double, 3> eye{{0, 0, 0}}, right{{0, 0, 0}}, up{{0, 0, 0}};
+  int W = 0, H = 0;
+  double extent = 0; // the larger side of the projected surface, in model units
+  double scale = 1, cx = 0, cy = 0;
+
+  // (x, y) in samples, y downwards; the depth -eye·p, smaller in front
+  Point3d project(const Point3d& p) const
+  {
+    return {{0.5 * W + scale * (dot(p, right) - cx), 0.5 * H - scale * (dot(p, up) - cy), -dot(p, eye)}};
+  }
+};
+
+// The bounding box {lo, hi} of the vertices that belong to a face (isolated ones are not drawn).
+template <class PolygonMesh, class VertexPointMap>
+std::array<Point3d, 2> drawn_bounding_box(const PolygonMesh& pm, const VertexPointMap& vpm, const char* who)
+{
+  Point3d lo{{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
+  Point3d hi{{-lo[0], -lo[1], -lo[2]}};
+  for(auto v : vertices(pm))
+  {
+    if(is_isolated(v, pm)) continue; // belongs to no face: not drawn
+    const Point3d p = point_at(vpm, v);
+    if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw Invalid_input(std::string(who) + ": a vertex has a coordinate that is not finite");
+    for(int c = 0; c < 3; ++c) { lo[c] = (std::min)(lo[c], p[c]); hi[c] = (std::max)(hi[c], p[c]); }
+  }
+  return {{lo, hi}};
+}
+
+// The view direction and the screen basis.
+template <class NamedParameters>
+void choose_view_direction(Render_view& view, const std::array<Point3d, 2>& box, const NamedParameters& np, const char* who)
+{
+  const Point3d& lo = box[0];
+  const Point3d& hi = box[1];
+  // Without a view direction: from the side of the shortest extent `a` (z on ties), tilted.
+  const bool automatic_view = CGAL::parameters::is_default_parameter<NamedParameters, internal_np::view_direction_t>::value;
+  int a = 2;
+  for(int c : {0, 1}) if(hi[c] - lo[c] < hi[a] - lo[a] - 1e-9 * (hi[a] - lo[a])) a = c;
+  std::array<double, 3> eye{{0, 0, 0}}, up_hint{{0, 0, 0}};
+  if(automatic_view)
+  {
+    eye[a] = 1.0; eye[(a + 2) % 3] = 0.5; eye[(a + 1) % 3] = -0.45;
+    up_hint[a] = 1; // the axis seen from appears vertical
+  }
+  else
+  {
+    eye = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::view_direction),
+                                             std::array<double, 3>{{0, 0, 1}});
+    up_hint = {{0, 0, 1}};
+  }
+  const double eye_norm = std::sqrt(dot(eye, eye));
+  if(!std::isfinite(eye_norm) || !(eye_norm > 0)) throw Invalid_input(std::string(who) + ": the view direction must be a non-zero finite vector");
+  view.eye = normalized(eye);
+  // Screen basis: `right` horizontal, `up` the projection of `up_hint` (y when looking along z).
+  if(!automatic_view && std::abs(view.eye[2]) > 0.9) up_hint = {{0, 1, 0}};
+  view.right = normalized(cross(up_hint, view.eye));
+  view.up = cross(view.eye, view.right);
+}
+
+// Fit the projected surface into the image with a margin.
+template <class PolygonMesh, class VertexPointMap>
+void fit_view(Render_view& view, const PolygonMesh& pm, const VertexPointMap& vpm, const Render_options& options)
+{
+  const int W = options.size[0] * options.ss, H = options.size[1] * options.ss;
+  double xmin = std::numeric_limits<double>::max(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  for(auto v : vertices(pm))
+  {
+    if(is_isolated(v, pm)) continue;
+    const Point3d p = point_at(vpm, v);
+    const double x = dot(p, view.right), y = dot(p, view.up);
+    xmin = (std::min)(xmin, x); xmax = (std::max)(xmax, x); ymin = (std::min)(ymin, y); ymax = (std::max)(ymax, y);
+  }
+  view.W = W;
+  view.H = H;
+  view.extent = (std::max)({xmax - xmin, ymax - ymin, 1e-300});
+  view.scale = 0.92 * (std::min)(W / (std::max)(xmax - xmin, view.extent * 1e-6), H / (std::max)(ymax - ymin, view.extent * 1e-6));
+  view.cx = 0.5 * (xmin + xmax);
+  view.cy = 0.5 * (ymin + ymax);
+}
+
+// Bounding box, and the view.
+template <class PolygonMesh, class VertexPointMap, class NamedParameters>
+Render_view render_view(const PolygonMesh& pm, const VertexPointMap& vpm, const NamedParameters& np, const Render_options& options,
+                        const char* who)
+{
+  Render_view view;
+  choose_view_direction(view, drawn_bounding_box(pm, vpm, who), np, who);
+  fit_view(view, pm, vpm, options);
+  return view;
+}
+
+// Pass 1, over the faces: depth buffer of (depth, face, two barycentric coordinates), and per
+// face (numbered in the order of `faces()`) its shade, grid line half widths (2 per face) and,
+// with edges drawn, edge heights (3 per face, in samples).
+template <class FaceDescriptor>
+struct Sample_buffer
+{
+  static constexpr std::uint32_t no_face = std::uint32_t(-1);
+  std::vector<float> depth;
+  std::vector<std::uint32_t> face_of;
+  std::vector<std::array<float, 2>> bary;
+  std::vector<FaceDescriptor> face_list;
+  std::vector<float> shade, line_width, edge_height;
+};
+
+// Grid lines about one output pixel wide: half widths in parameter units from the face's
+// screen-space gradients of u and v (for a quad, of the linear map on (p, a_k, a_{k+1}) with
+// p at the middle of q_k and q_{k+1}), at most 0.2 units.
+template <class PolygonMesh, class UVMap>
+void push_grid_line_widths(std::vector<float>& line_width, const PolygonMesh& pm, const UVMap& uv, const Face_triangle<PolygonMesh>& t,
+                           const std::array<Point3d, 3>& S, double area, int ss)
+{
+  Point2d T[3] = {uv_at(uv, t.corner[0]), uv_at(uv, t.corner[1]), uv_at(uv, t.corner[2])};
+  if(t.is_quad())
+  {
+    const Point2d D = uv_at(uv, prev(t.quad_inner, pm));
+    T[0] = {{0.5 * (T[0][0] + D[0]), 0.5 * (T[0][1] + D[1])}};
+  }
+  for(int c = 0; c < 2; ++c)
+  {
+    double w = 0.2;
+    if(std::abs(area) > 1e-12)
+    {
+      const double gx = ((T[1][c] - T[0][c]) * (S[2][1] - S[0][1]) - (T[2][c] - T[0][c]) * (S[1][1] - S[0][1])) / area;
+      const double gy = ((T[2][c] - T[0][c]) * (S[1][0] - S[0][0]) - (T[1][c] - T[0][c]) * (S[2][0] - S[0][0])) / area;
+      w = (std::min)(0.2, 0.6 * ss * std::sqrt(gx * gx + gy * gy));
+    }
+    line_width.push_back(float(w));
+  }
+}
+
+// The distance from vertex i to the opposite edge, so that b_i · h_i is the distance to that edge.
+inline void push_edge_heights(std::vector<float>& edge_height, const std::array<Point3d, 3>& S, double area)
+{
+  for(int i = 0; i < 3; ++i)
+  {
+    const Point3d& A = S[(i + 1) % 3];
+    const Point3d& B = S[(i + 2) % 3];
+    const double len = std::hypot(B[0] - A[0], B[1] - A[1]);
+    edge_height.push_back(len > 0 ? float(std::abs(area) / len) : 0.f);
+  }
+}
+
+// The samples of the screen triangle `S` (of twice the signed area `area`) nearer than what the
+// buffer holds become face `id`'s.
+template <class FaceDescriptor>
+void rasterize_triangle(Sample_buffer<FaceDescriptor>& buffer, const std::array<Point3d, 3>& S, double area, std::uint32_t id, int W, int H)
+{
+  const int x0 = (std::max)(0, int(std::floor((std::min)({S[0][0], S[1][0], S[2][0]}))));
+  const int x1 = (std::min)(W - 1, int(std::ceil((std::max)({S[0][0], S[1][0], S[2][0]}))));
+  const int y0 = (std::max)(0, int(std::floor((std::min)({S[0][1], S[1][1], S[2][1]}))));
+  const int y1 = (std::min)(H - 1, int(std::ceil((std::max)({S[0][1], S[1][1], S[2][1]}))));
+  const double inv = 1 / area;
+  for(int y = y0; y <= y1; ++y)
+    for(int x = x0; x <= x1; ++x)
+    {
+      const double px = x + 0.5, py = y + 0.5;
+      // barycentric coordinates from the edge functions
+      const double b0 = ((S[1][0] - px) * (S[2][1] - py) - (S[2][0] - px) * (S[1][1] - py)) * inv;
+      const double b1 = ((S[2][0] - px) * (S[0][1] - py) - (S[0][0] - px) * (S[2][1] - py)) * inv;
+      const double b2 = 1 - b0 - b1;
+      const double eps = -1e-9;
+      if(b0 < eps || b1 < eps || b2 < eps) continue;
+      const float z = float(b0 * S[0][2] + b1 * S[1][2] + b2 * S[2][2]);
+      const std::size_t k = std::size_t(y) * std::size_t(W) + std::size_t(x);
+      if(z < buffer.depth[k])
+      {
+        buffer.depth[k] = z;
+        buffer.face_of[k] = id;
+        buffer.bary[k] = {{float(b0), float(b1)}};
+      }
+    }
+}
+
+template <class PolygonMesh, class UVMap, class VertexPointMap>
+Sample_buffer<typename boost::graph_traits<PolygonMesh>::face_descriptor>
+rasterize_faces(const PolygonMesh& pm, const UVMap& uv, const VertexPointMap& vpm, const Render_view& view, const Render_options& options,
+                const char* who)
+{
+  const std::size_t npix = std::size_t(view.W) * std::size_t(view.H);
+  Sample_buffer<typename boost::graph_traits<PolygonMesh>::face_descriptor> buffer;
+  buffer.depth.assign(npix, std::numeric_limits<float>::infinity());
+  buffer.face_of.assign(npix, buffer.no_face);
+  buffer.bary.resize(npix);
+  buffer.face_list.reserve(num_faces(pm));
+  buffer.shade.reserve(num_faces(pm));
+  std::size_t number = 0;
+  for(auto f : faces(pm))
+  {
+    const auto t = face_triangle(pm, f, number++, who);
+    std::array<Point3d, 3> P, S;
+    for(int i = 0; i < 3; ++i) { P[i] = point_at(vpm, target(t.corner[i], pm)); S[i] = view.project(P[i]); }
+    const std::array<double, 3> n = cross({{P[1][0] - P[0][0], P[1][1] - P[0][1], P[1][2] - P[0][2]}},
+                                          {{P[2][0] - P[0][0], P[2][1] - P[0][1], P[2][2] - P[0][2]}});
+    const double nn = std::sqrt(dot(n, n));
+    const std::uint32_t id = std::uint32_t(buffer.face_list.size());
+    buffer.face_list.push_back(f);
+    buffer.shade.push_back(nn > 0 ? float(0.22 + 0.78 * std::abs(dot(n, view.eye)) / nn) : 0.22f);
+    const double area = (S[1][0] - S[0][0]) * (S[2][1] - S[0][1]) - (S[2][0] - S[0][0]) * (S[1][1] - S[0][1]);
+    push_grid_line_widths(buffer.line_width, pm, uv, t, S, area, options.ss);
+    if(options.edges) push_edge_heights(buffer.edge_height, S, area);
+    if(!(std::abs(area) > 1e-12)) continue; // seen edge-on
+    rasterize_triangle(buffer, S, area, id, view.W, view.H);
+  }
+  return buffer;
+}
+
+// Pass 2, over the samples: texture (eq. of evaluate_uv(): linear or bilinear) and shading, as
+// RGB floats per sample.
+template <class PolygonMesh, class UVMap, class FaceDescriptor>
+std::vector<float> shade_samples(const PolygonMesh& pm, const UVMap& uv, const Sample_buffer<FaceDescriptor>& buffer,
+                                 const Render_options& options)
+{
+  const double tone[4][3] = {{40, 60, 140}, {230, 120, 60}, {250, 245, 235}, {25, 25, 25}}; // line, dark cell, light cell, mesh edge
+  const std::size_t npix = buffer.face_of.size();
+  std::vector<float> big(npix * 3, 255.f);
+  for(std::size_t k = 0; k < npix; ++k)
+  {
+    const std::uint32_t f = buffer.face_of[k];
+    if(f == buffer.no_face) continue;
+    const double b0 = std::clamp(double(buffer.bary[k][0]), 0.0, 1.0), b1 = std::clamp(double(buffer.bary[k][1]), 0.0, 1.0);
+    const std::array<double, 2> t = evaluate_uv(pm, uv, buffer.face_list[f], {{b0, b1, (std::max)(0.0, 1 - b0 - b1)}});
+    int c = texture_class(options.pattern, t[0], t[1], buffer.line_width[2 * f], buffer.line_width[2 * f + 1]);
+    if(options.edges)
+    {
+      const float* e = &buffer.edge_height[3 * std::size_t(f)];
+      const double d = (std::min)({b0 * e[0], b1 * e[1], (std::max)(0.0, 1 - b0 - b1) * e[2]});
+      if(d < 0.5 * options.ss) c = 3;
+    }
+    for(int i = 0; i < 3; ++i) big[3 * k + i] = float(tone[c][i] * buffer.shade[f]);
+  }
+  return big;
+}
+
+// Singularities as dots, where not hidden (the depth test with a tolerance of 1 % of the size).
+template <class PolygonMesh, class UVMap, class NamedParameters>
+void draw_singularity_marks(std::vector<float>& big, Render_report& report, const PolygonMesh& pm, const UVMap& uv, const NamedParameters& np,
+                            const Render_view& view, const std::vector<float>& depth)
+{
+  const int W = view.W, H = view.H;
+  const double tolerance = 0.01 * view.extent; // depths are in model units (x and y in samples)
+  const int radius = (std::max)(2, (std::min)(W, H) / 110);
+  for(const Map_singularity& s : map_singularities(pm, uv, np))
+  {
+    ++report.marks;
+    const Point3d q = view.project(s.point);
+    const int qx = int(std::floor(q[0])), qy = int(std::floor(q[1]));
+    if(qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
+    // visible if nothing in a small window is clearly in front of it
+    const float front = depth[std::size_t(qy) * std::size_t(W) + std::size_t(qx)];
+    if(std::isfinite(front) && front < q[2] - tolerance) continue;
+    ++report.visible_marks;
+    const double colour[3] = {s.quarter_index < 0 ? 30.0 : 220.0, s.quarter_index < 0 ? 90.0 : (s.quarter_index % 4 == 0 ? 20.0 : 150.0),
+                              s.quarter_index < 0 ? 230.0 : 20.0};
+    for(int y = (std::max)(0, qy - radius); y <= (std::min)(H - 1, qy + radius); ++y)
+      for(int x = (std::max)(0, qx - radius); x <= (std::min)(W - 1, qx + radius); ++x)
+      {
+        const int d2 = (x - qx) * (x - qx) + (y - qy) * (y - qy);
+        if(d2 > radius * radius) continue;
+        const bool rim = d2 > (radius - (std::max)(1, radius / 4)) * (radius - (std::max)(1, radius / 4));
+        for(int i = 0; i < 3; ++i) big[3 * (std::size_t(y) * std::size_t(W) + std::size_t(x)) + i] = rim ? 0.f : float(colour[i]);
+      }
+  }
+}
+
+// Box filter down to the image size; counts the pixels whose first sample shows the surface.
+template <class FaceDescriptor>
+Rgb_image box_filter(const std::vector<float>& big, const Sample_buffer<FaceDescriptor>& buffer, const Render_options& options,
+                     std::size_t& covered_pixels)
+{
+  const std::array<int, 2>& size = options.size;
+  const int ss = options.ss, W = size[0] * ss;
+  Rgb_image image(size[0], size[1]);
+  for(int y = 0; y < size[1]; ++y)
+    for(int x = 0; x < size[0]; ++x)
+    {
+      double sum[3] = {0, 0, 0};
+      for(int j = 0; j < ss; ++j)
+        for(int i = 0; i < ss; ++i)
+        {
+          const std::size_t k = std::size_t(y * ss + j) * std::size_t(W) + std::size_t(x * ss + i);
+          covered_pixels += buffer.face_of[k] != buffer.no_face && i == 0 && j == 0;
+          for(int c = 0; c < 3; ++c) sum[c] += big[3 * k + c];
+        }
+      std::uint8_t* p = image.at(x, y);
+      for(int c = 0; c < 3; ++c) p[c] = std::uint8_t(std::lround(std::clamp(sum[c] / (ss * ss), 0.0, 255.0)));
+    }
+  return image;
+}
+
 } // namespace internal
 
 /// \ingroup PkgQuadCoverRef
@@ -114,232 +447,24 @@ template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::paramete
 Render_report render_png(const std::string& path, const PolygonMesh& pm, const UVMap& uv,
                          const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
-  using internal::Point3d;
   const auto start = std::chrono::steady_clock::now();
   const char* who = "render_png()";
-
-  const std::array<int, 2> size = choose_parameter(get_parameter(np, internal_np::image_size), std::array<int, 2>{{800, 600}});
-  const bool ss_given = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::supersampling_t>::value;
-  int ss = choose_parameter(get_parameter(np, internal_np::supersampling), 2);
-  const Texture_pattern pattern = choose_parameter(get_parameter(np, internal_np::texture_pattern), Texture_pattern::checker_grid);
-  const bool marks = choose_parameter(get_parameter(np, internal_np::mark_singularities), false);
-  const bool edges = choose_parameter(get_parameter(np, internal_np::draw_edges), false);
-  if(size[0] < 1 || size[1] < 1 || size[0] > 16384 || size[1] > 16384)
-    throw Invalid_input(std::string(who) + ": the image size must be 1 to 16384 pixels in each direction, not " +
-                        std::to_string(size[0]) + " x " + std::to_string(size[1]));
-  if(ss < 1 || ss > 4) throw Invalid_input(std::string(who) + ": the supersampling factor must be 1 to 4, not " + std::to_string(ss));
-  // At most 2^27 samples (about 3.5 GiB of buffers): the default supersampling is lowered to fit.
-  const double max_samples = double(1 << 27);
-  if(!ss_given && double(size[0]) * size[1] * ss * ss > max_samples) ss = 1;
-  if(double(size[0]) * size[1] * ss * ss > max_samples)
-    throw Invalid_input(std::string(who) + ": " + std::to_string(size[0]) + " x " + std::to_string(size[1]) + " pixels with " +
-                        std::to_string(ss) + " x " + std::to_string(ss) + " samples each exceed 2^27 samples; lower the size or the supersampling");
+  const internal::Render_options options = internal::render_options(np, who);
   if(num_faces(pm) == 0) throw Invalid_input(std::string(who) + ": the mesh has no faces");
   internal::check_faces_and_uv(pm, uv, who);
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, pm));
 
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pm));
-
-  // Bounding box, and the view.
-  Point3d lo{{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
-  Point3d hi{{-lo[0], -lo[1], -lo[2]}};
-  const auto isolated = [&](auto v) { return halfedge(v, pm) == boost::graph_traits<PolygonMesh>::null_halfedge(); };
-  for(auto v : vertices(pm))
-  {
-    if(isolated(v)) continue; // belongs to no face: not drawn
-    const Point3d p = internal::point_at(vpm, v);
-    if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw Invalid_input(std::string(who) + ": a vertex has a coordinate that is not finite");
-    for(int c = 0; c < 3; ++c) { lo[c] = (std::min)(lo[c], p[c]); hi[c] = (std::max)(hi[c], p[c]); }
-  }
-  // Without a view direction: from the side of the shortest extent `a` (z on ties), tilted.
-  const bool automatic_view = CGAL::parameters::is_default_parameter<NamedParameters, internal_np::view_direction_t>::value;
-  int a = 2;
-  for(int c : {0, 1}) if(hi[c] - lo[c] < hi[a] - lo[a] - 1e-9 * (hi[a] - lo[a])) a = c;
-  std::array<double, 3> eye{{0, 0, 0}}, up_hint{{0, 0, 0}};
-  if(automatic_view)
-  {
-    eye[a] = 1.0; eye[(a + 2) % 3] = 0.5; eye[(a + 1) % 3] = -0.45;
-    up_hint[a] = 1; // the axis seen from appears vertical
-  }
-  else
-  {
-    eye = choose_parameter(get_parameter(np, internal_np::view_direction), std::array<double, 3>{{0, 0, 1}});
-    up_hint = {{0, 0, 1}};
-  }
-  const double eye_norm = std::sqrt(internal::dot(eye, eye));
-  if(!std::isfinite(eye_norm) || !(eye_norm > 0)) throw Invalid_input(std::string(who) + ": the view direction must be a non-zero finite vector");
-  eye = internal::normalized(eye);
-  // Screen basis: `right` horizontal, `up` the projection of `up_hint` (y when looking along z).
-  if(!automatic_view && std::abs(eye[2]) > 0.9) up_hint = {{0, 1, 0}};
-  const std::array<double, 3> right = internal::normalized(internal::cross(up_hint, eye));
-  const std::array<double, 3> up = internal::cross(eye, right);
-
-  // Fit the projected surface into the image with a margin.
-  const int W = size[0] * ss, H = size[1] * ss;
-  double xmin = std::numeric_limits<double>::max(), xmax = -xmin, ymin = xmin, ymax = -xmin;
-  for(auto v : vertices(pm))
-  {
-    if(isolated(v)) continue;
-    const Point3d p = internal::point_at(vpm, v);
-    const double x = internal::dot(p, right), y = internal::dot(p, up);
-    xmin = (std::min)(xmin, x); xmax = (std::max)(xmax, x); ymin = (std::min)(ymin, y); ymax = (std::max)(ymax, y);
-  }
-  const double extent = (std::max)({xmax - xmin, ymax - ymin, 1e-300});
-  const double scale = 0.92 * (std::min)(W / (std::max)(xmax - xmin, extent * 1e-6), H / (std::max)(ymax - ymin, extent * 1e-6));
-  const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
-  auto project = [&](const Point3d& p) -> Point3d {
-    return {{0.5 * W + scale * (internal::dot(p, right) - cx), 0.5 * H - scale * (internal::dot(p, up) - cy), -internal::dot(p, eye)}};
-  };
-
-  // Pass 1, over the faces: depth buffer of (depth, face, two barycentric coordinates).
-  const std::size_t npix = std::size_t(W) * std::size_t(H);
-  std::vector<float> depth(npix, std::numeric_limits<float>::infinity());
-  std::vector<std::uint32_t> face_of(npix, std::uint32_t(-1));
-  std::vector<std::array<float, 2>> bary(npix);
-  std::vector<face_descriptor> face_list;
-  std::vector<float> shade, line_width, edge_height; // edge_height: 3 per face, in samples (with edges drawn)
-  face_list.reserve(num_faces(pm));
-  shade.reserve(num_faces(pm));
-  std::size_t number = 0;
-  for(face_descriptor f : faces(pm))
-  {
-    const auto t = internal::face_triangle(pm, f, number++, who);
-    Point3d P[3], S[3];
-    for(int i = 0; i < 3; ++i) { P[i] = internal::point_at(vpm, target(t.corner[i], pm)); S[i] = project(P[i]); }
-    const std::array<double, 3> n = internal::cross({{P[1][0] - P[0][0], P[1][1] - P[0][1], P[1][2] - P[0][2]}},
-                                                   {{P[2][0] - P[0][0], P[2][1] - P[0][1], P[2][2] - P[0][2]}});
-    const double nn = std::sqrt(internal::dot(n, n));
-    const std::uint32_t id = std::uint32_t(face_list.size());
-    face_list.push_back(f);
-    shade.push_back(nn > 0 ? float(0.22 + 0.78 * std::abs(internal::dot(n, eye)) / nn) : 0.22f);
-    const double area = (S[1][0] - S[0][0]) * (S[2][1] - S[0][1]) - (S[2][0] - S[0][0]) * (S[1][1] - S[0][1]);
-    // Grid lines about one output pixel wide: half widths in parameter units from the face's
-    // screen-space gradients of u and v (for a quad, of the linear map on (p, a_k, a_{k+1}) with
-    // p at the middle of q_k and q_{k+1}), at most 0.2 units.
-    {
-      internal::Point2d T[3] = {internal::uv_at(uv, t.corner[0]), internal::uv_at(uv, t.corner[1]), internal::uv_at(uv, t.corner[2])};
-      if(t.is_quad())
-      {
-        const internal::Point2d D = internal::uv_at(uv, prev(t.quad_inner, pm));
-        T[0] = {{0.5 * (T[0][0] + D[0]), 0.5 * (T[0][1] + D[1])}};
-      }
-      for(int c = 0; c < 2; ++c)
-      {
-        double w = 0.2;
-        if(std::abs(area) > 1e-12)
-        {
-          const double gx = ((T[1][c] - T[0][c]) * (S[2][1] - S[0][1]) - (T[2][c] - T[0][c]) * (S[1][1] - S[0][1])) / area;
-          const double gy = ((T[2][c] - T[0][c]) * (S[1][0] - S[0][0]) - (T[1][c] - T[0][c]) * (S[2][0] - S[0][0])) / area;
-          w = (std::min)(0.2, 0.6 * ss * std::sqrt(gx * gx + gy * gy));
-        }
-        line_width.push_back(float(w));
-      }
-    }
-    if(edges) // the distance from vertex i to the opposite edge, so that b_i · h_i is the distance to that edge
-      for(int i = 0; i < 3; ++i)
-      {
-        const Point3d& A = S[(i + 1) % 3];
-        const Point3d& B = S[(i + 2) % 3];
-        const double len = std::hypot(B[0] - A[0], B[1] - A[1]);
-        edge_height.push_back(len > 0 ? float(std::abs(area) / len) : 0.f);
-      }
-    if(!(std::abs(area) > 1e-12)) continue; // seen edge-on
-    const int x0 = (std::max)(0, int(std::floor((std::min)({S[0][0], S[1][0], S[2][0]}))));
-    const int x1 = (std::min)(W - 1, int(std::ceil((std::max)({S[0][0], S[1][0], S[2][0]}))));
-    const int y0 = (std::max)(0, int(std::floor((std::min)({S[0][1], S[1][1], S[2][1]}))));
-    const int y1 = (std::min)(H - 1, int(std::ceil((std::max)({S[0][1], S[1][1], S[2][1]}))));
-    const double inv = 1 / area;
-    for(int y = y0; y <= y1; ++y)
-      for(int x = x0; x <= x1; ++x)
-      {
-        const double px = x + 0.5, py = y + 0.5;
-        // barycentric coordinates from the edge functions
-        const double b0 = ((S[1][0] - px) * (S[2][1] - py) - (S[2][0] - px) * (S[1][1] - py)) * inv;
-        const double b1 = ((S[2][0] - px) * (S[0][1] - py) - (S[0][0] - px) * (S[2][1] - py)) * inv;
-        const double b2 = 1 - b0 - b1;
-        const double eps = -1e-9;
-        if(b0 < eps || b1 < eps || b2 < eps) continue;
-        const float z = float(b0 * S[0][2] + b1 * S[1][2] + b2 * S[2][2]);
-        const std::size_t k = std::size_t(y) * std::size_t(W) + std::size_t(x);
-        if(z < depth[k])
-        {
-          depth[k] = z;
-          face_of[k] = id;
-          bary[k] = {{float(b0), float(b1)}};
-        }
-      }
-  }
-
-  // Pass 2, over the samples: texture (eq. of evaluate_uv(): linear or bilinear) and shading.
-  const double tone[4][3] = {{40, 60, 140}, {230, 120, 60}, {250, 245, 235}, {25, 25, 25}}; // line, dark cell, light cell, mesh edge
-  std::vector<float> big(npix * 3, 255.f);
+  const internal::Render_view view = internal::render_view(pm, vpm, np, options, who);
+  const auto samples = internal::rasterize_faces(pm, uv, vpm, view, options, who);
+  std::vector<float> big = internal::shade_samples(pm, uv, samples, options);
   Render_report report;
-  for(std::size_t k = 0; k < npix; ++k)
-  {
-    if(face_of[k] == std::uint32_t(-1)) continue;
-    const double b0 = std::clamp(double(bary[k][0]), 0.0, 1.0), b1 = std::clamp(double(bary[k][1]), 0.0, 1.0);
-    const std::array<double, 2> t = evaluate_uv(pm, uv, face_list[face_of[k]], {{b0, b1, (std::max)(0.0, 1 - b0 - b1)}});
-    int c = internal::texture_class(pattern, t[0], t[1], line_width[2 * face_of[k]], line_width[2 * face_of[k] + 1]);
-    if(edges)
-    {
-      const float* e = &edge_height[3 * std::size_t(face_of[k])];
-      const double d = (std::min)({b0 * e[0], b1 * e[1], (std::max)(0.0, 1 - b0 - b1) * e[2]});
-      if(d < 0.5 * ss) c = 3;
-    }
-    for(int i = 0; i < 3; ++i) big[3 * k + i] = float(tone[c][i] * shade[face_of[k]]);
-  }
-
-  // Singularities as dots, where not hidden (the depth test with a tolerance of 1 % of the size).
-  if(marks)
-  {
-    const double tolerance = 0.01 * extent; // depths are in model units (x and y in samples)
-    const int radius = (std::max)(2, (std::min)(W, H) / 110);
-    for(const internal::Map_singularity& s : internal::map_singularities(pm, uv, np))
-    {
-      ++report.marks;
-      const Point3d q = project(s.point);
-      const int qx = int(std::floor(q[0])), qy = int(std::floor(q[1]));
-      if(qx < 0 || qy < 0 || qx >= W || qy >= H) continue;
-      // visible if nothing in a small window is clearly in front of it
-      const float front = depth[std::size_t(qy) * std::size_t(W) + std::size_t(qx)];
-      if(std::isfinite(front) && front < q[2] - tolerance) continue;
-      ++report.visible_marks;
-      const double colour[3] = {s.quarter_index < 0 ? 30.0 : 220.0, s.quarter_index < 0 ? 90.0 : (s.quarter_index % 4 == 0 ? 20.0 : 150.0),
-                                s.quarter_index < 0 ? 230.0 : 20.0};
-      for(int y = (std::max)(0, qy - radius); y <= (std::min)(H - 1, qy + radius); ++y)
-        for(int x = (std::max)(0, qx - radius); x <= (std::min)(W - 1, qx + radius); ++x)
-        {
-          const int d2 = (x - qx) * (x - qx) + (y - qy) * (y - qy);
-          if(d2 > radius * radius) continue;
-          const bool rim = d2 > (radius - (std::max)(1, radius / 4)) * (radius - (std::max)(1, radius / 4));
-          for(int i = 0; i < 3; ++i) big[3 * (std::size_t(y) * std::size_t(W) + std::size_t(x)) + i] = rim ? 0.f : float(colour[i]);
-        }
-    }
-  }
-
-  // Box filter down to the image size, then PNG.
-  internal::Rgb_image image(size[0], size[1]);
-  for(int y = 0; y < size[1]; ++y)
-    for(int x = 0; x < size[0]; ++x)
-    {
-      double sum[3] = {0, 0, 0};
-      for(int j = 0; j < ss; ++j)
-        for(int i = 0; i < ss; ++i)
-        {
-          const std::size_t k = std::size_t(y * ss + j) * std::size_t(W) + std::size_t(x * ss + i);
-          report.covered_pixels += face_of[k] != std::uint32_t(-1) && i == 0 && j == 0;
-          for(int c = 0; c < 3; ++c) sum[c] += big[3 * k + c];
-        }
-      std::uint8_t* p = image.at(x, y);
-      for(int c = 0; c < 3; ++c) p[c] = std::uint8_t(std::lround(std::clamp(sum[c] / (ss * ss), 0.0, 255.0)));
-    }
+  if(options.marks) internal::draw_singularity_marks(big, report, pm, uv, np, view, samples.depth);
+  internal::Rgb_image image = internal::box_filter(big, samples, options, report.covered_pixels);
   internal::write_png(path, image, who);
-  report.width = size[0];
-  report.height = size[1];
-  report.view = eye;
+  report.width = options.size[0];
+  report.height = options.size[1];
+  report.view = view.eye;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

@@ -10,6 +10,7 @@
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/number_utils.h>
 
 #include <fstream>
 #include <functional>
@@ -46,8 +47,8 @@ void write_obj(std::ostream& out, const PolygonMesh& pm, const UVMap& uv,
     const auto p = get(vpm, v);
     out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
   }
-  // one vt per distinct value, numbered by first appearance (hashed: a tree over the corners of
-  // a million-face mesh costs a second)
+  // one vt per distinct value, numbered by first appearance (hashed: constant expected time per
+  // corner)
   struct Hash
   {
     std::size_t operator()(const std::pair<double, double>& k) const
@@ -60,7 +61,7 @@ void write_obj(std::ostream& out, const PolygonMesh& pm, const UVMap& uv,
     for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
     {
       const auto t = get(uv, h);
-      const std::pair<double, double> key(double(t.x()), double(t.y()));
+      const std::pair<double, double> key(CGAL::to_double(t.x()), CGAL::to_double(t.y()));
       auto it = index.find(key);
       if(it == index.end())
       {

@@ -68,10 +68,6 @@ inline std::string file_name_of(const std::string& path)
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-} // namespace internal
-
-namespace internal {
-
 // The material file and the grid texture written beside a tessellated OBJ: FILE.mtl, FILE_grid.png.
 inline std::pair<std::string, std::string> tessellated_companions(const std::string& path)
 {
@@ -79,6 +75,128 @@ inline std::pair<std::string, std::string> tessellated_companions(const std::str
   const auto slash = path.find_last_of("/\\");
   const std::string stem = (dot == std::string::npos || (slash != std::string::npos && dot < slash)) ? path : path.substr(0, dot);
   return {stem + ".mtl", stem + "_grid.png"};
+}
+
+// The file's size, estimated before writing (a quad: (k+1)² v and vt lines of about 130 bytes
+// together, 2k² faces of about 45): at most 1 GiB.
+template <class PolygonMesh>
+void check_tessellated_size(const PolygonMesh& pm, int k, const char* who)
+{
+  double quads = 0;
+  for(auto f : faces(pm)) quads += CGAL::halfedges_around_face(halfedge(f, pm), pm).size() == 4;
+  const double bytes = 200.0 * double(num_faces(pm)) + quads * (130.0 * (k + 1.0) * (k + 1.0) + 90.0 * k * k);
+  if(bytes > 1024.0 * 1024.0 * 1024.0)
+    throw Invalid_input(std::string(who) + ": tessellation level " + std::to_string(k) + " would write about " +
+                        std::to_string(long(bytes / (1024.0 * 1024.0))) + " MiB for " + std::to_string(long(quads)) +
+                        " quads; the limit is 1024 MiB (use a lower level)");
+}
+
+// The lines of a tessellated OBJ as they are written: `v` lines (shared where the points
+// coincide exactly) and `vt` lines (de-duplicated) at once, the corners of the `f` lines kept
+// for the end.
+struct Tessellated_obj_lines
+{
+  std::ostream& out;
+  Tessellated_obj_report& report;
+  std::unordered_map<Point3d, std::size_t, Exact_triple_hash> vertex_at;
+  std::unordered_map<Point2d, std::size_t, Exact_pair_hash> vt_of;
+  std::vector<std::size_t> v_list, vt_list; // per written corner
+
+  Tessellated_obj_lines(std::ostream& out, Tessellated_obj_report& report) : out(out), report(report) {}
+
+  // a new `v` line; its 1-based number
+  std::size_t new_vertex(const Point3d& p)
+  {
+    ++report.vertices;
+    out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    return report.vertices;
+  }
+  // the first `v` line at exactly `p`, written if there is none
+  std::size_t vertex(const Point3d& p)
+  {
+    auto it = vertex_at.find(p);
+    if(it == vertex_at.end()) it = vertex_at.emplace(p, new_vertex(p)).first;
+    return it->second;
+  }
+  void corner(std::size_t v, const Point2d& t)
+  {
+    auto it = vt_of.find(t);
+    if(it == vt_of.end())
+    {
+      it = vt_of.emplace(t, vt_of.size() + 1).first;
+      out << "vt " << t[0] << ' ' << t[1] << '\n';
+    }
+    v_list.push_back(v);
+    vt_list.push_back(it->second);
+  }
+  void write_triangles()
+  {
+    report.texture_coordinates = vt_of.size();
+    report.triangles = v_list.size() / 3;
+    for(std::size_t i = 0; i < v_list.size(); i += 3)
+      out << "f " << v_list[i] << '/' << vt_list[i] << ' ' << v_list[i + 1] << '/' << vt_list[i + 1] << ' ' << v_list[i + 2] << '/'
+          << vt_list[i + 2] << '\n';
+  }
+};
+
+// The mesh's vertices, in the order of the vertex index map; their `v` numbers by vertex index.
+template <class PolygonMesh, class VertexPointMap, class VertexIndexMap>
+std::vector<std::size_t> write_mesh_vertices(Tessellated_obj_lines& lines, const PolygonMesh& pm, const VertexPointMap& vpm,
+                                             const VertexIndexMap& vim)
+{
+  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> order(num_vertices(pm));
+  for(auto v : vertices(pm)) order[get(vim, v)] = v;
+  std::vector<std::size_t> obj_index(order.size());
+  for(std::size_t i = 0; i < order.size(); ++i)
+  {
+    const Point3d p = point_at(vpm, order[i]);
+    obj_index[i] = lines.new_vertex(p);
+    lines.vertex_at.emplace(p, obj_index[i]);
+  }
+  return obj_index;
+}
+
+// The k × k cells of the quad `t` of face `f`: its samples (i/k, j/k) at their points on the
+// triangle (p, a_k, a_{k+1}) with their exact bilinear values, then two triangles per cell.
+template <class PolygonMesh, class UVMap, class VertexPointMap>
+void write_quad_cells(Tessellated_obj_lines& lines, const PolygonMesh& pm, const UVMap& uv, const VertexPointMap& vpm,
+                      typename boost::graph_traits<PolygonMesh>::face_descriptor f, const Face_triangle<PolygonMesh>& t, int k)
+{
+  std::vector<std::size_t> grid_v(std::size_t(k + 1) * std::size_t(k + 1));
+  std::vector<Point2d> grid_t(grid_v.size());
+  Point3d P[3];
+  for(int i = 0; i < 3; ++i) P[i] = point_at(vpm, target(t.corner[i], pm));
+  for(int i = 0; i <= k; ++i)
+    for(int j = 0; j <= k; ++j)
+    {
+      const double s = double(i) / k, tt = double(j) / k;
+      const std::array<double, 3> b{{1 - s, s * (1 - tt), s * tt}};
+      const Point3d p{{b[0] * P[0][0] + b[1] * P[1][0] + b[2] * P[2][0], b[0] * P[0][1] + b[1] * P[1][1] + b[2] * P[2][1],
+                       b[0] * P[0][2] + b[1] * P[1][2] + b[2] * P[2][2]}};
+      const std::size_t g = std::size_t(i) * std::size_t(k + 1) + std::size_t(j);
+      grid_v[g] = lines.vertex(p);
+      grid_t[g] = evaluate_uv(pm, uv, f, b);
+    }
+  // cell (i, j): (i, j), (i+1, j), (i+1, j+1) and (i, j), (i+1, j+1), (i, j+1), counter-clockwise
+  // like (p, a_k, a_{k+1})
+  for(int i = 0; i < k; ++i)
+    for(int j = 0; j < k; ++j)
+    {
+      const std::size_t g00 = std::size_t(i) * std::size_t(k + 1) + std::size_t(j), g10 = g00 + std::size_t(k + 1),
+                        g11 = g10 + 1, g01 = g00 + 1;
+      for(std::size_t g : {g00, g10, g11}) lines.corner(grid_v[g], grid_t[g]);
+      for(std::size_t g : {g00, g11, g01}) lines.corner(grid_v[g], grid_t[g]);
+    }
+}
+
+// The material file and its grid texture, committed before the OBJ that names them.
+inline void write_grid_material(const Tessellated_obj_report& report, const char* who)
+{
+  Output_file mtl(report.mtl, who);
+  mtl.stream() << "# QuadCover parameterization: the unit grid as a repeated texture\nnewmtl quad_cover_grid\n"
+               << "Ka 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd " << file_name_of(report.texture) << '\n';
+  write_grid_texture(report.texture, 256, who);
+  mtl.commit();
 }
 
 } // namespace internal
@@ -120,23 +238,11 @@ Tessellated_obj_report write_tessellated_obj(const std::string& path, const Poly
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using internal::Point2d;
-  using internal::Point3d;
   const char* who = "write_tessellated_obj()";
   const int k = choose_parameter(get_parameter(np, internal_np::tessellation_level), 8);
   if(k < 1 || k > 1024) throw Invalid_input(std::string(who) + ": the tessellation level must be 1 to 1024, not " + std::to_string(k));
   internal::check_faces_and_uv(pm, uv, who);
-  // The file's size, estimated before writing (a quad: (k+1)² v and vt lines of about 130 bytes
-  // together, 2k² faces of about 45): at most 1 GiB.
-  {
-    double quads = 0;
-    for(auto f : faces(pm)) quads += CGAL::halfedges_around_face(halfedge(f, pm), pm).size() == 4;
-    const double bytes = 200.0 * double(num_faces(pm)) + quads * (130.0 * (k + 1.0) * (k + 1.0) + 90.0 * k * k);
-    if(bytes > 1024.0 * 1024.0 * 1024.0)
-      throw Invalid_input(std::string(who) + ": tessellation level " + std::to_string(k) + " would write about " +
-                          std::to_string(long(bytes / (1024.0 * 1024.0))) + " MiB for " + std::to_string(long(quads)) +
-                          " quads; the limit is 1024 MiB (use a lower level)");
-  }
+  internal::check_tessellated_size(pm, k, who);
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pm));
   const auto vim = CGAL::get_initialized_vertex_index_map(pm, np);
 
@@ -151,83 +257,23 @@ Tessellated_obj_report write_tessellated_obj(const std::string& path, const Poly
       << " bilinear cells\nmtllib " << internal::file_name_of(report.mtl) << "\nusemtl quad_cover_grid\n";
 
   // Vertices: the mesh's, then the samples of the quads (shared where they coincide exactly).
-  std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor> order(num_vertices(pm));
-  for(auto v : vertices(pm)) order[get(vim, v)] = v;
-  std::unordered_map<Point3d, std::size_t, internal::Exact_triple_hash> vertex_at;
-  auto emit_vertex = [&](const Point3d& p) {
-    ++report.vertices;
-    out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-    return report.vertices;
-  };
-  std::vector<std::size_t> obj_index(order.size());
-  for(std::size_t i = 0; i < order.size(); ++i)
-  {
-    const Point3d p = internal::point_at(vpm, order[i]);
-    obj_index[i] = emit_vertex(p);
-    vertex_at.emplace(p, obj_index[i]);
-  }
-  std::unordered_map<Point2d, std::size_t, internal::Exact_pair_hash> vt_of;
-  std::vector<std::size_t> vt_list; // per written corner
-  std::vector<std::size_t> v_list;
-  auto corner = [&](std::size_t v, const Point2d& t) {
-    auto it = vt_of.find(t);
-    if(it == vt_of.end())
-    {
-      it = vt_of.emplace(t, vt_of.size() + 1).first;
-      out << "vt " << t[0] << ' ' << t[1] << '\n';
-    }
-    v_list.push_back(v);
-    vt_list.push_back(it->second);
-  };
+  internal::Tessellated_obj_lines lines(out, report);
+  const std::vector<std::size_t> obj_index = internal::write_mesh_vertices(lines, pm, vpm, vim);
   std::size_t number = 0;
-  std::vector<std::size_t> grid_v(std::size_t(k + 1) * std::size_t(k + 1));
-  std::vector<Point2d> grid_t(grid_v.size());
   for(auto f : faces(pm))
   {
     const auto t = internal::face_triangle(pm, f, number++, who);
-    if(!t.is_quad())
+    if(t.is_quad())
     {
-      for(auto h : t.corner) corner(obj_index[get(vim, target(h, pm))], internal::uv_at(uv, h));
-      continue;
+      ++report.quads;
+      internal::write_quad_cells(lines, pm, uv, vpm, f, t, k);
     }
-    ++report.quads;
-    Point3d P[3];
-    for(int i = 0; i < 3; ++i) P[i] = internal::point_at(vpm, target(t.corner[i], pm));
-    for(int i = 0; i <= k; ++i)
-      for(int j = 0; j <= k; ++j)
-      {
-        const double s = double(i) / k, tt = double(j) / k;
-        const std::array<double, 3> b{{1 - s, s * (1 - tt), s * tt}};
-        const Point3d p{{b[0] * P[0][0] + b[1] * P[1][0] + b[2] * P[2][0], b[0] * P[0][1] + b[1] * P[1][1] + b[2] * P[2][1],
-                         b[0] * P[0][2] + b[1] * P[1][2] + b[2] * P[2][2]}};
-        auto it = vertex_at.find(p);
-        if(it == vertex_at.end()) it = vertex_at.emplace(p, emit_vertex(p)).first;
-        const std::size_t g = std::size_t(i) * std::size_t(k + 1) + std::size_t(j);
-        grid_v[g] = it->second;
-        grid_t[g] = evaluate_uv(pm, uv, f, b);
-      }
-    // cell (i, j): (i, j), (i+1, j), (i+1, j+1) and (i, j), (i+1, j+1), (i, j+1), counter-clockwise
-    // like (p, a_k, a_{k+1})
-    for(int i = 0; i < k; ++i)
-      for(int j = 0; j < k; ++j)
-      {
-        const std::size_t g00 = std::size_t(i) * std::size_t(k + 1) + std::size_t(j), g10 = g00 + std::size_t(k + 1),
-                          g11 = g10 + 1, g01 = g00 + 1;
-        for(std::size_t g : {g00, g10, g11}) corner(grid_v[g], grid_t[g]);
-        for(std::size_t g : {g00, g11, g01}) corner(grid_v[g], grid_t[g]);
-      }
+    else
+      for(auto h : t.corner) lines.corner(obj_index[get(vim, target(h, pm))], internal::uv_at(uv, h));
   }
-  report.texture_coordinates = vt_of.size();
-  report.triangles = v_list.size() / 3;
-  for(std::size_t i = 0; i < v_list.size(); i += 3)
-    out << "f " << v_list[i] << '/' << vt_list[i] << ' ' << v_list[i + 1] << '/' << vt_list[i + 1] << ' ' << v_list[i + 2] << '/'
-        << vt_list[i + 2] << '\n';
+  lines.write_triangles();
 
-  internal::Output_file mtl(report.mtl, who);
-  mtl.stream() << "# QuadCover parameterization: the unit grid as a repeated texture\nnewmtl quad_cover_grid\n"
-               << "Ka 1 1 1\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 1\nmap_Kd " << internal::file_name_of(report.texture) << '\n';
-  internal::write_grid_texture(report.texture, 256, who);
-  mtl.commit();
+  internal::write_grid_material(report, who);
   obj.commit();
   return report;
 }

@@ -35,6 +35,134 @@ struct Texture_svg_report
   double grid_step = 1;           ///< 1, or a larger integer when the domain spans more than 400 units
 };
 
+namespace internal {
+
+// The drawing's frame: the box of the corner values with a margin of 2 %, scaled to fit the
+// size, `v` upwards; the drawing's width and height go into the report.
+struct Svg_frame
+{
+  double umin = 0, umax = 0, vmin = 0, vmax = 0, scale = 1;
+  double X(double u) const { return (u - umin) * scale; }
+  double Y(double v) const { return (vmax - v) * scale; }
+};
+
+template <class PolygonMesh, class UVMap>
+Svg_frame svg_frame(const PolygonMesh& pm, const UVMap& uv, const std::array<int, 2>& size, Texture_svg_report& report)
+{
+  double umin = std::numeric_limits<double>::max(), umax = -umin, vmin = umin, vmax = -umin;
+  for(auto f : faces(pm))
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+    {
+      const Point2d t = uv_at(uv, h);
+      umin = (std::min)(umin, t[0]); umax = (std::max)(umax, t[0]); vmin = (std::min)(vmin, t[1]); vmax = (std::max)(vmax, t[1]);
+    }
+  const double span = (std::max)({umax - umin, vmax - vmin, 1e-12});
+  umin -= 0.02 * span; umax += 0.02 * span; vmin -= 0.02 * span; vmax += 0.02 * span;
+  const double du = (std::max)(umax - umin, 1e-12), dv = (std::max)(vmax - vmin, 1e-12);
+  const double scale = (std::min)(size[0] / du, size[1] / dv);
+  report.width = du * scale;
+  report.height = dv * scale;
+  return {umin, umax, vmin, vmax, scale};
+}
+
+inline void write_svg_header(std::ostream& out, const Texture_svg_report& report, const std::array<int, 2>& size, std::size_t face_count)
+{
+  const double line = (std::max)(0.3, (std::min)(1.0, 2000.0 / std::sqrt(double(face_count) + 1) / 40)); // stroke width
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << report.width << "\" height=\"" << report.height
+      << "\" viewBox=\"0 0 " << report.width << ' ' << report.height << "\">\n"
+      << "<title>QuadCover texture domain</title>\n"
+      << "<style>polygon{stroke:#777;stroke-width:" << line << ";stroke-linejoin:round}"
+      << " .t{fill:#fff} .q{fill:#aaa} .cut{stroke:#d01010;stroke-width:" << 2.5 * line << "}"
+      << " .border{stroke:#000;stroke-width:" << 2 * line << "} .grid{stroke:#1f4fbf;stroke-width:" << line
+      << ";stroke-opacity:0.7} .sing{stroke:#000;stroke-width:" << line << "} text{font-family:sans-serif;font-size:"
+      << (std::max)(8.0, (std::min)(size[0], size[1]) / 60.0) << "px}</style>\n";
+  out << "<rect width=\"" << report.width << "\" height=\"" << report.height << "\" fill=\"#f4f4f4\"/>\n";
+}
+
+// Every face as one polygon at its corner values, the quads shaded.
+template <class PolygonMesh, class UVMap>
+void write_svg_faces(std::ostream& out, const PolygonMesh& pm, const UVMap& uv, const Svg_frame& frame, Texture_svg_report& report)
+{
+  out << "<g id=\"faces\">\n";
+  for(auto f : faces(pm))
+  {
+    std::size_t degree = 0;
+    out << "<polygon points=\"";
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
+    {
+      const Point2d t = uv_at(uv, h);
+      out << (degree++ ? " " : "") << frame.X(t[0]) << ',' << frame.Y(t[1]);
+    }
+    const bool quad = degree == 4;
+    report.quads += quad;
+    ++report.polygons;
+    out << "\" class=\"" << (quad ? 'q' : 't') << "\"/>\n";
+  }
+  out << "</g>\n";
+}
+
+// The integer grid lines u ∈ Z, v ∈ Z across the drawing.
+inline void write_svg_grid(std::ostream& out, const Svg_frame& frame, Texture_svg_report& report)
+{
+  out << "<g id=\"grid\" class=\"grid\">\n";
+  const double range = (std::max)(frame.umax - frame.umin, frame.vmax - frame.vmin);
+  // At most about 400 lines per direction, whatever the range (steps and positions in double:
+  // the coordinates may exceed any integer type).
+  report.grid_step = (std::max)(1.0, std::ceil(range / 400));
+  const double s = report.grid_step;
+  const double u0 = std::ceil(frame.umin / s), v0 = std::ceil(frame.vmin / s);
+  for(double k = 0; k <= 401 && (u0 + k) * s <= frame.umax; ++k, ++report.grid_lines)
+    out << "<line x1=\"" << frame.X((u0 + k) * s) << "\" y1=\"0\" x2=\"" << frame.X((u0 + k) * s) << "\" y2=\"" << report.height << "\"/>\n";
+  for(double k = 0; k <= 401 && (v0 + k) * s <= frame.vmax; ++k, ++report.grid_lines)
+    out << "<line x1=\"0\" y1=\"" << frame.Y((v0 + k) * s) << "\" x2=\"" << report.width << "\" y2=\"" << frame.Y((v0 + k) * s) << "\"/>\n";
+  out << "</g>\n";
+}
+
+// The cut edges, both images of each, and the border edges.
+template <class PolygonMesh, class UVMap>
+void write_svg_cut_edges(std::ostream& out, const PolygonMesh& pm, const UVMap& uv, const Svg_frame& frame, Texture_svg_report& report)
+{
+  out << "<g id=\"cut\">\n";
+  for(auto h : halfedges(pm))
+  {
+    if(is_border(h, pm)) continue;
+    const bool border = is_border(opposite(h, pm), pm);
+    if(!border && !is_seam(pm, uv, h)) continue;
+    report.cut_edges += !border;
+    const Point2d a = uv_at(uv, prev(h, pm)), b = uv_at(uv, h);
+    out << "<line x1=\"" << frame.X(a[0]) << "\" y1=\"" << frame.Y(a[1]) << "\" x2=\"" << frame.X(b[0]) << "\" y2=\"" << frame.Y(b[1])
+        << "\" class=\"" << (border ? "border" : "cut") << "\"/>\n";
+  }
+  out << "</g>\n";
+}
+
+// Each singularity of the map as a dot at each of its images, labelled with its index (a star
+// once).
+template <class PolygonMesh, class UVMap, class NamedParameters>
+void write_svg_singularities(std::ostream& out, const PolygonMesh& pm, const UVMap& uv, const NamedParameters& np, const Svg_frame& frame,
+                             const std::array<int, 2>& size, Texture_svg_report& report)
+{
+  out << "<g id=\"singularities\">\n";
+  const double r = (std::max)(3.0, (std::min)(size[0], size[1]) / 150.0);
+  for(const Map_singularity& m : map_singularities(pm, uv, np))
+  {
+    ++report.singularities;
+    const char* fill = m.quarter_index < 0 ? "#2050e0" : (m.quarter_index % 4 == 0 ? "#e01010" : "#f0a000");
+    const std::string label = index_label(m.quarter_index);
+    for(std::size_t i = 0; i < m.uv.size(); ++i)
+    {
+      out << "<circle cx=\"" << frame.X(m.uv[i][0]) << "\" cy=\"" << frame.Y(m.uv[i][1]) << "\" r=\"" << r << "\" fill=\"" << fill
+          << "\" class=\"sing\"/>\n";
+      if(i == 0 || !m.star)
+        out << "<text x=\"" << frame.X(m.uv[i][0]) + 1.3 * r << "\" y=\"" << frame.Y(m.uv[i][1]) - 1.3 * r << "\">" << label << "</text>\n";
+    }
+  }
+  out << "</g>\n";
+}
+
+} // namespace internal
+
 /// \ingroup PkgQuadCoverRef
 /// Draws the texture domain of the map into the SVG file `path` (paper fig. 9): every face as
 /// one `<polygon>` at its corner values `(u, v)`, as the solve laid it out (each chart in its
@@ -72,7 +200,6 @@ Texture_svg_report write_texture_svg(const std::string& path, const PolygonMesh&
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using internal::Point2d;
   const char* who = "write_texture_svg()";
   const std::array<int, 2> size = choose_parameter(get_parameter(np, internal_np::image_size), std::array<int, 2>{{1000, 1000}});
   const bool marks = choose_parameter(get_parameter(np, internal_np::mark_singularities), true);
@@ -82,94 +209,17 @@ Texture_svg_report write_texture_svg(const std::string& path, const PolygonMesh&
   if(num_faces(pm) == 0) throw Invalid_input(std::string(who) + ": the mesh has no faces");
   internal::check_faces_and_uv(pm, uv, who);
 
-  double umin = std::numeric_limits<double>::max(), umax = -umin, vmin = umin, vmax = -umin;
-  for(auto f : faces(pm))
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
-    {
-      const Point2d t = internal::uv_at(uv, h);
-      umin = (std::min)(umin, t[0]); umax = (std::max)(umax, t[0]); vmin = (std::min)(vmin, t[1]); vmax = (std::max)(vmax, t[1]);
-    }
-  const double span = (std::max)({umax - umin, vmax - vmin, 1e-12});
-  umin -= 0.02 * span; umax += 0.02 * span; vmin -= 0.02 * span; vmax += 0.02 * span;
-  const double du = (std::max)(umax - umin, 1e-12), dv = (std::max)(vmax - vmin, 1e-12);
-  const double scale = (std::min)(size[0] / du, size[1] / dv);
   Texture_svg_report report;
-  report.width = du * scale;
-  report.height = dv * scale;
-  const double line = (std::max)(0.3, (std::min)(1.0, 2000.0 / std::sqrt(double(num_faces(pm)) + 1) / 40)); // stroke width
-
+  const internal::Svg_frame frame = internal::svg_frame(pm, uv, size, report);
   internal::Output_file file(path, who);
   std::ostream& out = file.stream();
   out.setf(std::ios::fixed);
   out.precision(3);
-  auto X = [&](double u) { return (u - umin) * scale; };
-  auto Y = [&](double v) { return (vmax - v) * scale; };
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << report.width << "\" height=\"" << report.height
-      << "\" viewBox=\"0 0 " << report.width << ' ' << report.height << "\">\n"
-      << "<title>QuadCover texture domain</title>\n"
-      << "<style>polygon{stroke:#777;stroke-width:" << line << ";stroke-linejoin:round}"
-      << " .t{fill:#fff} .q{fill:#aaa} .cut{stroke:#d01010;stroke-width:" << 2.5 * line << "}"
-      << " .border{stroke:#000;stroke-width:" << 2 * line << "} .grid{stroke:#1f4fbf;stroke-width:" << line
-      << ";stroke-opacity:0.7} .sing{stroke:#000;stroke-width:" << line << "} text{font-family:sans-serif;font-size:"
-      << (std::max)(8.0, (std::min)(size[0], size[1]) / 60.0) << "px}</style>\n";
-  out << "<rect width=\"" << report.width << "\" height=\"" << report.height << "\" fill=\"#f4f4f4\"/>\n<g id=\"faces\">\n";
-  for(auto f : faces(pm))
-  {
-    std::size_t degree = 0;
-    out << "<polygon points=\"";
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, pm), pm))
-    {
-      const Point2d t = internal::uv_at(uv, h);
-      out << (degree++ ? " " : "") << X(t[0]) << ',' << Y(t[1]);
-    }
-    const bool quad = degree == 4;
-    report.quads += quad;
-    ++report.polygons;
-    out << "\" class=\"" << (quad ? 'q' : 't') << "\"/>\n";
-  }
-  out << "</g>\n<g id=\"grid\" class=\"grid\">\n";
-  const double range = (std::max)(umax - umin, vmax - vmin);
-  // At most about 400 lines per direction, whatever the range (steps and positions in double:
-  // the coordinates may exceed any integer type).
-  report.grid_step = (std::max)(1.0, std::ceil(range / 400));
-  const double s = report.grid_step;
-  const double u0 = std::ceil(umin / s), v0 = std::ceil(vmin / s);
-  for(double k = 0; k <= 401 && (u0 + k) * s <= umax; ++k, ++report.grid_lines)
-    out << "<line x1=\"" << X((u0 + k) * s) << "\" y1=\"0\" x2=\"" << X((u0 + k) * s) << "\" y2=\"" << report.height << "\"/>\n";
-  for(double k = 0; k <= 401 && (v0 + k) * s <= vmax; ++k, ++report.grid_lines)
-    out << "<line x1=\"0\" y1=\"" << Y((v0 + k) * s) << "\" x2=\"" << report.width << "\" y2=\"" << Y((v0 + k) * s) << "\"/>\n";
-  out << "</g>\n<g id=\"cut\">\n";
-  for(auto h : halfedges(pm))
-  {
-    if(is_border(h, pm)) continue;
-    const bool border = is_border(opposite(h, pm), pm);
-    if(!border && !internal::is_seam(pm, uv, h)) continue;
-    report.cut_edges += !border;
-    const Point2d a = internal::uv_at(uv, prev(h, pm)), b = internal::uv_at(uv, h);
-    out << "<line x1=\"" << X(a[0]) << "\" y1=\"" << Y(a[1]) << "\" x2=\"" << X(b[0]) << "\" y2=\"" << Y(b[1])
-        << "\" class=\"" << (border ? "border" : "cut") << "\"/>\n";
-  }
-  out << "</g>\n";
-  if(marks)
-  {
-    out << "<g id=\"singularities\">\n";
-    const double r = (std::max)(3.0, (std::min)(size[0], size[1]) / 150.0);
-    for(const internal::Map_singularity& m : internal::map_singularities(pm, uv, np))
-    {
-      ++report.singularities;
-      const char* fill = m.quarter_index < 0 ? "#2050e0" : (m.quarter_index % 4 == 0 ? "#e01010" : "#f0a000");
-      const std::string label = internal::index_label(m.quarter_index);
-      for(std::size_t i = 0; i < m.uv.size(); ++i)
-      {
-        out << "<circle cx=\"" << X(m.uv[i][0]) << "\" cy=\"" << Y(m.uv[i][1]) << "\" r=\"" << r << "\" fill=\"" << fill
-            << "\" class=\"sing\"/>\n";
-        if(i == 0 || !m.star)
-          out << "<text x=\"" << X(m.uv[i][0]) + 1.3 * r << "\" y=\"" << Y(m.uv[i][1]) - 1.3 * r << "\">" << label << "</text>\n";
-      }
-    }
-    out << "</g>\n";
-  }
+  internal::write_svg_header(out, report, size, num_faces(pm));
+  internal::write_svg_faces(out, pm, uv, frame, report);
+  internal::write_svg_grid(out, frame, report);
+  internal::write_svg_cut_edges(out, pm, uv, frame, report);
+  if(marks) internal::write_svg_singularities(out, pm, uv, np, frame, size, report);
   out << "</svg>\n";
   file.commit();
   return report;

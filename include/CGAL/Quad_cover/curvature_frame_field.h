@@ -115,10 +115,9 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
-/// The principal curvature field (`--field curvature` of the command-line tool), symmetry
-/// order 4 (or 2): `K0` along the principal direction of larger absolute curvature (around a
-/// cylinder, not along it), `K1 = n × K0`.
+/// \ingroup PkgQuadCoverFrameFields
+/// The principal curvature field, symmetry order 4 (or 2): `K0` along the principal direction
+/// of larger absolute curvature (around a cylinder, not along it), `K1 = n × K0`.
 /// The principal directions are estimated per vertex by a degree 2 jet fit (Cazals and
 /// Pouget's osculating jet, computed as `CGAL::Monge_via_jet_fitting` does, on fixed-size
 /// matrices) on the vertex's rings, grown until they hold at least 16 points (at most 4
@@ -127,18 +126,73 @@ std::vector<Complex> curvature_powers(const TM& tm, const VPM& vpm, const VIM& v
 /// direction (every corner umbilic or flat) are filled from their neighbours with the same
 /// symmetry. On a surface that is umbilic almost everywhere (a sphere) the field is noise: use
 /// `smoothest_frame_field()` there, with this field as soft alignment where it is reliable.
+/// The cost is linear in the number of vertices; the fits run in parallel on the machine's
+/// cores, and the result does not depend on their number.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph`
 /// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
 /// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
 /// \param frames receives the frame of each face
-/// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`,
-///        `parameters::symmetry_order()` (4, the default, or 2), `parameters::confidence_map()`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::symmetry_order}
+///     \cgalParamDescription{the symmetry order `N` of the field, written into every frame
+///                           (`Frame::symmetry_order`) and into the report}
+///     \cgalParamType{`int`: 4 or 2}
+///     \cgalParamDefault{4, a cross field}
+///     \cgalParamExtra{principal directions have no orientation: 1 is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::confidence_map}
+///     \cgalParamDescription{receives the confidence `c_f` ∈ [0, 1) of each face's direction: the
+///                           length of the mean of its corners' `N`-th power principal directions,
+///                           weighted by their anisotropy; 0 at umbilics and on flat parts}
+///     \cgalParamType{a model of `WritablePropertyMap` with `face_descriptor` as key and `double` as
+///                    value type}
+///     \cgalParamDefault{unused}
+///     \cgalParamExtra{a weight for `Quad_cover::parameters::face_weight_map` of the solve}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the symmetry order and the number of faces filled from their neighbours
 /// \throws Invalid_input if the mesh is invalid, the symmetry order is not 2 or 4, or no face
 ///         of a connected component has a reliable direction (a plane)
-/// The cost is linear: about 10–20 µs of fitting per vertex, the fits run in parallel on the
-/// machine's cores (the result does not depend on their number).
 template <class TriangleMesh, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Frame_field_report curvature_frame_field(const TriangleMesh& tm, FaceFrameMap frames,

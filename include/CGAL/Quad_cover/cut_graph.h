@@ -23,7 +23,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverAnalysis
 /// What `compute_cut_graph()` found.
 struct Cut_graph_report
 {
@@ -286,7 +286,7 @@ void count_cut_mesh(const TriangleMesh& tm, const Setup& S, const Combing& C, co
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverAnalysis
 /// Combs the frame field and computes the cut graph.
 ///
 /// 1. Tree-cotree: a shortest-path forest grown from the singular and boundary vertices, then a
@@ -298,12 +298,14 @@ void count_cut_mesh(const TriangleMesh& tm, const Setup& S, const Combing& C, co
 ///    edge index.
 /// 2. Combing: each face's frame is re-indexed by a rotation `s_f` (its combed frame is
 ///    `(K_{f,s_f}, K_{f,s_f+1})`) so that every dual-tree edge has matching 0. The period jumps
-///    are rewritten in place: `p'_ij = p_ij + s_i − s_j` (exact; indices do not change).
+///    are rewritten in place: `p′_ij = p_ij + s_i − s_j` (exact; indices do not change).
 /// 3. Cut graph: the interior edges the tree does not cross, with dangling edges pruned as
 ///    long as their free end is neither singular nor on the boundary. It joins every
 ///    singularity, every boundary loop and the `2g` handle loops; cutting along it leaves one
 ///    topological disk per component. Non-zero matchings occur only on cut edges.
 ///
+/// \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph`, `HalfedgeListGraph` and
+///         `VertexListGraph`
 /// \tparam PeriodJumpMap a `ReadWritePropertyMap` from halfedges to `int`
 /// \tparam SingularityRange a range of `Singularity<vertex_descriptor>` (as returned by
 ///         `compute_singularities()`)
@@ -315,9 +317,62 @@ void count_cut_mesh(const TriangleMesh& tm, const Setup& S, const Combing& C, co
 /// \param singularities the singular vertices, as returned by `compute_singularities()`: the
 ///        cut graph reaches each of them
 /// \param seams receives, for every edge, whether it is on the cut graph
-/// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `edge_index_map`,
-///        `halfedge_index_map`, `vertex_index_map`, `parameters::edge_weight_map()`,
-///        `parameters::face_rotation_map()`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::edge_weight_map}
+///     \cgalParamDescription{the lengths of the edges for the cut graph, which follows shortest paths
+///                           for them}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `edge_descriptor` as key and `double` as
+///                    value type}
+///     \cgalParamDefault{the Euclidean edge length}
+///     \cgalParamExtra{a negative or non-finite value is refused (`Invalid_input` naming the edge)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::face_rotation_map}
+///     \cgalParamDescription{receives the rotation `s_f` by which step 2 re-indexed the frame of
+///                           each face}
+///     \cgalParamType{a model of `WritablePropertyMap` with `face_descriptor` as key and `int` as
+///                    value type, in 0..3}
+///     \cgalParamDefault{unused}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input if the mesh is invalid, or a value of `parameters::edge_weight_map()`
 ///         is negative or not finite
 template <class TriangleMesh, class PeriodJumpMap, class SingularityRange, class SeamMap,

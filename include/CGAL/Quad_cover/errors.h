@@ -8,7 +8,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverErrors
 /// Thrown when the input (mesh, frame field, matchings, file, option) cannot be used.
 /// The message names the offending element (face, vertex, edge, line) by its index.
 /// The caller's mesh and property maps are left unchanged when it is thrown.
@@ -20,14 +20,14 @@ public:
   /// repeated face, a non-manifold or inconsistently oriented element, a duplicate vertex).
   explicit Invalid_input(const std::string& what, bool repairable = false)
     : std::runtime_error(what), repairable_(repairable) {}
-  /// whether `repair_polygon_soup_into_triangle_mesh()` (the tool's `--repair`) would remove the fault.
+  /// whether `repair_polygon_soup_into_triangle_mesh()` would remove the fault.
   bool repairable() const { return repairable_; }
 
 private:
   bool repairable_;
 };
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverErrors
 /// Thrown when a floating-point computation does not give a usable result
 /// (a non-finite value, an index that is not close to an integer, a failed factorization).
 /// The caller's property maps are left unchanged when it is thrown.

@@ -27,7 +27,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverFrameFields
 /// The frame of one face (DESIGN §1): two tangent vectors `K0`, `K1`. The ordered list
 /// `(K0, K1, −K0, −K1)` is written `K_{f,m}`, `m` mod 4. Lengths act as sizing.
 ///
@@ -55,10 +55,10 @@ struct Frame
   }
 };
 
-/// \ingroup PkgQuadCoverRef
-/// What a frame-field builder made: the field's symmetry order, to be passed on as
-/// `parameters::symmetry_order()`, and how many faces had no direction of their own and were
-/// filled from their neighbours.
+/// \ingroup PkgQuadCoverFrameFields
+/// What a frame-field builder made: the field's symmetry order (the one it wrote into every
+/// frame, `Frame::symmetry_order`, where the analysis reads it), and how many faces had no
+/// direction of their own and were filled from their neighbours.
 struct Frame_field_report
 {
   int symmetry_order = 4;       ///< `N` ∈ {1, 2, 4}
@@ -140,10 +140,11 @@ int field_symmetry_order(const TriangleMesh& tm, const FaceFrameMap& frames, con
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverFrameFields
 /// Builds a frame field from vectors given per face. Each `K0` is projected to its face's
 /// tangent plane; `K1` is `n × K0` unless `parameters::second_vector_map()` gives it (then it is
-/// projected too). Nothing is written if any vector is unusable.
+/// projected too). Every frame carries the symmetry order of `parameters::symmetry_order()`.
+/// Nothing is written if any vector is unusable.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam VectorMap a `ReadablePropertyMap` from faces to `Kernel::Vector_3`
@@ -152,8 +153,62 @@ int field_symmetry_order(const TriangleMesh& tm, const FaceFrameMap& frames, con
 /// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
 /// \param k0 the first frame vector of each face
 /// \param frames receives the frame of each face
-/// \param np `vertex_point_map`, `geom_traits`, `face_index_map` (CGAL's), and
-///        `parameters::second_vector_map()`, `parameters::symmetry_order()` (default 4)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::second_vector_map}
+///     \cgalParamDescription{the second frame vector `K1` of each face, projected to the face as
+///                           `K0` is}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `Kernel::Vector_3` as value type}
+///     \cgalParamDefault{`K1 = n × K0`, `K0` turned by +90° about the face normal}
+///     \cgalParamExtra{a `K1` that is zero, not finite, normal to its face or parallel to `K0` is
+///                     refused (`Invalid_input` naming the face)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::symmetry_order}
+///     \cgalParamDescription{the symmetry order `N` of the field, written into every frame
+///                           (`Frame::symmetry_order`) and into the report}
+///     \cgalParamType{`int`: 1, 2 or 4}
+///     \cgalParamDefault{4, a cross field}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the report (symmetry order as given, no filled face)
 /// \throws Invalid_input if the mesh is invalid or a vector is zero, NaN, infinite or normal to
 ///         its face after projection; the message names the face
@@ -222,9 +277,22 @@ Frame_field_report frames_from_vectors(const TriangleMesh& tm, const VectorMap& 
   return report;
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverFrameFields
 /// The same, with the vectors given as a `std::vector` in face-index order (as read from a
-/// file). \throws Invalid_input also if the vector does not have one entry per face.
+/// file).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam Vector_3 the vector type of the kernel, `Kernel::Vector_3`
+/// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+///
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param k0 the first frame vector of each face, in the order of `face_index_map`
+/// \param frames receives the frame of each face
+/// \param np an optional sequence of named parameters: the same as for the overload that takes
+///        a property map
+///
+/// \returns the report (symmetry order as given, no filled face)
+/// \throws Invalid_input as the other overload, and if `k0` does not have one entry per face
 template <class TriangleMesh, class Vector_3, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Frame_field_report frames_from_vectors(const TriangleMesh& tm, const std::vector<Vector_3>& k0, FaceFrameMap frames,

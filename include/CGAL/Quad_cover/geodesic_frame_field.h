@@ -102,29 +102,83 @@ std::vector<double> heat_method_distance(const TM& tm, const VPM& vpm, const VIM
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
-/// The geodesic polar field around the vertex `origin` (`--field geodesic:VERTEX` of the
-/// command-line tool), symmetry order 1: `K0` = the normalized gradient of the geodesic
-/// distance from `origin`, `K1 = n × K0`. The distance is estimated by the heat method
-/// (Crane, Weischedel, Wardetzky 2013; one heat step of time `h²`, `h` the mean edge length or
-/// 1/100 of the bounding-box diagonal if larger, so that the heat does not underflow far from
-/// the source on fine meshes, and one Poisson solve, both with the cotangent Laplacian and the
-/// package's sparse solver).
+/// \ingroup PkgQuadCoverFrameFields
+/// The geodesic polar field around the vertex `origin`, symmetry order 1: `K0` = the normalized
+/// gradient of the geodesic distance from `origin`, `K1 = n × K0`. The distance is estimated by
+/// the heat method (Crane, Weischedel, Wardetzky 2013; one heat step of time `h²`, `h` the mean
+/// edge length or 1/100 of the bounding-box diagonal if larger, so that the heat does not
+/// underflow far from the source on fine meshes, and one Poisson solve, both with the cotangent
+/// Laplacian and the package's sparse solver).
 /// `origin` is the minimum of the distance, so the field has index +1 there, and +1 again at
 /// the maxima of the distance (on a sphere, the antipode): with
 /// `parameterize_with_quad_stars()` this gives a polar parameterization around `origin`, `u`
 /// the distance and `v` the angle (decals, domes). With `parameters::smoothing_time()` `T > 0`
-/// (`geodesic:VERTEX:T`), the distance is diffused first as the height of
-/// `height_frame_field()` is, `(M + T h² L) φ' = M φ`, so that the small bumps of a scanned
-/// surface add no extrema of their own (one more factorization).
+/// the distance is diffused first as the height of `height_frame_field()` is,
+/// `(M + T h² L) φ′ = M φ`, so that the small bumps of a scanned surface add no extrema of their
+/// own (one more factorization).
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph`
 /// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
 /// \param tm the mesh, connected (the distance is not defined on the other components)
 /// \param origin the source vertex, from which the distance is measured
 /// \param frames receives the frame of each face
-/// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`,
-///        `parameters::linear_solver()`, `parameters::smoothing_time()` (default 0)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::linear_solver}
+///     \cgalParamDescription{the sparse solver of the heat method (and of the smoothing)}
+///     \cgalParamType{`Linear_solver`}
+///     \cgalParamDefault{`Linear_solver::automatic`: CHOLMOD when the package was built with it,
+///                       else Eigen}
+///     \cgalParamExtra{`Linear_solver::cholmod` without SuiteSparse is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::smoothing_time}
+///     \cgalParamDescription{the diffusion time `T` of the distance, in squared mean edge lengths:
+///                           the field is the gradient of `φ′`, `(M + T h² L) φ′ = M φ`, so that the
+///                           small bumps of a scanned surface add no extrema of their own}
+///     \cgalParamType{`double`, finite and `≥ 0`}
+///     \cgalParamDefault{0, the distance itself}
+///     \cgalParamExtra{`T > 0` costs one more sparse factorization; the report's timings then have a
+///                     `smoothing` stage}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns symmetry order 1 and the faces filled from their neighbours (see `frames_from_gradient()`)
 /// \throws Invalid_input if the mesh is invalid or has several connected components,
 ///         `Linear_solver::cholmod` is asked for without SuiteSparse, or the smoothing time is

@@ -16,7 +16,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverFrameFields
 /// A coordinate axis, for `height_frame_field()` and `rotation_frame_field()`.
 enum class Axis { x = 0, y = 1, z = 2 };
 
@@ -106,19 +106,61 @@ Frame_field_report gradient_frames(const TriangleMesh& tm, const Mesh_setup<Tria
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverFrameFields
 /// Builds the frame field `K0 = ∇f / |∇f|`, `K1 = n × K0` of a per-vertex scalar function `f`
 /// (symmetry order 1). A face on which `f` is constant (relative variation below 1e-12) has no
 /// direction; it is filled from its neighbours, and a region that gets no direction from them
 /// (a component on which `f` is constant) with the gradient of the coordinate most tangent to
 /// it (the report says how many faces and regions).
 ///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph`
 /// \tparam VertexScalarMap a `ReadablePropertyMap` from vertices to `double`
 /// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
 /// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
 /// \param f the value of the scalar function at each vertex
 /// \param frames receives the frame of each face
-/// \param np `vertex_point_map`, `geom_traits`, `face_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns symmetry order 1 and the faces and regions filled
 /// \throws Invalid_input if the mesh is invalid or a value of `f` is not finite
 template <class TriangleMesh, class VertexScalarMap, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -129,18 +171,77 @@ Frame_field_report frames_from_gradient(const TriangleMesh& tm, const VertexScal
   return internal::gradient_frames(tm, S, f, frames, np);
 }
 
-/// \ingroup PkgQuadCoverRef
-/// The gradient field of a coordinate (`height:x|y|z[:T]` of the command-line tool), symmetry
-/// order 1: its singularities are the critical points of the height function (index +1 at
-/// extrema, −1 at saddles). With `parameters::smoothing_time()` `T > 0` the height is diffused
-/// first, so that the small bumps of a scanned surface do not each become a singularity; the
-/// report's timings then have a `smoothing` stage.
+/// \ingroup PkgQuadCoverFrameFields
+/// The gradient field of a coordinate, symmetry order 1: its singularities are the critical
+/// points of the height function (index +1 at extrema, −1 at saddles). With
+/// `parameters::smoothing_time()` `T > 0` the height is diffused first, so that the small bumps
+/// of a scanned surface do not each become a singularity; the report's timings then have a
+/// `smoothing` stage.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `VertexListGraph`
 /// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
 /// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
 /// \param axis the coordinate whose gradient is taken
 /// \param frames receives the frame of each face
-/// \param np as `frames_from_gradient()`, plus `parameters::smoothing_time()` and, for the
-///        smoothing, `parameters::linear_solver()`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::smoothing_time}
+///     \cgalParamDescription{the diffusion time `T` of the height, in squared mean edge lengths: the
+///                           field is the gradient of `f`, `(M + T h² L) f = M z`, so that bumps
+///                           narrower than about `√T` edges give no singularity}
+///     \cgalParamType{`double`, finite and `≥ 0`}
+///     \cgalParamDefault{0, the height itself}
+///     \cgalParamExtra{`T > 0` costs one sparse factorization of the vertex Laplacian's size, with
+///                     the solver of `Quad_cover::parameters::linear_solver`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::linear_solver}
+///     \cgalParamDescription{the sparse solver of the smoothing system}
+///     \cgalParamType{`Linear_solver`}
+///     \cgalParamDefault{`Linear_solver::automatic`: CHOLMOD when the package was built with it,
+///                       else Eigen}
+///     \cgalParamExtra{used only with a smoothing time `T > 0`; `Linear_solver::cholmod` without
+///                     SuiteSparse is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns symmetry order 1 and the faces and regions filled (see `frames_from_gradient()`)
 /// \throws Invalid_input as `frames_from_gradient()`, or for a negative or non-finite time
 /// \throws Numerical_failure if the smoothing system cannot be factorized
 template <class TriangleMesh, class FaceFrameMap,
@@ -178,12 +279,61 @@ Frame_field_report height_frame_field(const TriangleMesh& tm, Axis axis, FaceFra
   return report;
 }
 
-/// \ingroup PkgQuadCoverRef
-/// The rotation field about an axis (`around:x|y|z` of the command-line tool), symmetry order 1:
-/// `K0` = tangent projection of `axis × (c_f − o)`, `c_f` the face centroid and `o` the centre
-/// of the mesh's bounding box, normalized; `K1 = n × K0`. Faces whose normal is parallel to
-/// the axis, or that lie on it, have no direction and are filled from their neighbours.
-/// On a surface of revolution about the axis the field follows the parallels.
+/// \ingroup PkgQuadCoverFrameFields
+/// The rotation field about an axis, symmetry order 1: `K0` = tangent projection of
+/// `axis × (c_f − o)`, `c_f` the face centroid and `o` the centre of the mesh's bounding box,
+/// normalized; `K1 = n × K0`. Faces whose normal is parallel to the axis, or that lie on it,
+/// have no direction and are filled from their neighbours. On a surface of revolution about the
+/// axis the field follows the parallels.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param axis the axis of the rotation, through the centre of the bounding box
+/// \param frames receives the frame of each face
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns symmetry order 1 and the faces and regions filled (see `frames_from_gradient()`)
+/// \throws Invalid_input if the mesh is invalid
 template <class TriangleMesh, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Frame_field_report rotation_frame_field(const TriangleMesh& tm, Axis axis, FaceFrameMap frames,

@@ -45,7 +45,7 @@ enum mesh_checked_t { mesh_checked }; // package-internal: the mesh was validate
 enum untangle_extension_t { untangle_extension }; // package-internal: the quad stars' elements
 } // namespace internal_np
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverNamedParameters
 /// The sparse solver of the QuadCover system and of the field builders that solve one (named
 /// parameter `parameters::linear_solver()`).
 enum class Linear_solver
@@ -55,11 +55,13 @@ enum class Linear_solver
   cholmod     ///< CHOLMOD's supernodal Cholesky (`Eigen::CholmodSupernodalLLT`); needs SuiteSparse
 };
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverNamedParameters
 /// Named parameters of the package. They are combined with each other and with CGAL's own
 /// named parameters (`CGAL::parameters::vertex_point_map()`, `geom_traits()`, ...) by
 /// `CGAL::Quad_cover::parameters::combine()`, for example
-/// `combine(symmetry_order(1), CGAL::parameters::vertex_point_map(vpm))`.
+/// `combine(symmetry_order(1), CGAL::parameters::vertex_point_map(vpm))`. Each function lists
+/// the ones it reads in its "Optional Named Parameters" table, as `Quad_cover::parameters::name`;
+/// the others are ignored.
 namespace parameters {
 
 /// \cond SKIP_IN_MANUAL
@@ -67,17 +69,24 @@ template <class T, class Tag>
 using Option = CGAL::Named_function_parameters<T, Tag>;
 /// \endcond
 
-/// The symmetry order `N` of the frame field: 1, 2 or 4 (default 4). With `N = 1` no matching
-/// permutes the frame; with `N = 4` rotations of a quarter turn are resolved.
+/// \ingroup PkgQuadCoverNamedParameters
+/// The symmetry order `N` of the frame field: 1, 2 or 4. With `N = 1` no matching permutes the
+/// frame; with `N = 4` rotations of a quarter turn are resolved. The builders that take it
+/// (`frames_from_vectors()`, `curvature_frame_field()`, `smoothest_frame_field()`) write it into
+/// every frame (`Frame::symmetry_order`; default 4). The analysis (`compute_period_jumps()` and
+/// what is built on it) reads the frames' order and takes this one only as an override by a
+/// multiple of it (a vector field read as a line or cross field); `Invalid_input` otherwise.
 inline Option<int, internal_np::symmetry_order_t> symmetry_order(int n)
 { return Option<int, internal_np::symmetry_order_t>(n); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// A halfedge property map (value `int` in 0..3) of matchings chosen by the caller, used in
 /// place of the ones derived from the field. See `compute_period_jumps()`.
 template <class PMap>
 Option<PMap, internal_np::matching_map_t> matching_map(const PMap& m)
 { return Option<PMap, internal_np::matching_map_t>(m); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// A halfedge property map (value `int`) of period jumps chosen by the caller, in quarter
 /// turns, used as they are (`p_ji = −p_ij` required); it takes precedence over
 /// `matching_map()` and the symmetry order. Passing the jumps, not only the matchings, keeps
@@ -87,23 +96,27 @@ template <class PMap>
 Option<PMap, internal_np::period_jump_map_t> period_jump_map(const PMap& m)
 { return Option<PMap, internal_np::period_jump_map_t>(m); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// A face property map giving the second frame vector `K1` of each face (default: `K1 = n × K0`).
 template <class PMap>
 Option<PMap, internal_np::second_vector_map_t> second_vector_map(const PMap& m)
 { return Option<PMap, internal_np::second_vector_map_t>(m); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// A writable vertex property map (value `int`) that receives `4·ind(v)` for every vertex
 /// (0 on boundary vertices).
 template <class PMap>
 Option<PMap, internal_np::singularity_index_map_t> singularity_index_map(const PMap& m)
 { return Option<PMap, internal_np::singularity_index_map_t>(m); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// A writable face property map (value `int` in 0..3) that receives the combing rotation
 /// `s_f` of each face: the combed frame of `f` is `(K_{f,s_f}, K_{f,s_f+1})`.
 template <class PMap>
 Option<PMap, internal_np::face_rotation_map_t> face_rotation_map(const PMap& m)
 { return Option<PMap, internal_np::face_rotation_map_t>(m); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// A readable edge property map (value `double`, non-negative and finite, else
 /// `Invalid_input` names the edge) of lengths for the cut graph, which follows shortest paths
 /// for these lengths. Default: the Euclidean edge length.
@@ -111,25 +124,30 @@ template <class PMap>
 Option<PMap, internal_np::edge_weight_map_t> edge_weight_map(const PMap& m)
 { return Option<PMap, internal_np::edge_weight_map_t>(m); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Grid density `s` of the parameterization: parameter units per model length unit (the
 /// energy matches `∇u` to `s·K0`). Default: `50 / (bounding-box diagonal)`.
 inline Option<double, internal_np::density_t> density(double s)
 { return Option<double, internal_np::density_t>(s); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Target quad edge length `h` in model units, the same as `density(1 / h)` for unit frames.
 inline Option<double, internal_np::target_edge_length_t> target_edge_length(double h)
 { return Option<double, internal_np::target_edge_length_t>(h); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// How gaps are made integral, a `Rounding` value (default `Rounding::direct`).
 template <class R>
 Option<R, internal_np::rounding_t> rounding(R r)
 { return Option<R, internal_np::rounding_t>(r); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Whether each cone (fractional singularity) is also placed on an integer point of the
 /// parameter plane, which makes the map an integer-grid map (default `false`).
 inline Option<bool, internal_np::integer_singularities_t> integer_singularities(bool b)
 { return Option<bool, internal_np::integer_singularities_t>(b); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// The sparse solver of the QuadCover system and of `smoothest_frame_field()` and
 /// `geodesic_polar_frame_field()`, a `Linear_solver` value (default
 /// `Linear_solver::automatic`: CHOLMOD when the package was built with it, else Eigen's LDLT).
@@ -137,12 +155,14 @@ template <class S>
 Option<S, internal_np::linear_solver_t> linear_solver(S s)
 { return Option<S, internal_np::linear_solver_t>(s); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Rounds of stiffening against fold-overs (default 0): after a solve, the flipped and the most
 /// distorted faces get a larger weight in the energy and the map is solved again with the same
 /// sparsity pattern (the symbolic factorization is reused), at most this many times.
 inline Option<int, internal_np::stiffening_rounds_t> stiffening_rounds(int n)
 { return Option<int, internal_np::stiffening_rounds_t>(n); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Whether the solve ends with the fold-over removal stage (default `true`): after rounding,
 /// the vertices near inverted triangles (and, with `parameterize_with_quad_stars()`, near quads
 /// whose texture is not strictly convex) are moved to minimise the untangling energy of
@@ -151,6 +171,7 @@ inline Option<int, internal_np::stiffening_rounds_t> stiffening_rounds(int n)
 inline Option<bool, internal_np::untangle_t> untangle(bool b)
 { return Option<bool, internal_np::untangle_t>(b); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// A face property map (value `double`, positive and finite) of weights `w_f` of the energy:
 /// `E = Σ_f w_f A_f (|∇u − s K0|² + |∇v − s K1|²)` (default 1 on every face). Use it to trust
 /// the field more where it is reliable (an alignment confidence).
@@ -158,11 +179,13 @@ template <class PMap>
 Option<PMap, internal_np::face_weight_map_t> face_weight_map(const PMap& m)
 { return Option<PMap, internal_np::face_weight_map_t>(m); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Whether `parameterize_with_quad_stars()` resolves the vertices of positive integral index
 /// by degenerate quad stars (default `true`); `false` gives the classic QuadCover map.
 inline Option<bool, internal_np::positive_index_stars_t> positive_index_stars(bool b)
 { return Option<bool, internal_np::positive_index_stars_t>(b); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// A writable face property map (value `std::size_t`) of the output mesh of
 /// `parameterize_with_quad_stars()`: for each output face, the index of the input face it
 /// covers (its position in the input's `faces()` range).
@@ -170,6 +193,7 @@ template <class PMap>
 Option<PMap, internal_np::face_origin_map_t> face_origin_map(const PMap& m)
 { return Option<PMap, internal_np::face_origin_map_t>(m); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// A writable face property map (value `double`) that receives, from
 /// `curvature_frame_field()`, the confidence `c_f` in [0, 1) of each face's direction: the
 /// length of the mean of its corners' `N`-th power principal directions, each weighted by the
@@ -180,6 +204,7 @@ template <class PMap>
 Option<PMap, internal_np::confidence_map_t> confidence_map(const PMap& m)
 { return Option<PMap, internal_np::confidence_map_t>(m); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// The weight `w ≥ 0` of the soft alignment of `smoothest_frame_field()` to the principal
 /// curvature directions (default 0: no alignment). The field minimizes
 /// `E_smooth(z) + (w / A) Σ_f c_f A_f |z_f − q_f|²`, `q_f` the unit `N`-th power curvature
@@ -188,6 +213,7 @@ Option<PMap, internal_np::confidence_map_t> confidence_map(const PMap& m)
 inline Option<double, internal_np::alignment_weight_t> alignment_weight(double w)
 { return Option<double, internal_np::alignment_weight_t>(w); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// The diffusion time `T` of `height_frame_field()` and `geodesic_polar_frame_field()` (default 0:
 /// the coordinate or the distance itself), in units
 /// of the squared mean edge length: the height `z` is first smoothed, `(M + T h² L) f = M z` with
@@ -197,12 +223,14 @@ inline Option<double, internal_np::alignment_weight_t> alignment_weight(double w
 inline Option<double, internal_np::smoothing_time_t> smoothing_time(double T)
 { return Option<double, internal_np::smoothing_time_t>(T); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Whether `smoothest_frame_field()` fixes `K0` along the boundary on every face with a
 /// boundary edge (default `false`): along the edge, in the direction of its halfedge in the
 /// face (counter-clockwise around the face); on a face with two boundary edges, along the longer.
 inline Option<bool, internal_np::boundary_alignment_t> boundary_alignment(bool b)
 { return Option<bool, internal_np::boundary_alignment_t>(b); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// A readable face property map (value `Kernel::Vector_3`) of hard constraints for
 /// `smoothest_frame_field()`: a face whose vector is not zero gets `K0` along it (projected to
 /// the face); a zero vector leaves the face free. It overrides `boundary_alignment()`.
@@ -210,6 +238,7 @@ template <class PMap>
 Option<PMap, internal_np::face_constraint_map_t> face_constraint_map(const PMap& m)
 { return Option<PMap, internal_np::face_constraint_map_t>(m); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// The parameter `s` ∈ [−1, 1] of Knöppel et al.'s energy family for `smoothest_frame_field()`
 /// (default: 1 on every closed component of genus 1, 0 (the smoothest field) on the others):
 /// `E_s(z) = E_smooth(z) − s Σ_f D_f |z_f|²`, with
@@ -223,50 +252,59 @@ Option<PMap, internal_np::face_constraint_map_t> face_constraint_map(const PMap&
 inline Option<double, internal_np::curvature_coupling_t> curvature_coupling(double s)
 { return Option<double, internal_np::curvature_coupling_t>(s); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// The number `k` of rows and columns into which `write_tessellated_obj()` divides each
 /// degenerate quad (default 8, at least 1): `2k²` triangles whose corners carry the exact
 /// bilinear values of `evaluate_uv()`.
 inline Option<int, internal_np::tessellation_level_t> tessellation_level(int k)
 { return Option<int, internal_np::tessellation_level_t>(k); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// The size of the image in pixels, width and height (each 1 to 16384). `render_png()`:
 /// default 800 × 600; `write_texture_svg()`: the width of the drawing (default 1000; the height
 /// follows from the aspect ratio of the texture domain) and a maximal height (default 1000).
 inline Option<std::array<int, 2>, internal_np::image_size_t> image_size(int width, int height)
 { return Option<std::array<int, 2>, internal_np::image_size_t>(std::array<int, 2>{{width, height}}); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// The direction from the surface towards the viewer of `render_png()` (any non-zero, finite
 /// vector; the projection is orthographic). Default: chosen from the bounding box, see
 /// `render_png()`.
 inline Option<std::array<double, 3>, internal_np::view_direction_t> view_direction(double x, double y, double z)
 { return Option<std::array<double, 3>, internal_np::view_direction_t>(std::array<double, 3>{{x, y, z}}); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// The texture of `render_png()`, a `Texture_pattern` value (default `Texture_pattern::checker_grid`).
 template <class T>
 Option<T, internal_np::texture_pattern_t> texture_pattern(T t)
 { return Option<T, internal_np::texture_pattern_t>(t); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Whether the singularities of the map are marked: by `render_png()` as coloured dots (default
 /// `false`), by `write_texture_svg()` as dots labelled with their index (default `true`).
 inline Option<bool, internal_np::mark_singularities_t> mark_singularities(bool b)
 { return Option<bool, internal_np::mark_singularities_t>(b); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// The samples per pixel and direction of `render_png()` (1 to 4, default 2: 2 × 2 samples
 /// averaged per pixel, which smooths the grid lines).
 inline Option<int, internal_np::supersampling_t> supersampling(int n)
 { return Option<int, internal_np::supersampling_t>(n); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Whether `render_png()` draws the mesh edges over the texture (default `false`), as in paper
 /// fig. 7, which shows a coarse mesh.
 inline Option<bool, internal_np::draw_edges_t> draw_edges(bool b)
 { return Option<bool, internal_np::draw_edges_t>(b); }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Returns its only argument.
 template <class T, class Tag, class Base>
 const CGAL::Named_function_parameters<T, Tag, Base>&
 combine(const CGAL::Named_function_parameters<T, Tag, Base>& a)
 { return a; }
 
+/// \ingroup PkgQuadCoverNamedParameters
 /// Stacks single-option packs `b, r...` onto the pack `a`. The last duplicate wins.
 template <class T, class Tag, class Base, class T2, class Tag2, class... R>
 auto combine(const CGAL::Named_function_parameters<T, Tag, Base>& a,

@@ -16,7 +16,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverAnalysis
 /// The matching `r = p mod 4` (in 0..3) of a period jump `p` given in quarter turns.
 inline int matching(int period_jump) { return ((period_jump % 4) + 4) % 4; }
 
@@ -86,7 +86,7 @@ int period_jump_of(double delta, int N, Halfedge h, const TriangleMesh& tm, cons
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverAnalysis
 /// Computes the period jump `p_ij` of every interior edge, in quarter turns, and writes it on
 /// both halfedges: on `h` it is the jump from `face(h)` = i to `face(opposite(h))` = j,
 /// `p_ij = (4/N) · round((θ_i + κ_ij − θ_j) / (2π/N))`, with `θ` the angle of `K0` in the face's
@@ -103,14 +103,81 @@ int period_jump_of(double delta, int N, Halfedge h, const TriangleMesh& tm, cons
 /// `parameters::symmetry_order()` overrides it with a multiple of it: a vector field may be
 /// read as a line or cross field, a cross field never as a vector field.
 ///
+/// \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph`
 /// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
 /// \tparam PeriodJumpMap a `WritablePropertyMap` from halfedges to `int`
 /// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
 /// \param frames the frame of each face
 /// \param period_jumps receives the period jump of each halfedge, in quarter turns
-/// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `halfedge_index_map`,
-///        `parameters::symmetry_order()` (default: the frames'), `parameters::matching_map()`,
-///        `parameters::period_jump_map()`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::symmetry_order}
+///     \cgalParamDescription{the symmetry order `N` the field is read with}
+///     \cgalParamType{`int`: 1, 2 or 4}
+///     \cgalParamDefault{the order the frames carry (`Frame::symmetry_order`, written by the
+///                       builders)}
+///     \cgalParamExtra{only a multiple of the frames' order is accepted (a vector field may be read
+///                     as a line or cross field, a cross field never as a vector field), else
+///                     `Invalid_input`; it is checked but not used when matchings or period jumps are
+///                     given}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::matching_map}
+///     \cgalParamDescription{matchings chosen by the caller, used in place of the ones derived from
+///                           the field: `p_ij` is then the integer nearest to
+///                           `(θ_i + κ_ij − θ_j)/(π/2)` among those `≡ r_ij (mod 4)`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and `int` as
+///                    value type, in 0..3}
+///     \cgalParamDefault{the matchings derived from the field}
+///     \cgalParamExtra{a value out of 0..3, or `r_ji ≠ −r_ij mod 4`, is refused (`Invalid_input`
+///                     naming the edge); ignored with `Quad_cover::parameters::period_jump_map`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::period_jump_map}
+///     \cgalParamDescription{period jumps chosen by the caller, in quarter turns, copied as they are}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and `int` as
+///                    value type}
+///     \cgalParamDefault{the period jumps derived from the field}
+///     \cgalParamExtra{takes precedence over `Quad_cover::parameters::matching_map` and the symmetry
+///                     order; jumps with `p_ji ≠ −p_ij` are refused (`Invalid_input` naming the edge)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \throws Invalid_input if the mesh is invalid, a frame vector `K0` is zero or not finite, the
 ///         frames' symmetry orders differ or one is not 1, 2 or 4, the given symmetry order is
 ///         not a multiple of the frames', or a given matching is not in 0..3 or not

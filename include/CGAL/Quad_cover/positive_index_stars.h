@@ -58,7 +58,7 @@ std::vector<std::pair<std::size_t, Eigen::Vector2d>> working_corners(const S& so
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverParameterization
 /// Computes the QuadCover parameterization of `tm` extended to singularities of positive
 /// integral index (paper §5.2, Algorithm 1), and rebuilds `tm` accordingly.
 ///
@@ -97,9 +97,151 @@ std::vector<std::pair<std::size_t, Eigen::Vector2d>> working_corners(const S& so
 /// \param frames the frame field on the faces of `tm` (the quads and the refinement's faces do
 ///        not get one)
 /// \param uv receives the corner texture coordinates of every face of the output
-/// \param np the options of `Seamless_parameterizer` and of its `solve()` (among them
-///        `parameters::untangle()`), plus `parameters::positive_index_stars()` and
-///        `parameters::face_origin_map()` (output face → position of its input face)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadWritePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///     \cgalParamExtra{the points of the new vertices (the `q_k` and the refinement's midpoints) are
+///                     written into it}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::symmetry_order}
+///     \cgalParamDescription{the symmetry order `N` the field is read with}
+///     \cgalParamType{`int`: 1, 2 or 4}
+///     \cgalParamDefault{the order the frames carry (`Frame::symmetry_order`, written by the
+///                       builders)}
+///     \cgalParamExtra{only a multiple of the frames' order is accepted (a vector field may be read
+///                     as a line or cross field, a cross field never as a vector field), else
+///                     `Invalid_input`; it is checked but not used when matchings or period jumps are
+///                     given}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::matching_map}
+///     \cgalParamDescription{matchings chosen by the caller, used in place of the ones derived from
+///                           the field: `p_ij` is then the integer nearest to
+///                           `(θ_i + κ_ij − θ_j)/(π/2)` among those `≡ r_ij (mod 4)`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and `int` as
+///                    value type, in 0..3}
+///     \cgalParamDefault{the matchings derived from the field}
+///     \cgalParamExtra{a value out of 0..3, or `r_ji ≠ −r_ij mod 4`, is refused (`Invalid_input`
+///                     naming the edge); ignored with `Quad_cover::parameters::period_jump_map`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::period_jump_map}
+///     \cgalParamDescription{period jumps chosen by the caller, in quarter turns, copied as they are}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and `int` as
+///                    value type}
+///     \cgalParamDefault{the period jumps derived from the field}
+///     \cgalParamExtra{takes precedence over `Quad_cover::parameters::matching_map` and the symmetry
+///                     order; jumps with `p_ji ≠ −p_ij` are refused (`Invalid_input` naming the edge)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::density}
+///     \cgalParamDescription{the grid density `s`, in parameter units per model length unit: the
+///                           energy matches `∇u` to `s·K0` and `∇v` to `s·K1`}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{`50 / L`, `L` the bounding-box diagonal}
+///     \cgalParamExtra{`Quad_cover::parameters::target_edge_length` takes precedence; a density that
+///                     gives more than 10<sup>12</sup> grid cells across the mesh is refused
+///                     (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::target_edge_length}
+///     \cgalParamDescription{the target quad edge length `h` in model units, the density `1/h` for
+///                           unit frames}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{unused: the density is used}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::rounding}
+///     \cgalParamDescription{how the gaps (and the cone positions with integer singularities) are
+///                           made integral}
+///     \cgalParamType{`Rounding`}
+///     \cgalParamDefault{`Rounding::direct`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::integer_singularities}
+///     \cgalParamDescription{whether each cone (fractional singularity) is also placed on an integer
+///                           point, which makes the map an integer-grid map}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::linear_solver}
+///     \cgalParamDescription{the sparse solver of the QuadCover system and of the fold-over removal}
+///     \cgalParamType{`Linear_solver`}
+///     \cgalParamDefault{`Linear_solver::automatic`: CHOLMOD when the package was built with it,
+///                       else Eigen}
+///     \cgalParamExtra{`Linear_solver::cholmod` without SuiteSparse is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::stiffening_rounds}
+///     \cgalParamDescription{the rounds of stiffening against fold-overs: after a solve, the flipped
+///                           and the most distorted faces get a larger weight and the map is solved
+///                           again, at most this many times}
+///     \cgalParamType{`int`, `≥ 0`}
+///     \cgalParamDefault{0}
+///     \cgalParamExtra{each round re-factorizes numerically; a negative number is refused
+///                     (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::untangle}
+///     \cgalParamDescription{whether the solve ends with the fold-over removal stage, which moves the
+///                           vertices near inverted triangles and near quads whose texture is not
+///                           strictly convex, keeping every transition, integer gap and cone position}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::face_weight_map}
+///     \cgalParamDescription{the weights `w_f` of the energy
+///                           `E = Σ w_f A_f (|∇u − s K0|² + |∇v − s K1|²)` on the faces of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and `double` as
+///                    value type}
+///     \cgalParamDefault{1 on every face}
+///     \cgalParamExtra{a weight that is not positive and finite is refused (`Invalid_input` naming
+///                     the face)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::positive_index_stars}
+///     \cgalParamDescription{whether the vertices of positive integral index are resolved by
+///                           degenerate quad stars}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{`false` gives the classic QuadCover map, written on the unchanged mesh}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::face_origin_map}
+///     \cgalParamDescription{receives, for each face of the output, the position of the input face
+///                           it covers in the input's `faces()` range}
+///     \cgalParamType{a model of `WritablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{unused}
+///     \cgalParamExtra{it must accept the new faces (a `Surface_mesh` property map does)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the report; its `check` is the result of `check_quad_stars()` on the output
 /// \throws Invalid_input for invalid input (as `Seamless_parameterizer`)
 /// \throws Numerical_failure if the solve fails or its result is not the field's (Poincaré–Hopf)
@@ -163,22 +305,31 @@ parameterize_with_quad_stars(TriangleMesh& tm, const FaceFrameMap& frames, UVMap
   return S.report;
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverParameterization
 /// The same as `parameterize_with_quad_stars()`, leaving `input` untouched: the output mesh is
 /// built in `output`, which must be empty. Its faces come in the order of the input faces they
 /// lie in (a face of the input that was not refined is one face of the output; a petal `T_k` is
 /// the quad `Q_k`; a refined face is the triangles it was cut into), its vertices in the input's
 /// vertex order without the centres, followed by the vertices of the refinement, then the
 /// `q_k` of each star.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
 /// \tparam OutputMesh a model of `MutableFaceGraph` with an internal point map
 /// \tparam UVMap a `WritablePropertyMap` from the halfedges of `output` to a 2D point type
 /// \param input the mesh, not changed
 /// \param frames the frame field on the faces of `input`
 /// \param output receives the output mesh; it must be empty
 /// \param uv receives the corner texture coordinates of every face of `output`
-/// \param np as for `parameterize_with_quad_stars()`; `parameters::face_origin_map()` is a map
-///        on the faces of `output`
-/// \throws Invalid_input also if `output` is not empty
+/// \param np an optional sequence of named parameters: the same as for
+///        `parameterize_with_quad_stars()`, on `input`, except that `vertex_point_map` is only
+///        read (its default is `boost::get(CGAL::vertex_point, input)`) and
+///        `Quad_cover::parameters::face_origin_map` is a map on the faces of `output`
+///
+/// \returns the report; its `check` is the result of `check_quad_stars()` on `output`
+/// \throws Invalid_input for invalid input (as `parameterize_with_quad_stars()`), and if
+///         `output` is not empty
+/// \throws Numerical_failure as `parameterize_with_quad_stars()`
 template <class TriangleMesh, class FaceFrameMap, class OutputMesh, class UVMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 Quad_star_parameterization_report<typename boost::graph_traits<TriangleMesh>::vertex_descriptor,

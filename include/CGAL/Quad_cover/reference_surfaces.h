@@ -35,11 +35,13 @@ void soup_to_mesh(const std::vector<std::array<double, 3>>& pts, const std::vect
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverReferenceSurfaces
 /// Appends to `pm` the unit sphere made by subdividing an icosahedron `subdivisions` times
 /// (each triangle into four, new vertices projected to the sphere): `20·4^subdivisions` faces,
 /// with the vertices (0, 0, ±1) at the poles, both of valence 5.
 /// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point map
+/// \param pm receives the sphere
+/// \param subdivisions the number of subdivisions, `≥ 0`
 template <class PolygonMesh>
 void make_icosphere(PolygonMesh& pm, int subdivisions)
 {
@@ -89,9 +91,15 @@ void make_icosphere(PolygonMesh& pm, int subdivisions)
   internal::soup_to_mesh(v, t, pm);
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverReferenceSurfaces
 /// Appends to `pm` the torus of revolution about the z axis with radii `R > r > 0`, as a grid of
 /// `nu` × `nv` quads (around z, around the tube), each split into two triangles.
+/// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point map
+/// \param pm receives the torus
+/// \param R the radius of the centre circle of the tube
+/// \param r the radius of the tube
+/// \param nu the number of quads around z
+/// \param nv the number of quads around the tube
 template <class PolygonMesh>
 void make_torus(PolygonMesh& pm, double R, double r, std::size_t nu, std::size_t nv)
 {
@@ -113,11 +121,14 @@ void make_torus(PolygonMesh& pm, double R, double r, std::size_t nu, std::size_t
   internal::soup_to_mesh(v, t, pm);
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverReferenceSurfaces
 /// Appends to `pm` the graph of z = sin x · cos y over [0, 2π] × [−π, π], a grid with
 /// `cells_per_pi` cells per length π in each direction (at least 2, even), each cell split
 /// along alternating diagonals. Its interior extrema (π/2, 0) and (3π/2, 0) and saddles
 /// (π, ±π/2) are vertices; the other critical points lie on the boundary.
+/// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point map
+/// \param pm receives the graph
+/// \param cells_per_pi the number of grid cells per length π, even and at least 2
 template <class PolygonMesh>
 void make_sin_cos_graph(PolygonMesh& pm, std::size_t cells_per_pi)
 {
@@ -148,13 +159,17 @@ void make_sin_cos_graph(PolygonMesh& pm, std::size_t cells_per_pi)
   internal::soup_to_mesh(v, t, pm);
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverFrameFields
 /// The cube-projection cross field of a sphere-like surface (symmetry order 4): on each face,
 /// `K0` is the tangent projection of the coordinate axis that follows, cyclically (x → y → z →
 /// x), the axis closest to the face normal; `K1 = n × K0`. On a sphere centred at the origin it
 /// has eight singularities of index +1/4, near the corners of the cube.
+/// \tparam TriangleMesh a model of `FaceListGraph` with an internal point map
 /// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param frames receives the frame of each face
 /// \returns the report of `frames_from_vectors()`
+/// \throws Invalid_input as `frames_from_vectors()`
 template <class TriangleMesh, class FaceFrameMap>
 Frame_field_report cube_projection_frame_field(const TriangleMesh& tm, FaceFrameMap frames)
 {

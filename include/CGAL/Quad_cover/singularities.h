@@ -16,7 +16,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverAnalysis
 /// The class of a vertex by its index (DESIGN §1).
 enum class Singularity_class
 {
@@ -26,7 +26,7 @@ enum class Singularity_class
   positive_integer  ///< index +1, +2, …: a vortex, resolved by degenerate quads (paper §5.2)
 };
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverAnalysis
 /// The class of a vertex of index `quarter_index / 4`.
 inline Singularity_class singularity_class(int quarter_index)
 {
@@ -35,7 +35,7 @@ inline Singularity_class singularity_class(int quarter_index)
   return quarter_index < 0 ? Singularity_class::negative_integer : Singularity_class::positive_integer;
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverAnalysis
 /// A singular interior vertex of the frame field.
 template <class VertexDescriptor>
 struct Singularity
@@ -81,20 +81,66 @@ std::pair<int, int> vertex_index(typename boost::graph_traits<TriangleMesh>::ver
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverAnalysis
 /// Computes the index of every interior vertex `v` from the period jumps, exactly:
 /// `4·ind(v) = 4·W_v + Σ_k p_k`, with `W_v = round((K_v − Σ_k κ_k) / 2π)`, `K_v` the angle defect
 /// and the sums over the edges around `v`, crossed counter-clockwise (DESIGN §1). Boundary
 /// vertices carry no index (natural boundary). On a closed mesh the indices sum to `χ` exactly
 /// (Poincaré–Hopf).
 ///
+/// \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `VertexListGraph`
 /// \tparam PeriodJumpMap a `ReadablePropertyMap` from halfedges to `int`, as written by
 ///         `compute_period_jumps()` (combing by `compute_cut_graph()` does not change indices)
 /// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
 /// \param period_jumps the period jump of each halfedge, in quarter turns
-/// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`,
-///        `halfedge_index_map`, and `parameters::singularity_index_map()` to receive `4·ind(v)`
-///        of every vertex
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::singularity_index_map}
+///     \cgalParamDescription{receives `4·ind(v)` of every vertex (0 on boundary and isolated
+///                           vertices)}
+///     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key and `int` as
+///                    value type}
+///     \cgalParamDefault{unused}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the singular vertices (index ≠ 0) in vertex order
 /// \throws Invalid_input if the mesh is invalid or the jumps are not antisymmetric
 /// \throws Numerical_failure if `(K_v − Σ κ) / 2π` is not close to an integer at some vertex

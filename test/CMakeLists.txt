@@ -1,19 +1,35 @@
-# Boost.Test suites, grouped into few executables (template-heavy code compiles slowly).
-set(QUAD_COVER_TESTS test_analysis test_input_and_genericity test_solve test_quad_stars test_fields test_output)
-foreach(t ${QUAD_COVER_TESTS})
-  add_executable(${t} ${t}.cpp)
-  target_link_libraries(${t} PRIVATE CGAL::Quad_cover Boost::unit_test_framework)
-  target_compile_definitions(${t} PRIVATE QUAD_COVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  add_test(NAME ${t} COMMAND ${t} --log_level=warning)
+# Boost.Test suites, grouped into few executables (template-heavy code compiles slowly). Each
+# test/NAME.cpp is the executable and ctest test quad_cover_NAME (prefixed: the package may be a
+# subproject of another).
+function(quad_cover_boost_test name package_target)
+  add_executable(quad_cover_${name} ${name}.cpp)
+  target_link_libraries(quad_cover_${name} PRIVATE ${package_target} Boost::unit_test_framework)
+  target_compile_definitions(quad_cover_${name} PRIVATE QUAD_COVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  add_test(NAME quad_cover_${name} COMMAND quad_cover_${name} --log_level=warning)
+endfunction()
+foreach(t test_analysis test_input_and_genericity test_solve test_quad_stars test_fields)
+  quad_cover_boost_test(${t} CGAL::Quad_cover)
 endforeach()
+if(TARGET CGAL::Quad_cover_png)
+  quad_cover_boost_test(test_output CGAL::Quad_cover_png) # the PNG render and the tessellated OBJ's texture
+else()
+  message(STATUS "Quad_cover: without libpng, test_output is not built")
+endif()
 
 # The fuzz target: seeded mutations of seed files through the readers and the solve, for a
 # fixed number of mutants or QUAD_COVER_FUZZ_SECONDS, whichever ends first (fuzz_readers.cpp).
-add_executable(fuzz_readers fuzz_readers.cpp)
-target_link_libraries(fuzz_readers PRIVATE CGAL::Quad_cover Boost::unit_test_framework)
-target_compile_definitions(fuzz_readers PRIVATE QUAD_COVER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-add_test(NAME fuzz_readers COMMAND fuzz_readers --log_level=warning)
-set_tests_properties(fuzz_readers PROPERTIES ENVIRONMENT "QUAD_COVER_FUZZ_SECONDS=60" TIMEOUT 600)
+quad_cover_boost_test(fuzz_readers CGAL::Quad_cover)
+set_tests_properties(quad_cover_fuzz_readers PROPERTIES ENVIRONMENT "QUAD_COVER_FUZZ_SECONDS=60" TIMEOUT 600)
+
+# The installed package seen from a consumer project (test/consumer/): installed into a
+# temporary prefix, found with find_package(), built and run; it must get the sparse solver of
+# this build and must not link libpng.
+add_test(NAME quad_cover_consumer COMMAND ${CMAKE_COMMAND}
+  -DPACKAGE_BUILD=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -DCXX=${CMAKE_CXX_COMPILER} -DGENERATOR=${CMAKE_GENERATOR}
+  -DEXPECT_CHOLMOD=${QUAD_COVER_HAS_CHOLMOD}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_consumer.cmake)
+set_tests_properties(quad_cover_consumer PROPERTIES TIMEOUT 900)
 
 # The command-line tool: exit codes, summary and report on built-in inputs and bad input.
 if(TARGET quad_cover)

@@ -6,6 +6,11 @@
 // SimplicialLDLT, or CHOLMOD's supernodal Cholesky when the package is built with
 // CGAL_QUAD_COVER_USE_CHOLMOD (CMake does so when SuiteSparse is found).
 //
+// Translation units of one program may differ in that macro. The solver classes have the same
+// layout either way (the CHOLMOD factor is held through the abstract `External_factor`), and
+// everything whose code depends on the macro is in an inline namespace named after the choice
+// (`with_cholmod` or `without_cholmod`), so that the two variants are different entities.
+//
 // The integer unknowns of the rounded pass are ordered last ("trailing"): with
 // H = [A B; Bᵀ C] in that order, the factor is L = [L_A 0; X L_S] with L_A L_Aᵀ = A, so the
 // system with the integer unknowns fixed (matrix A) is solved with the leading block of the same
@@ -30,6 +35,29 @@ namespace Quad_cover {
 namespace internal {
 
 using Sparse_matrix = Eigen::SparseMatrix<double>;
+
+// The sparse Cholesky factorization of an external library (CHOLMOD) behind Block_factor; this
+// interface is the same whether or not the package is built with the library.
+class External_factor
+{
+public:
+  /// What solve() solves with the factor L Lᵀ of H: the whole system, L or Lᵀ.
+  enum class System { whole, lower_factor, upper_factor };
+
+  virtual ~External_factor() = default;
+  /// A fill-reducing order of the lower triangle `H`.
+  virtual std::vector<int> ordering(Sparse_matrix& H) = 0;
+  /// Factorizes the lower triangle `H`; with `natural` in its own order, else in the library's.
+  virtual bool factorize(Sparse_matrix& H, bool same_pattern, bool natural) = 0;
+  /// X <- the solution of `sys` with right-hand sides X.
+  virtual void solve(System sys, Eigen::MatrixXd& X) = 0;
+};
+
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+inline namespace with_cholmod {
+#else
+inline namespace without_cholmod {
+#endif
 
 #ifdef CGAL_QUAD_COVER_USE_CHOLMOD
 /// CHOLMOD's view of the lower triangle `H` (compressed, column-major; `xtype` CHOLMOD_REAL, or
@@ -56,7 +84,7 @@ cholmod_sparse cholmod_lower_view(const Matrix& H, int xtype)
 
 // CHOLMOD's supernodal LLᵀ of a matrix already in its final order (natural ordering, no
 // postordering), so that "the last k unknowns" stay last in the factor.
-class Cholmod_factor
+class Cholmod_factor final : public External_factor
 {
 public:
   Cholmod_factor() { cholmod_start(&c_); }
@@ -72,7 +100,7 @@ public:
   // METIS on large systems; on the QuadCover system of a million-face mesh that cost more time
   // in the ordering than it saved in the factorization: 12-14 s against 9 s in all, for 12 %
   // less memory.)
-  std::vector<int> ordering(Sparse_matrix& H)
+  std::vector<int> ordering(Sparse_matrix& H) override
   {
     cholmod_sparse A = view(H);
     std::vector<int> order(std::size_t(H.rows()));
@@ -82,7 +110,7 @@ public:
   }
 
   // With `natural`, H is factorized in its own order; else in CHOLMOD's fill-reducing one.
-  bool factorize(Sparse_matrix& H, bool same_pattern, bool natural)
+  bool factorize(Sparse_matrix& H, bool same_pattern, bool natural) override
   {
     cholmod_sparse A = view(H);
     if((!same_pattern || !L_) && !natural)
@@ -113,8 +141,8 @@ public:
     return cholmod_factorize(&A, L_, &c_) && c_.status == CHOLMOD_OK && L_->minor == L_->n;
   }
 
-  // sys: CHOLMOD_A (the whole system), CHOLMOD_L or CHOLMOD_Lt (one triangular factor).
-  void solve(int sys, Eigen::MatrixXd& X)
+  // The whole system (CHOLMOD_A), or one triangular factor (CHOLMOD_L, CHOLMOD_Lt).
+  void solve(System sys, Eigen::MatrixXd& X) override
   {
     cholmod_dense B;
     B.nrow = std::size_t(X.rows());
@@ -125,7 +153,8 @@ public:
     B.z = nullptr;
     B.xtype = CHOLMOD_REAL;
     B.dtype = CHOLMOD_DOUBLE;
-    cholmod_dense* Y = cholmod_solve(sys, L_, &B, &c_);
+    const int which = sys == System::whole ? CHOLMOD_A : sys == System::lower_factor ? CHOLMOD_L : CHOLMOD_Lt;
+    cholmod_dense* Y = cholmod_solve(which, L_, &B, &c_);
     if(!Y) throw Numerical_failure("the sparse triangular solve of the QuadCover system failed");
     X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(Y->x), X.rows(), X.cols());
     cholmod_free_dense(&Y, &c_);
@@ -139,6 +168,26 @@ private:
 };
 #endif
 
+/// Whether the package is built with CHOLMOD.
+constexpr bool cholmod_built_in()
+{
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+  return true;
+#else
+  return false;
+#endif
+}
+
+/// CHOLMOD's factor, or null when the package is built without it.
+inline std::unique_ptr<External_factor> make_cholmod_factor()
+{
+#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
+  return std::make_unique<Cholmod_factor>();
+#else
+  return nullptr;
+#endif
+}
+
 // The factor of one block (the whole matrix, or the u block of a decoupled system), in the
 // order `order_` (new position -> unknown), the trailing unknowns last.
 class Block_factor
@@ -146,11 +195,7 @@ class Block_factor
 public:
   explicit Block_factor(bool cholmod)
   {
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
-    if(cholmod) cholmod_ = std::make_unique<Cholmod_factor>();
-#else
-    (void)cholmod;
-#endif
+    if(cholmod) cholmod_ = make_cholmod_factor();
   }
 
   /// With `block` = 2, the unknowns come in pairs (2k, 2k + 1) coupled to the same neighbours
@@ -177,9 +222,7 @@ public:
       for(int i = 0; i < n; ++i) position_[std::size_t(order_[std::size_t(i)])] = i;
     }
     permuted(H);
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
     if(cholmod_) return cholmod_->factorize(P_, same_pattern, own_order_);
-#endif
     if(!same_pattern) ldlt_.analyzePattern(P_);
     ldlt_.factorize(P_);
     return ldlt_.info() == Eigen::Success;
@@ -190,21 +233,18 @@ public:
     Eigen::MatrixXd Z(B.rows(), B.cols());
     for(Eigen::Index i = 0; i < B.rows(); ++i) Z.row(i) = B.row(order_[std::size_t(i)]);
     const Eigen::Index head = B.rows() - trailing_;
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
     if(cholmod_)
     {
-      if(!leading || trailing_ == 0) cholmod_->solve(CHOLMOD_A, Z);
+      if(!leading || trailing_ == 0) cholmod_->solve(External_factor::System::whole, Z);
       else
       {
         Z.bottomRows(trailing_).setZero();
-        cholmod_->solve(CHOLMOD_L, Z);
+        cholmod_->solve(External_factor::System::lower_factor, Z);
         Z.bottomRows(trailing_).setZero();
-        cholmod_->solve(CHOLMOD_Lt, Z);
+        cholmod_->solve(External_factor::System::upper_factor, Z);
       }
     }
-    else
-#endif
-    if(!leading) Z = ldlt_.solve(Z);
+    else if(!leading) Z = ldlt_.solve(Z);
     else
     {
       Z.bottomRows(trailing_).setZero();
@@ -221,25 +261,16 @@ public:
   }
 
 private:
-  bool uses_cholmod() const
-  {
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
-    return bool(cholmod_);
-#else
-    return false;
-#endif
-  }
+  bool uses_cholmod() const { return bool(cholmod_); }
 
   std::vector<int> fill_reducing_order(const Sparse_matrix& H)
   {
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
     if(cholmod_)
     {
       Sparse_matrix lower = H.triangularView<Eigen::Lower>();
       lower.makeCompressed();
       return cholmod_->ordering(lower);
     }
-#endif
     Eigen::AMDOrdering<int> amd;
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
     amd(H, pinv); // pinv.indices()[new] = old
@@ -290,9 +321,7 @@ private:
   bool own_order_ = true;
   Sparse_matrix P_;
   Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt_;
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
-  std::unique_ptr<Cholmod_factor> cholmod_;
-#endif
+  std::unique_ptr<External_factor> cholmod_; // null: Eigen's LDLT
 };
 
 class Spd_solver
@@ -301,20 +330,11 @@ public:
   /// `cholmod`: use CHOLMOD (Invalid_input if the package was built without it).
   explicit Spd_solver(bool cholmod) : block_(cholmod)
   {
-#ifndef CGAL_QUAD_COVER_USE_CHOLMOD
-    if(cholmod)
+    if(cholmod && !cholmod_available())
       throw Invalid_input("the CHOLMOD solver was asked for, but the package was built without SuiteSparse");
-#endif
   }
 
-  static bool cholmod_available()
-  {
-#ifdef CGAL_QUAD_COVER_USE_CHOLMOD
-    return true;
-#else
-    return false;
-#endif
-  }
+  static bool cholmod_available() { return cholmod_built_in(); }
 
   /// Factorizes H, with the unknowns `trailing` ordered last (see `solve_leading()`). With
   /// `half` > 0, H = diag(B, B) with B of size `half`, and only B is factorized (the trailing
@@ -368,6 +388,7 @@ bool use_cholmod(const NP& np)
                                                         Linear_solver::automatic));
 }
 
+} // inline namespace with_cholmod / without_cholmod
 } // namespace internal
 } // namespace Quad_cover
 } // namespace CGAL

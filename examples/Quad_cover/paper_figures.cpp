@@ -39,11 +39,12 @@ std::string folder;
 const int width = 400, height = 300;
 
 // Solves `mesh` (in place) for its frame field, with or without the quad stars, and reports.
-UV solve(Mesh& mesh, int symmetry, bool stars, const char* name, double edge_length = 0)
+// (The frames carry their field's symmetry order: N = 1 for a height field, 4 for a cross field.)
+UV solve(Mesh& mesh, bool stars, const char* name, double edge_length = 0)
 {
   auto frames = mesh.property_map<Mesh::Face_index, Frame>("f:frame").first;
   UV uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
-  const auto options = QC::parameters::combine(QC::parameters::symmetry_order(symmetry), QC::parameters::positive_index_stars(stars));
+  const auto options = QC::parameters::positive_index_stars(stars);
   const auto r = edge_length > 0
                    ? QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::combine(options, QC::parameters::target_edge_length(edge_length)))
                    : QC::parameterize_with_quad_stars(mesh, frames, uv, options);
@@ -104,14 +105,14 @@ int main(int argc, char* argv[])
     {
       Mesh m = with_frames(sphere);
       QC::cube_projection_frame_field(m, m.property_map<Mesh::Face_index, Frame>("f:frame").first); // 8 cones, N = 4
-      const UV uv = solve(m, 4, true, "fig. 1 left (cube-projection cross field)");
+      const UV uv = solve(m, true, "fig. 1 left (cube-projection cross field)");
       render(m, uv, "fig1_left.png");
     }
     for(bool stars : {false, true})
     {
       Mesh m = with_frames(sphere);
       QC::height_frame_field(m, QC::Axis::z, m.property_map<Mesh::Face_index, Frame>("f:frame").first); // N = 1
-      const UV uv = solve(m, 1, stars, stars ? "fig. 1 right (quad stars)" : "fig. 1 middle (classic)");
+      const UV uv = solve(m, stars, stars ? "fig. 1 right (quad stars)" : "fig. 1 middle (classic)");
       // (the classic map has folds near the poles, where its texture angles mean nothing: no marks)
       render(m, uv, stars ? "fig1_right.png" : "fig1_middle.png", stars);
     }
@@ -120,7 +121,7 @@ int main(int argc, char* argv[])
     {
       Mesh m = with_frames(make_bump(8));
       QC::height_frame_field(m, QC::Axis::z, m.property_map<Mesh::Face_index, Frame>("f:frame").first);
-      const UV uv = solve(m, 1, true, "figs. 7 and 9 (coarse bump)", 0.2);
+      const UV uv = solve(m, true, "figs. 7 and 9 (coarse bump)", 0.2);
       render(m, uv, "fig7_surface.png", true, true); // with the mesh edges
       //! [svg]
       // The texture domain (paper fig. 9): faces at (u, v), quads grey, cut edges red, indices.
@@ -144,7 +145,7 @@ int main(int argc, char* argv[])
       QC::make_sin_cos_graph(m, 16);
       m = with_frames(m);
       QC::height_frame_field(m, QC::Axis::z, m.property_map<Mesh::Face_index, Frame>("f:frame").first);
-      render(m, solve(m, 1, true, "fig. 10 left (sin x cos y)"), "fig10_left.png");
+      render(m, solve(m, true, "fig. 10 left (sin x cos y)"), "fig10_left.png");
     }
     // Fig. 10 right: a genus-3 surface with its height function.
     {
@@ -152,7 +153,7 @@ int main(int argc, char* argv[])
       QC::read_triangle_mesh(genus3, m);
       m = with_frames(m);
       QC::height_frame_field(m, QC::Axis::y, m.property_map<Mesh::Face_index, Frame>("f:frame").first);
-      render(m, solve(m, 1, true, "fig. 10 right (genus 3)"), "fig10_right.png");
+      render(m, solve(m, true, "fig. 10 right (genus 3)"), "fig10_right.png");
     }
   }
   catch(const std::exception& e)

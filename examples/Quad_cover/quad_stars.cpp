@@ -27,7 +27,7 @@ int main(int argc, char* argv[])
   Mesh mesh;
   QC::make_icosphere(mesh, 4); // 5120 faces, a vertex of valence 5 at each pole
   auto frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
-  const QC::Frame_field_report field = QC::height_frame_field(mesh, QC::Axis::z, frames); // N = 1
+  QC::height_frame_field(mesh, QC::Axis::z, frames); // N = 1, carried by the frames
   //! [field]
 
   //! [classic]
@@ -36,7 +36,7 @@ int main(int argc, char* argv[])
   auto uv_classic = classic.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
   const auto c = QC::parameterize_with_quad_stars_into(
     mesh, frames, classic, uv_classic,
-    QC::parameters::combine(QC::parameters::symmetry_order(field.symmetry_order), QC::parameters::positive_index_stars(false)));
+    QC::parameters::positive_index_stars(false));
   std::cout << "classic: energy " << c.parameterization.energy << ", flipped triangles " << c.parameterization.flipped_faces << "\n";
   //! [classic]
 
@@ -46,7 +46,7 @@ int main(int argc, char* argv[])
   auto origin = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:origin").first; // output face -> input face
   const auto r = QC::parameterize_with_quad_stars(
     mesh, frames, uv,
-    QC::parameters::combine(QC::parameters::symmetry_order(field.symmetry_order), QC::parameters::face_origin_map(origin)));
+    QC::parameters::face_origin_map(origin));
   for(const QC::Quad_star& s : r.stars)
     std::cout << "quad star at vertex " << s.vertex << ": index " << s.index << ", " << s.valence
               << " quads, period (" << s.period[0] << ", " << s.period[1] << ")\n";

@@ -49,11 +49,11 @@ int main(int argc, char* argv[])
 
     //! [solve]
     auto frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
-    const QC::Frame_field_report field = QC::height_frame_field(mesh, QC::Axis::z, frames);
+    QC::height_frame_field(mesh, QC::Axis::z, frames); // N = 1, carried by the frames
     auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
     const std::size_t repaired_vertices = num_vertices(mesh);
     std::vector<K::Point_3> repaired_points(mesh.points().begin(), mesh.points().end());
-    const auto result = QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::symmetry_order(field.symmetry_order));
+    const auto result = QC::parameterize_with_quad_stars(mesh, frames, uv);
     QC::write_obj(output, mesh, uv);
     //! [solve]
 

@@ -3,8 +3,9 @@
 #define CGAL_QUAD_COVER_H
 
 /// \file Quad_cover.h
-/// Umbrella header: includes every public header of the package (the PNG writers need libpng:
-/// the CMake target `CGAL::Quad_cover` links `PNG::PNG`).
+/// Umbrella header: includes every public header of the package. The PNG writers
+/// (`write_tessellated_obj()`, `render_png()`) are included where libpng's header is found;
+/// a program that calls them links the CMake target `CGAL::Quad_cover_png`.
 
 #include <CGAL/Quad_cover/errors.h>
 #include <CGAL/Quad_cover/parameters.h>
@@ -25,8 +26,10 @@
 #include <CGAL/Quad_cover/IO/frame_field_file.h>
 #include <CGAL/Quad_cover/IO/read_triangle_mesh.h>
 #include <CGAL/Quad_cover/IO/write_obj.h>
-#include <CGAL/Quad_cover/IO/write_tessellated_obj.h>
 #include <CGAL/Quad_cover/IO/write_texture_svg.h>
+#if __has_include(<png.h>)
+#include <CGAL/Quad_cover/IO/write_tessellated_obj.h>
 #include <CGAL/Quad_cover/IO/render_png.h>
+#endif
 
 #endif // CGAL_QUAD_COVER_H

@@ -19,6 +19,7 @@
 #include <CGAL/Quad_cover/cut_graph.h>
 #include <CGAL/Quad_cover/parameterize.h>
 #include <CGAL/Quad_cover/quad_star_checks.h>
+#include <CGAL/Quad_cover/quad_star_report.h>
 #include <CGAL/Quad_cover/positive_index_stars.h>
 #include <CGAL/Quad_cover/evaluate.h>
 #include <CGAL/Quad_cover/reference_surfaces.h>

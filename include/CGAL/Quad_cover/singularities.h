@@ -9,6 +9,7 @@
 #include <CGAL/Quad_cover/internal/geometry.h>
 #include <CGAL/Quad_cover/internal/parallel_for.h>
 
+#include <cmath>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -48,6 +49,27 @@ struct Singularity
   double index() const { return quarter_index / 4.0; }
   /// the class of the vertex.
   Singularity_class kind() const { return singularity_class(quarter_index); }
+};
+
+/// \ingroup PkgQuadCoverAnalysis
+/// Poincaré–Hopf on one connected component of a solve's input: its singularities' indices sum
+/// to its Euler characteristic, `Σ ind = χ` exactly when it is closed, and
+/// `Σ ind + boundary_turning = χ` (to 1e-6) when it has a border (DESIGN §1).
+struct Component_index_sum
+{
+  std::size_t faces = 0;           ///< faces of the component
+  long euler_characteristic = 0;   ///< `χ = V − E + F`
+  std::size_t boundary_loops = 0;  ///< border cycles
+  long quarter_index_sum = 0;      ///< `4 Σ ind(v)` over its singularities
+  /// `Σ τ_v` over its border vertices: how much the field turns along the border, relative to
+  /// the border, in whole turns (0 when it is closed)
+  double boundary_turning = 0;
+  /// whether the identity holds
+  bool holds() const
+  {
+    return boundary_loops == 0 ? quarter_index_sum == 4 * euler_characteristic
+                               : std::abs(quarter_index_sum / 4.0 + boundary_turning - double(euler_characteristic)) < 1e-6;
+  }
 };
 
 namespace internal {

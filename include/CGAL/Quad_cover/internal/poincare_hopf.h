@@ -11,6 +11,7 @@
 
 #include <CGAL/Quad_cover/errors.h>
 #include <CGAL/Quad_cover/frame_field.h>
+#include <CGAL/Quad_cover/singularities.h>
 #include <CGAL/Quad_cover/internal/geometry.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -21,27 +22,6 @@
 
 namespace CGAL {
 namespace Quad_cover {
-
-/// \ingroup PkgQuadCoverRef
-/// Poincaré–Hopf on one connected component of a solve's input: its singularities' indices sum
-/// to its Euler characteristic, `Σ ind = χ` exactly when it is closed, and
-/// `Σ ind + boundary_turning = χ` (to 1e-6) when it has a border (DESIGN §1).
-struct Component_index_sum
-{
-  std::size_t faces = 0;           ///< faces of the component
-  long euler_characteristic = 0;   ///< `χ = V − E + F`
-  std::size_t boundary_loops = 0;  ///< border cycles
-  long quarter_index_sum = 0;      ///< `4 Σ ind(v)` over its singularities
-  /// `Σ τ_v` over its border vertices: how much the field turns along the border, relative to
-  /// the border, in whole turns (0 when it is closed)
-  double boundary_turning = 0;
-  /// whether the identity holds
-  bool holds() const
-  {
-    return boundary_loops == 0 ? quarter_index_sum == 4 * euler_characteristic
-                               : std::abs(quarter_index_sum / 4.0 + boundary_turning - double(euler_characteristic)) < 1e-6;
-  }
-};
 
 namespace internal {
 

@@ -104,7 +104,16 @@ double laplacian_seconds(const Mesh& m)
   return seconds_since(t);
 }
 
-int stiffening = 3;
+// The command line: what to run, on which meshes.
+struct Settings
+{
+  bool fields = false, quad_stars = false;
+  std::string pipeline; // the field of --pipeline
+  std::vector<double> sizes = {1e4, 1e5, 1e6};
+  std::string kind = "torus";
+  int stiffening = 3, subdivisions = 0;
+  std::vector<std::string> files;
+};
 
 // The cube [0, n]³'s surface grid, two triangles per unit square, projected to the unit sphere.
 void make_cube_sphere(Mesh& m, int n)
@@ -150,8 +159,6 @@ QC::Frame_field_report make_field(const std::string& kind, const Mesh& mesh, Fra
   return QC::cube_projection_frame_field(mesh, frames);
 }
 
-bool quad_stars = false;
-
 // The extension: parameterize_with_quad_stars() in place (the Laplacian is timed first, on the
 // input triangles).
 void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh& mesh)
@@ -179,9 +186,9 @@ void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh
   std::cout << line.str() << std::endl;
 }
 
-void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
+void run(const Settings& settings, const std::string& name, const std::string& field_kind, Mesh& mesh)
 {
-  if(quad_stars) return run_quad_stars(name, field_kind, mesh);
+  if(settings.quad_stars) return run_quad_stars(name, field_kind, mesh);
   std::ostringstream line;
   auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
@@ -196,10 +203,10 @@ void run(const std::string& name, const std::string& field_kind, Mesh& mesh)
   std::size_t stiffened_flips = r.flipped_faces;
   int rounds = 0;
   double t_stiff = 0;
-  if(stiffening > 0 && r.flipped_faces > 0)
+  if(settings.stiffening > 0 && r.flipped_faces > 0)
   {
     t = std::chrono::steady_clock::now();
-    const auto rs = p.solve(uv, QC::parameters::stiffening_rounds(stiffening));
+    const auto rs = p.solve(uv, QC::parameters::stiffening_rounds(settings.stiffening));
     t_stiff = seconds_since(t);
     stiffened_flips = rs.flipped_faces;
     rounds = rs.stiffening_rounds;
@@ -299,88 +306,101 @@ void run_pipeline(const std::string& tool, const std::string& field, Mesh& mesh)
   rmdir(dir);
 }
 
-int main(int argc, char** argv)
+Settings parse(int argc, char** argv)
 {
-  bool fields = false;
-  std::string pipeline; // the field of --pipeline
-  std::vector<double> sizes = {1e4, 1e5, 1e6};
-  std::string kind = "torus";
-  int subdivisions = 0;
-  std::vector<std::string> files;
+  Settings s;
   for(int i = 1; i < argc; ++i)
   {
     if(!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
     {
-      sizes.clear();
-      std::stringstream s(argv[++i]);
+      s.sizes.clear();
+      std::stringstream list(argv[++i]);
       std::string x;
-      while(std::getline(s, x, ',')) sizes.push_back(std::stod(x));
+      while(std::getline(list, x, ',')) s.sizes.push_back(std::stod(x));
     }
-    else if(!std::strcmp(argv[i], "--case") && i + 1 < argc) kind = argv[++i];
-    else if(!std::strcmp(argv[i], "--stiffening") && i + 1 < argc) stiffening = std::atoi(argv[++i]);
-    else if(!std::strcmp(argv[i], "--subdivide") && i + 1 < argc) subdivisions = std::atoi(argv[++i]);
-    else if(!std::strcmp(argv[i], "--quad-stars")) quad_stars = true;
-    else if(!std::strcmp(argv[i], "--fields")) fields = true;
-    else if(!std::strcmp(argv[i], "--pipeline") && i + 1 < argc) pipeline = argv[++i];
-    else files.push_back(argv[i]);
+    else if(!std::strcmp(argv[i], "--case") && i + 1 < argc) s.kind = argv[++i];
+    else if(!std::strcmp(argv[i], "--stiffening") && i + 1 < argc) s.stiffening = std::atoi(argv[++i]);
+    else if(!std::strcmp(argv[i], "--subdivide") && i + 1 < argc) s.subdivisions = std::atoi(argv[++i]);
+    else if(!std::strcmp(argv[i], "--quad-stars")) s.quad_stars = true;
+    else if(!std::strcmp(argv[i], "--fields")) s.fields = true;
+    else if(!std::strcmp(argv[i], "--pipeline") && i + 1 < argc) s.pipeline = argv[++i];
+    else s.files.push_back(argv[i]);
   }
+  return s;
+}
+
+// A run that is not reported: the first factorizations of a process also start the BLAS threads
+// and grow the allocator's pools, which the first reported run would otherwise pay for.
+void warm_up()
+{
+  Mesh w;
+  QC::make_icosphere(w, 5);
+  laplacian_seconds(w);
+  auto frames = w.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
+  auto uv = w.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  QC::cube_projection_frame_field(w, frames);
+  QC::parameterize(w, frames, uv);
+}
+
+// The icosphere level whose face count 20 * 4^level is nearest to `faces` in log scale.
+int icosphere_level(double faces) { return int(std::round(std::log(faces / 20) / std::log(4.0))); }
+
+// One generated mesh of about n faces: an icosphere for --pipeline and --fields, else the
+// surface of --case. --pipeline runs the quad_cover program beside `self`, this program.
+void run_generated(const Settings& s, double n, const char* self)
+{
+  Mesh m;
+  if(!s.pipeline.empty())
+  {
+    QC::make_icosphere(m, icosphere_level(n));
+    const std::string program = self, bin = program.substr(0, program.find_last_of('/') + 1);
+    run_pipeline(bin + "quad_cover", s.pipeline, m);
+  }
+  else if(s.fields)
+  {
+    QC::make_icosphere(m, icosphere_level(n));
+    run_fields("icosphere", m);
+  }
+  else if(s.kind == "torus")
+  {
+    const std::size_t nv = std::size_t(std::round(std::sqrt(n / 4))), nu = 2 * nv; // 2·nu·nv faces
+    QC::make_torus(m, 2.0, 0.7, nu, nv);
+    run(s, "torus", "around", m);
+  }
+  else if(s.kind == "cubesphere")
+  {
+    make_cube_sphere(m, int(std::round(std::sqrt(n / 12))));
+    run(s, "cubesphere", "cube", m);
+  }
+  else
+  {
+    QC::make_icosphere(m, icosphere_level(n));
+    run(s, "icosphere", s.kind == "sphere" ? "height" : "cube", m);
+  }
+}
+
+// A mesh file, Loop-subdivided with --subdivide: the height field, or with --case cube or
+// --case smooth that case's cross field.
+void run_file(const Settings& s, const std::string& f)
+{
+  Mesh m;
+  QC::read_triangle_mesh(f, m);
+  if(s.subdivisions > 0)
+    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(s.subdivisions));
+  const std::string name = f + (s.subdivisions > 0 ? " loop" + std::to_string(s.subdivisions) : std::string());
+  if(s.fields) run_fields(name, m);
+  else run(s, name, s.kind == "cube" || s.kind == "smooth" ? s.kind : "height", m);
+}
+
+int main(int argc, char** argv)
+{
+  const Settings settings = parse(argc, argv);
   try
   {
-    { // warm-up, not reported: the first factorizations of a process also start the BLAS
-      // threads and grow the allocator's pools (0.2 s on a 20k-face mesh otherwise)
-      Mesh w;
-      QC::make_icosphere(w, 5);
-      laplacian_seconds(w);
-      auto frames = w.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
-      auto uv = w.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
-      QC::cube_projection_frame_field(w, frames);
-      QC::parameterize(w, frames, uv);
-    }
-    if(files.empty())
-      for(double n : sizes)
-      {
-        Mesh m;
-        if(!pipeline.empty())
-        {
-          const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
-          QC::make_icosphere(m, level);
-          const std::string self = argv[0], bin = self.substr(0, self.find_last_of('/') + 1);
-          run_pipeline(bin + "quad_cover", pipeline, m);
-        }
-        else if(fields)
-        {
-          const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
-          QC::make_icosphere(m, level);
-          run_fields("icosphere", m);
-        }
-        else if(kind == "torus")
-        {
-          const std::size_t nv = std::size_t(std::round(std::sqrt(n / 4))), nu = 2 * nv; // 2·nu·nv faces
-          QC::make_torus(m, 2.0, 0.7, nu, nv);
-          run("torus", "around", m);
-        }
-        else if(kind == "cubesphere")
-        {
-          make_cube_sphere(m, int(std::round(std::sqrt(n / 12))));
-          run("cubesphere", "cube", m);
-        }
-        else
-        {
-          const int level = int(std::round(std::log(n / 20) / std::log(4.0)));
-          QC::make_icosphere(m, level);
-          run("icosphere", kind == "sphere" ? "height" : "cube", m);
-        }
-      }
-    for(const auto& f : files)
-    {
-      Mesh m;
-      QC::read_triangle_mesh(f, m);
-      if(subdivisions > 0)
-        CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(subdivisions));
-      const std::string name = f + (subdivisions > 0 ? " loop" + std::to_string(subdivisions) : std::string());
-      if(fields) run_fields(name, m);
-      else run(name, kind == "cube" || kind == "smooth" ? kind : "height", m);
-    }
+    warm_up();
+    if(settings.files.empty())
+      for(double n : settings.sizes) run_generated(settings, n, argv[0]);
+    for(const auto& f : settings.files) run_file(settings, f);
   }
   catch(const std::exception& e)
   {

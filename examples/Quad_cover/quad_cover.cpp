@@ -96,6 +96,7 @@ struct Usage_error : std::runtime_error { using std::runtime_error::runtime_erro
 struct Options
 {
   std::string mesh, demo = "sphere", field, report, out; // field "" : height:z, around:z on the torus
+  bool demo_given = false; // --demo, which excludes a mesh
   std::string tessellated, svg, png;
   int tessellation = 8;
   std::array<int, 2> size{{800, 600}};
@@ -112,142 +113,203 @@ struct Options
 
 void check_distinct_outputs(const Options& o);
 
-Options parse(int argc, char** argv)
+// Without arguments: everything for the built-in sphere, into one folder.
+void set_default_outputs(Options& o)
 {
-  Options o;
-  if(argc == 1) // everything for the built-in sphere, into one folder
-  {
-    o.output_folder = "quad_cover_output";
-    o.report = o.output_folder + "/report.json";
-    o.out = o.output_folder + "/sphere.obj";
-    o.tessellated = o.output_folder + "/sphere_tessellated.obj";
-    o.svg = o.output_folder + "/sphere_texture.svg";
-    o.png = o.output_folder + "/sphere.png";
-  }
-  bool demo_given = false;
+  o.output_folder = "quad_cover_output";
+  o.report = o.output_folder + "/report.json";
+  o.out = o.output_folder + "/sphere.obj";
+  o.tessellated = o.output_folder + "/sphere_tessellated.obj";
+  o.svg = o.output_folder + "/sphere_texture.svg";
+  o.png = o.output_folder + "/sphere.png";
+}
+
+// Whether `s` is a whole number of 1 to `max_digits` decimal digits (no sign, no space).
+bool is_whole_number(const std::string& s, std::size_t max_digits)
+{
+  return !s.empty() && s.size() <= max_digits && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+// The number `s` if it is one (all of it) and >= 0: a smoothing time or an alignment weight.
+std::optional<double> non_negative_number(const std::string& s)
+{
+  std::istringstream in(s);
+  double x = -1;
+  if(!(in >> x) || !in.eof() || !std::isfinite(x) || x < 0) return std::nullopt;
+  return x;
+}
+
+// The values of the options that take one, checked: each returns the value or throws the
+// Usage_error that says what the option takes.
+
+int parse_tessellation(const std::string& v)
+{
+  if(!is_whole_number(v, 4) || std::stoi(v) < 1 || std::stoi(v) > 1024)
+    throw Usage_error("--tessellation takes a number of cells from 1 to 1024, not '" + v + "'");
+  return std::stoi(v);
+}
+
+std::array<int, 2> parse_size(const std::string& v)
+{
+  const auto x = v.find('x');
+  auto number = [](const std::string& t) { return is_whole_number(t, 5) ? std::stoi(t) : 0; };
+  const int w = x == std::string::npos ? 0 : number(v.substr(0, x)), h = x == std::string::npos ? 0 : number(v.substr(x + 1));
+  if(w < 1 || h < 1 || w > 16384 || h > 16384)
+    throw Usage_error("--size takes WIDTHxHEIGHT in pixels, 1 to 16384 each (e.g. 800x600), not '" + v + "'");
+  if(double(w) * h > double(1 << 27)) // the renderer's limit, checked before the solve
+    throw Usage_error("--size " + v + " has " + std::to_string(std::int64_t(w) * h) + " pixels; at most 2^27 = 134217728 (e.g. 11585x11585)");
+  return {{w, h}};
+}
+
+// --view: auto, the side seen from (x, -x, ..., -z) or the direction DX,DY,DZ towards the viewer.
+void parse_view(const std::string& v, Options& o)
+{
+  o.view_given = v != "auto";
+  if(!o.view_given) return;
+  const char* axes[] = {"x", "y", "z"};
+  for(int c = 0; c < 3; ++c)
+    for(int sign : {1, -1})
+      if(v == (sign < 0 ? "-" : "") + std::string(axes[c]))
+      {
+        o.view = {{0, 0, 0}};
+        o.view[std::size_t(c)] = sign;
+        return;
+      }
+  std::istringstream in(v);
+  char c1 = 0, c2 = 0;
+  double x = 0, y = 0, z = 0;
+  in >> x >> c1 >> y >> c2 >> z;
+  if(!in || c1 != ',' || c2 != ',' || in.peek() != EOF || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) ||
+     (x == 0 && y == 0 && z == 0))
+    throw Usage_error("--view takes auto, x, -x, y, -y, z, -z or a non-zero direction DX,DY,DZ, not '" + v + "'");
+  const double m = (std::max)({std::abs(x), std::abs(y), std::abs(z)}); // huge or tiny directions are fine
+  o.view = {{x / m, y / m, z / m}};
+}
+
+QC::Texture_pattern parse_texture(const std::string& v)
+{
+  if(v == "checker-grid") return QC::Texture_pattern::checker_grid;
+  if(v == "checker") return QC::Texture_pattern::checker;
+  if(v == "grid") return QC::Texture_pattern::grid;
+  throw Usage_error("--texture takes checker-grid, checker or grid, not '" + v + "'");
+}
+
+int parse_stiffening(const std::string& v)
+{
+  if(!is_whole_number(v, 3)) throw Usage_error("--stiffening takes a number of rounds (0 to 999), not '" + v + "'");
+  return std::stoi(v);
+}
+
+// --density and --edge-length
+double parse_positive(const std::string& option, const std::string& v)
+{
+  double x = 0;
+  std::size_t used = 0;
+  try { x = std::stod(v, &used); } catch(const std::exception&) { used = 0; }
+  if(used != v.size() || !(x > 0) || !std::isfinite(x)) throw Usage_error(option + " takes a positive number, not '" + v + "'");
+  return x;
+}
+
+QC::Rounding parse_rounding(const std::string& v)
+{
+  if(v == "none") return QC::Rounding::none;
+  if(v == "direct") return QC::Rounding::direct;
+  if(v == "greedy") return QC::Rounding::greedy;
+  throw Usage_error("--rounding takes none, direct or greedy, not '" + v + "'");
+}
+
+int parse_symmetry(const std::string& v)
+{
+  if(v != "1" && v != "2" && v != "4") throw Usage_error("--symmetry takes 1, 2 or 4, not '" + v + "'");
+  return std::stoi(v);
+}
+
+void print_usage_and_exit(Options&, const std::string&)
+{
+  std::cout << usage;
+  std::exit(0);
+}
+
+// One command-line option: its name, whether it takes a value, and what it sets.
+struct Option_rule
+{
+  const char* name;
+  bool takes_value;
+  void (*set)(Options& o, const std::string& value);
+};
+
+const Option_rule option_rules[] = {
+  {"--help", false, print_usage_and_exit},
+  {"-h", false, print_usage_and_exit},
+  // input and field
+  {"--repair", false, [](Options& o, const std::string&) { o.repair = true; }},
+  {"--demo", true, [](Options& o, const std::string& v) { o.demo = v; o.demo_given = true; }},
+  {"--field", true, [](Options& o, const std::string& v) { o.field = v; }},
+  {"--symmetry", true, [](Options& o, const std::string& v) { o.symmetry = parse_symmetry(v); }},
+  // the solve
+  {"--density", true, [](Options& o, const std::string& v) { o.density = parse_positive("--density", v); }},
+  {"--edge-length", true, [](Options& o, const std::string& v) { o.edge_length = parse_positive("--edge-length", v); }},
+  {"--rounding", true, [](Options& o, const std::string& v) { o.rounding = parse_rounding(v); }},
+  {"--integer-singularities", false, [](Options& o, const std::string&) { o.integer_singularities = true; }},
+  {"--stiffening", true, [](Options& o, const std::string& v) { o.stiffening = parse_stiffening(v); }},
+  {"--no-untangle", false, [](Options& o, const std::string&) { o.untangle = false; }},
+  {"--classic", false, [](Options& o, const std::string&) { o.classic = true; }},
+  // outputs
+  {"--report", true, [](Options& o, const std::string& v) { o.report = v; }},
+  {"--out", true, [](Options& o, const std::string& v) { o.out = v; }},
+  {"--tessellated", true, [](Options& o, const std::string& v) { o.tessellated = v; }},
+  {"--tessellation", true, [](Options& o, const std::string& v) { o.tessellation = parse_tessellation(v); }},
+  {"--svg", true, [](Options& o, const std::string& v) { o.svg = v; }},
+  // the PNG render
+  {"--png", true, [](Options& o, const std::string& v) { o.png = v; }},
+  {"--view", true, [](Options& o, const std::string& v) { parse_view(v, o); }},
+  {"--size", true, [](Options& o, const std::string& v) { o.size = parse_size(v); }},
+  {"--texture", true, [](Options& o, const std::string& v) { o.texture = parse_texture(v); }},
+  {"--marks", false, [](Options& o, const std::string&) { o.marks = true; }},
+  {"--edges", false, [](Options& o, const std::string&) { o.edges = true; }},
+};
+
+// The arguments in order: the options of option_rules with their values, and at most one mesh.
+void read_arguments(int argc, char** argv, Options& o)
+{
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) throw Usage_error("option " + a + " needs a value");
-      return argv[++i];
-    };
-    if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
-    else if(a == "--demo") { o.demo = value(); demo_given = true; }
-    else if(a == "--field") o.field = value();
-    else if(a == "--report") o.report = value();
-    else if(a == "--out") o.out = value();
-    else if(a == "--classic") o.classic = true;
-    else if(a == "--tessellated") o.tessellated = value();
-    else if(a == "--svg") o.svg = value();
-    else if(a == "--png") o.png = value();
-    else if(a == "--marks") o.marks = true;
-    else if(a == "--edges") o.edges = true;
-    else if(a == "--tessellation")
+    const Option_rule* rule = std::find_if(std::begin(option_rules), std::end(option_rules),
+                                           [&](const Option_rule& r) { return a == r.name; });
+    if(rule != std::end(option_rules))
     {
-      const std::string v = value();
-      if(v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 4 || std::stoi(v) < 1 || std::stoi(v) > 1024)
-        throw Usage_error("--tessellation takes a number of cells from 1 to 1024, not '" + v + "'");
-      o.tessellation = std::stoi(v);
-    }
-    else if(a == "--size")
-    {
-      const std::string v = value();
-      const auto x = v.find('x');
-      auto number = [](const std::string& t) {
-        return !t.empty() && t.size() <= 5 && t.find_first_not_of("0123456789") == std::string::npos ? std::stoi(t) : 0;
-      };
-      const int w = x == std::string::npos ? 0 : number(v.substr(0, x)), h = x == std::string::npos ? 0 : number(v.substr(x + 1));
-      if(w < 1 || h < 1 || w > 16384 || h > 16384)
-        throw Usage_error("--size takes WIDTHxHEIGHT in pixels, 1 to 16384 each (e.g. 800x600), not '" + v + "'");
-      if(double(w) * h > double(1 << 27)) // the renderer's limit, checked before the solve
-        throw Usage_error("--size " + v + " has " + std::to_string(std::int64_t(w) * h) + " pixels; at most 2^27 = 134217728 (e.g. 11585x11585)");
-      o.size = {{w, h}};
-    }
-    else if(a == "--view")
-    {
-      const std::string v = value();
-      o.view_given = v != "auto";
-      const char* axes[] = {"x", "y", "z"};
-      bool known = v == "auto";
-      for(int c = 0; c < 3; ++c)
-        for(int sign : {1, -1})
-          if(v == (sign < 0 ? "-" : "") + std::string(axes[c]))
-          {
-            o.view = {{0, 0, 0}};
-            o.view[std::size_t(c)] = sign;
-            known = true;
-          }
-      if(!known)
+      std::string value;
+      if(rule->takes_value)
       {
-        std::istringstream in(v);
-        char c1 = 0, c2 = 0;
-        double x = 0, y = 0, z = 0;
-        in >> x >> c1 >> y >> c2 >> z;
-        if(!in || c1 != ',' || c2 != ',' || in.peek() != EOF || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) ||
-           (x == 0 && y == 0 && z == 0))
-          throw Usage_error("--view takes auto, x, -x, y, -y, z, -z or a non-zero direction DX,DY,DZ, not '" + v + "'");
-        const double m = (std::max)({std::abs(x), std::abs(y), std::abs(z)}); // huge or tiny directions are fine
-        o.view = {{x / m, y / m, z / m}};
+        if(i + 1 >= argc) throw Usage_error("option " + a + " needs a value");
+        value = argv[++i];
       }
-    }
-    else if(a == "--texture")
-    {
-      const std::string v = value();
-      if(v == "checker-grid") o.texture = QC::Texture_pattern::checker_grid;
-      else if(v == "checker") o.texture = QC::Texture_pattern::checker;
-      else if(v == "grid") o.texture = QC::Texture_pattern::grid;
-      else throw Usage_error("--texture takes checker-grid, checker or grid, not '" + v + "'");
-    }
-    else if(a == "--integer-singularities") o.integer_singularities = true;
-    else if(a == "--no-untangle") o.untangle = false;
-    else if(a == "--repair") o.repair = true;
-    else if(a == "--stiffening")
-    {
-      const std::string v = value();
-      if(v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 3)
-        throw Usage_error("--stiffening takes a number of rounds (0 to 999), not '" + v + "'");
-      o.stiffening = std::stoi(v);
-    }
-    else if(a == "--density" || a == "--edge-length")
-    {
-      const std::string v = value();
-      double x = 0;
-      std::size_t used = 0;
-      try { x = std::stod(v, &used); } catch(const std::exception&) { used = 0; }
-      if(used != v.size() || !(x > 0) || !std::isfinite(x)) throw Usage_error(a + " takes a positive number, not '" + v + "'");
-      (a == "--density" ? o.density : o.edge_length) = x;
-    }
-    else if(a == "--rounding")
-    {
-      const std::string v = value();
-      if(v == "none") o.rounding = QC::Rounding::none;
-      else if(v == "direct") o.rounding = QC::Rounding::direct;
-      else if(v == "greedy") o.rounding = QC::Rounding::greedy;
-      else throw Usage_error("--rounding takes none, direct or greedy, not '" + v + "'");
-    }
-    else if(a == "--symmetry")
-    {
-      const std::string v = value();
-      if(v != "1" && v != "2" && v != "4") throw Usage_error("--symmetry takes 1, 2 or 4, not '" + v + "'");
-      o.symmetry = std::stoi(v);
+      rule->set(o, value);
     }
     else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
     else if(o.mesh.empty()) o.mesh = a;
     else throw Usage_error("more than one mesh given ('" + o.mesh + "', '" + a + "')");
   }
+}
+
+// The checks once every argument is read: the demo's name, and the options that exclude each other.
+void check_choices(const Options& o)
+{
   if(o.demo != "sphere" && o.demo != "torus" && o.demo != "graph")
     throw Usage_error("--demo takes sphere, torus or graph, not '" + o.demo + "'");
-  if(demo_given && !o.mesh.empty()) throw Usage_error("give either a mesh or --demo, not both");
+  if(o.demo_given && !o.mesh.empty()) throw Usage_error("give either a mesh or --demo, not both");
   if(o.density > 0 && o.edge_length > 0) throw Usage_error("give either --density or --edge-length, not both");
-  if(o.field.empty()) o.field = (o.mesh.empty() && o.demo == "torus") ? "around:z" : "height:z";
+}
+
+// --field KIND[:ARG]: the argument each kind takes, checked before the mesh is read.
+void check_field(const Options& o)
+{
   const auto colon = o.field.find(':');
   const std::string kind = o.field.substr(0, colon), arg = colon == std::string::npos ? "" : o.field.substr(colon + 1);
   if(kind == "height" && arg.size() > 2 && arg[1] == ':') // height:AXIS:T, the smoothing time
   {
-    std::istringstream in(arg.substr(2));
-    double T = -1;
-    if(!(in >> T) || !in.eof() || !std::isfinite(T) || T < 0 || (arg[0] != 'x' && arg[0] != 'y' && arg[0] != 'z'))
+    if(!non_negative_number(arg.substr(2)) || (arg[0] != 'x' && arg[0] != 'y' && arg[0] != 'z'))
       throw Usage_error("--field height:AXIS:T takes x, y or z and a smoothing time T >= 0, not '" + arg + "'");
   }
   else if(kind == "height" || kind == "around")
@@ -261,15 +323,9 @@ Options parse(int argc, char** argv)
   else if(kind == "geodesic")
   {
     const std::string vertex = arg.substr(0, arg.find(':'));
-    if(vertex.empty() || vertex.find_first_not_of("0123456789") != std::string::npos || vertex.size() > 12)
-      throw Usage_error("--field geodesic: takes a vertex index, not '" + arg + "'");
-    if(vertex.size() < arg.size()) // geodesic:VERTEX:T, the smoothing time
-    {
-      std::istringstream in(arg.substr(vertex.size() + 1));
-      double T = -1;
-      if(!(in >> T) || !in.eof() || !std::isfinite(T) || T < 0)
-        throw Usage_error("--field geodesic:VERTEX:T takes a smoothing time T >= 0, not '" + arg.substr(vertex.size() + 1) + "'");
-    }
+    if(!is_whole_number(vertex, 12)) throw Usage_error("--field geodesic: takes a vertex index, not '" + arg + "'");
+    if(vertex.size() < arg.size() && !non_negative_number(arg.substr(vertex.size() + 1))) // geodesic:VERTEX:T, the smoothing time
+      throw Usage_error("--field geodesic:VERTEX:T takes a smoothing time T >= 0, not '" + arg.substr(vertex.size() + 1) + "'");
   }
   else if(kind == "curvature")
   {
@@ -278,22 +334,29 @@ Options parse(int argc, char** argv)
   }
   else if(kind == "smooth")
   {
-    if(colon != std::string::npos)
-    {
-      std::istringstream in(arg);
-      double w = -1;
-      if(!(in >> w) || !in.eof() || !std::isfinite(w) || w < 0)
-        throw Usage_error("--field smooth: the alignment weight must be a number >= 0, not '" + arg + "'");
-      if(o.symmetry == 1 && w > 0)
-        throw Usage_error("--field smooth:W aligns with principal directions, which needs symmetry order 2 or 4");
-    }
+    if(colon == std::string::npos) return;
+    const std::optional<double> w = non_negative_number(arg);
+    if(!w) throw Usage_error("--field smooth: the alignment weight must be a number >= 0, not '" + arg + "'");
+    if(o.symmetry == 1 && *w > 0)
+      throw Usage_error("--field smooth:W aligns with principal directions, which needs symmetry order 2 or 4");
   }
   else
     throw Usage_error("unknown field '" + o.field +
                       "' (height:AXIS[:T], around:AXIS, geodesic:VERTEX[:T], curvature, smooth[:W], file:PATH)");
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  if(argc == 1) set_default_outputs(o);
+  read_arguments(argc, argv, o);
+  check_choices(o);
+  if(o.field.empty()) o.field = (o.mesh.empty() && o.demo == "torus") ? "around:z" : "height:z";
+  check_field(o);
   check_distinct_outputs(o);
   return o;
 }
+
 
 // Fails early, before the solve, if an output file cannot be written (a missing or read-only
 // folder, a directory, a broken link); the writers follow the same policy
@@ -391,6 +454,31 @@ private:
 };
 
 using Result = QC::Quad_star_parameterization_report<Mesh::Vertex_index, Mesh::Halfedge_index>;
+using Frame_map = Mesh::Property_map<Mesh::Face_index, Frame>;
+using Uv_map = Mesh::Property_map<Mesh::Halfedge_index, K::Point_2>;
+
+// Where the mesh came from, as the summary and the report name it.
+struct Input
+{
+  std::string source; // the mesh file, or demo:NAME
+  std::optional<QC::Mesh_repair_report> repair; // with --repair
+};
+
+// The frame field and the symmetry order the solve uses (--symmetry, or the field's own).
+struct Field
+{
+  Frame_map frames;
+  QC::Frame_field_report report;
+  int symmetry;
+};
+
+// The input's sizes, before the quad stars change the mesh.
+struct Input_counts
+{
+  std::size_t vertices = 0, faces = 0;
+  std::size_t isolated = 0; // belong to no face: ignored by every stage
+  long chi = 0; // of the mesh without its isolated vertices
+};
 
 // The input's singularities (those left in the map and the resolved stars) and the counts the
 // summary and the report show.
@@ -400,6 +488,7 @@ struct Summary
   long index_quarters = 0;
   int count[4] = {0, 0, 0, 0}; // by Singularity_class
   std::size_t quads = 0, boundary_loops = 0, input_vertices = 0, input_faces = 0, isolated_vertices = 0;
+  std::size_t output_vertices = 0, output_faces = 0;
   long chi = 0;
   std::optional<QC::Mesh_repair_report> repair; // with --repair
 };
@@ -420,10 +509,10 @@ std::vector<std::pair<std::string, std::size_t>> repair_counts(const QC::Mesh_re
   return out;
 }
 
-Summary summarize(const Result& result, std::size_t input_vertices, std::size_t input_faces, std::size_t isolated, long chi)
+Summary summarize(const Result& result, const Input& input, const Input_counts& counts, const Mesh& output)
 {
   Summary S;
-  S.isolated_vertices = isolated;
+  S.isolated_vertices = counts.isolated;
   for(const auto& s : result.parameterization.singularities) S.singularities.emplace_back(std::size_t(s.vertex), s.quarter_index);
   for(const auto& s : result.stars) S.singularities.emplace_back(s.vertex, 4 * s.index);
   std::sort(S.singularities.begin(), S.singularities.end());
@@ -434,9 +523,12 @@ Summary summarize(const Result& result, std::size_t input_vertices, std::size_t 
   }
   for(const auto& s : result.stars) S.quads += s.valence;
   S.boundary_loops = result.cut_graph.boundary_loops - result.stars.size(); // each star's hole is one loop
-  S.input_vertices = input_vertices;
-  S.input_faces = input_faces;
-  S.chi = chi;
+  S.input_vertices = counts.vertices;
+  S.input_faces = counts.faces;
+  S.output_vertices = num_vertices(output);
+  S.output_faces = num_faces(output);
+  S.chi = counts.chi;
+  S.repair = input.repair;
   return S;
 }
 
@@ -480,9 +572,10 @@ std::vector<std::string> failed_checks(const Result& result, const Options& o)
   return failed;
 }
 
-void print_summary(std::ostream& out, const Options& o, const std::string& source, const QC::Frame_field_report& field, int symmetry,
-                   const Summary& S, const Result& result)
+void print_summary(std::ostream& out, const Options& o, const std::string& source, const Field& F, const Summary& S,
+                   const Result& result)
 {
+  const QC::Frame_field_report& field = F.report;
   const auto& solved = result.parameterization;
   const QC::Cut_graph_report& cut = result.cut_graph;
   if(S.repair)
@@ -502,7 +595,7 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
   out << source << ": " << S.input_vertices << " vertices"
       << (S.isolated_vertices ? " (" + std::to_string(S.isolated_vertices) + " isolated, ignored)" : std::string()) << ", " << S.input_faces << " faces, " << cut.components << " component(s), "
       << S.boundary_loops << " boundary loop(s), Euler characteristic " << S.chi << "\n"
-      << "field " << o.field << " (symmetry " << symmetry << ", " << field.filled_faces << " faces filled from neighbours"
+      << "field " << o.field << " (symmetry " << F.symmetry << ", " << field.filled_faces << " faces filled from neighbours"
       << (field.height_filled_regions > 0 ? ", " + std::to_string(field.height_filled_regions) +
                                                 " region(s) without a direction given a height field"
                                              : std::string())
@@ -545,34 +638,57 @@ void json_list(std::ostream& out, const List& list, const Item& item, const char
   out << (list.empty() ? "" : "\n  ") << "]";
 }
 
-void write_report(const Options& o, const std::string& source, const QC::Frame_field_report& field, int symmetry, const Summary& S,
-                  const Result& result, std::size_t output_vertices, std::size_t output_faces,
+// The report's "repair": null without --repair, else the counts and the input point of each vertex.
+void write_repair_json(std::ostream& out, const std::optional<QC::Mesh_repair_report>& repair)
+{
+  if(!repair)
+  {
+    out << "null";
+    return;
+  }
+  out << "{\"input_points\": " << repair->input_points << ", \"input_polygons\": " << repair->input_polygons;
+  for(const auto& c : repair_counts(*repair)) out << ", " << json_string(c.first) << ": " << c.second;
+  out << ",\n    \"input_point_of_vertex\": [";
+  for(std::size_t i = 0; i < repair->input_point.size(); ++i)
+  {
+    const std::size_t p = repair->input_point[i];
+    out << (i ? (i % 20 ? ", " : ",\n      ") : "");
+    if(p == QC::Mesh_repair_report::none) out << "null";
+    else out << p;
+  }
+  out << "]}";
+}
+
+void write_untangle_json(std::ostream& out, const QC::Untangle_report& U)
+{
+  out << "{\"enabled\": " << (U.enabled ? "true" : "false") << ", \"positive_index_vertices\": " << U.positive_index_vertices
+      << ", \"inverted_before\": " << U.inverted_before << ", \"inverted_after\": " << U.inverted_after
+      << ", \"min_det_before\": " << number(U.min_det_before) << ", \"min_det_after\": " << number(U.min_det_after)
+      << ", \"rounds\": " << U.rounds << ", \"iterations\": " << U.iterations << ", \"newton_steps\": " << U.newton_steps
+      << ", \"free_vertices\": " << U.free_vertices << ", \"budget_spent\": " << (U.budget_spent ? "true" : "false") << ", \"seconds\": " << number(U.seconds) << "}";
+}
+
+// {"stage": seconds, ...}
+void write_timings_json(std::ostream& out, const std::vector<std::pair<std::string, double>>& timings)
+{
+  out << "{";
+  for(std::size_t i = 0; i < timings.size(); ++i) out << (i ? ", " : "") << json_string(timings[i].first) << ": " << number(timings[i].second);
+  out << "}";
+}
+
+void write_report(const Options& o, const std::string& source, const Field& F, const Summary& S, const Result& result,
                   const std::vector<std::string>& failed, const std::vector<std::pair<std::string, double>>& stages)
 {
+  const QC::Frame_field_report& field = F.report;
   const auto& solved = result.parameterization;
-  const QC::Untangle_report& U = solved.untangle;
   QC::internal::Output_file file(o.report, "the report");
   std::ostream& out = file.stream();
   out << "{\n  \"input\": " << json_string(source) << ",\n  \"field\": " << json_string(o.field)
-      << ",\n  \"symmetry_order\": " << symmetry << ",\n  \"filled_faces\": " << field.filled_faces
+      << ",\n  \"symmetry_order\": " << F.symmetry << ",\n  \"filled_faces\": " << field.filled_faces
       << ",\n  \"height_filled_regions\": " << field.height_filled_regions
       << ",\n  \"vertices\": " << S.input_vertices << ",\n  \"isolated_vertices\": " << S.isolated_vertices
       << ",\n  \"faces\": " << S.input_faces << ",\n  \"repair\": ";
-  if(!S.repair) out << "null";
-  else
-  {
-    out << "{\"input_points\": " << S.repair->input_points << ", \"input_polygons\": " << S.repair->input_polygons;
-    for(const auto& c : repair_counts(*S.repair)) out << ", " << json_string(c.first) << ": " << c.second;
-    out << ",\n    \"input_point_of_vertex\": [";
-    for(std::size_t i = 0; i < S.repair->input_point.size(); ++i)
-    {
-      const std::size_t p = S.repair->input_point[i];
-      out << (i ? (i % 20 ? ", " : ",\n      ") : "");
-      if(p == QC::Mesh_repair_report::none) out << "null";
-      else out << p;
-    }
-    out << "]}";
-  }
+  write_repair_json(out, S.repair);
   out
       << ",\n  \"components\": " << result.cut_graph.components << ",\n  \"boundary_loops\": " << S.boundary_loops
       << ",\n  \"euler_characteristic\": " << S.chi << ",\n  \"singularities\": ";
@@ -591,7 +707,7 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
   out << ",\n  \"refined_stars\": " << result.refined_stars << ",\n  \"refinement_vertices\": " << result.refinement_vertices
       << ",\n  \"quad_star_checks\": {\"stars\": " << result.check.stars << ", \"quads\": " << result.check.quads << ", \"failures\": ";
   json_list(out, result.check.failures, [&](const QC::Quad_star_failure& f) { out << json_string(f.message); }, " ");
-  out << "},\n  \"output_vertices\": " << output_vertices << ",\n  \"output_faces\": " << output_faces
+  out << "},\n  \"output_vertices\": " << S.output_vertices << ",\n  \"output_faces\": " << S.output_faces
       << ",\n  \"cut_edges\": " << result.cut_graph.cut_edges << ",\n  \"density\": " << number(solved.density)
       << ",\n  \"energy_first_pass\": " << number(solved.energy_first_pass) << ",\n  \"energy\": " << number(solved.energy)
       << ",\n  \"flipped_faces\": " << solved.flipped_faces << ",\n  \"flipped_face_list\": ";
@@ -600,13 +716,9 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
   json_list(out, solved.singularities_near_flips, [&](Mesh::Vertex_index v) { out << std::size_t(v); }, " ");
   out << ",\n  \"flipped_faces_before_stiffening\": " << solved.flipped_faces_before_stiffening
       << ",\n  \"stiffening_rounds\": " << solved.stiffening_rounds
-      << ",\n  \"stiffening_stopped\": " << (solved.stiffening_stopped ? "true" : "false")
-      << ",\n  \"untangle\": {\"enabled\": " << (U.enabled ? "true" : "false") << ", \"positive_index_vertices\": " << U.positive_index_vertices
-      << ", \"inverted_before\": " << U.inverted_before << ", \"inverted_after\": " << U.inverted_after
-      << ", \"min_det_before\": " << number(U.min_det_before) << ", \"min_det_after\": " << number(U.min_det_after)
-      << ", \"rounds\": " << U.rounds << ", \"iterations\": " << U.iterations << ", \"newton_steps\": " << U.newton_steps
-      << ", \"free_vertices\": " << U.free_vertices << ", \"budget_spent\": " << (U.budget_spent ? "true" : "false") << ", \"seconds\": " << number(U.seconds) << "}"
-      << ",\n  \"seam_max_error\": " << number(solved.seam_max_error)
+      << ",\n  \"stiffening_stopped\": " << (solved.stiffening_stopped ? "true" : "false") << ",\n  \"untangle\": ";
+  write_untangle_json(out, solved.untangle);
+  out << ",\n  \"seam_max_error\": " << number(solved.seam_max_error)
       << ",\n  \"cone_max_error\": " << number(solved.cone_max_error) << ",\n  \"gaps\": ";
   json_list(out, solved.cut_paths, [&](const auto& P) {
     out << "{\"edges\": " << P.halfedges.size() << ", \"matching\": " << P.matching << ", \"first_pass\": [" << number(P.gap_first_pass[0])
@@ -614,111 +726,132 @@ void write_report(const Options& o, const std::string& source, const QC::Frame_f
   });
   out << ",\n  \"failed_checks\": ";
   json_list(out, failed, [&](const std::string& f) { out << json_string(f); });
-  out << ",\n  \"timings\": {";
-  for(std::size_t i = 0; i < stages.size(); ++i) out << (i ? ", " : "") << json_string(stages[i].first) << ": " << number(stages[i].second);
-  out << "},\n  \"field_timings\": {";
-  for(std::size_t i = 0; i < field.timings.size(); ++i)
-    out << (i ? ", " : "") << json_string(field.timings[i].first) << ": " << number(field.timings[i].second);
-  out << "},\n  \"parameterization_timings\": {";
-  for(std::size_t i = 0; i < solved.timings.size(); ++i)
-    out << (i ? ", " : "") << json_string(solved.timings[i].first) << ": " << number(solved.timings[i].second);
-  out << "}\n}\n";
+  out << ",\n  \"timings\": ";
+  write_timings_json(out, stages);
+  out << ",\n  \"field_timings\": ";
+  write_timings_json(out, field.timings);
+  out << ",\n  \"parameterization_timings\": ";
+  write_timings_json(out, solved.timings);
+  out << "\n}\n";
   file.commit();
 }
 
-int run(const Options& o)
+// Fails before the mesh is read if an output cannot be written; creates the output folder of
+// the run without arguments.
+void prepare_outputs(const Options& o)
 {
-  Stopwatch clock;
-  Progress progress;
   if(!o.output_folder.empty()) ::mkdir(o.output_folder.c_str(), 0777); // exists already: fine
   for(const std::string* p : {&o.report, &o.out, &o.tessellated, &o.svg, &o.png}) check_writable(*p);
-  Mesh mesh;
-  std::string source;
-  std::optional<QC::Mesh_repair_report> repair;
+}
+
+// Reads the mesh (repaired with --repair) or builds the demo surface.
+Input read_input(const Options& o, Mesh& mesh, Progress& progress)
+{
+  Input input;
   if(!o.mesh.empty())
   {
     struct stat st;
     progress.enable(::stat(o.mesh.c_str(), &st) == 0 && st.st_size > 8000000);
     progress.begin("reading " + o.mesh);
-    if(o.repair) repair = QC::read_and_repair_triangle_mesh(o.mesh, mesh);
+    if(o.repair) input.repair = QC::read_and_repair_triangle_mesh(o.mesh, mesh);
     else QC::read_triangle_mesh(o.mesh, mesh);
     progress.end();
-    source = o.mesh;
+    input.source = o.mesh;
   }
-  else if(o.demo == "sphere") { QC::make_icosphere(mesh, 4); source = "demo:sphere"; }
-  else if(o.demo == "torus") { QC::make_torus(mesh, 2.0, 0.7, 96, 32); source = "demo:torus"; }
-  else { QC::make_sin_cos_graph(mesh, 16); source = "demo:graph"; }
-  clock.stage("input");
+  else if(o.demo == "sphere") { QC::make_icosphere(mesh, 4); input.source = "demo:sphere"; }
+  else if(o.demo == "torus") { QC::make_torus(mesh, 2.0, 0.7, 96, 32); input.source = "demo:torus"; }
+  else { QC::make_sin_cos_graph(mesh, 16); input.source = "demo:graph"; }
+  return input;
+}
 
-  auto frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
+// The smoothing time T of "height:AXIS:T" or "geodesic:VERTEX:T", the number after the colon
+// found from `from` on (0 without).
+double smoothing_time_of(const std::string& spec, std::size_t from)
+{
+  const std::size_t second = spec.find(':', from);
+  return second == std::string::npos ? 0.0 : std::stod(spec.substr(second + 1));
+}
+
+// --field geodesic:VERTEX[:T]; the vertex is checked here, once the mesh is known.
+QC::Frame_field_report geodesic_field(const std::string& spec, const Mesh& mesh, Frame_map frames)
+{
+  const std::size_t v = std::stoull(spec.substr(9));
+  if(v >= num_vertices(mesh))
+    throw QC::Invalid_input("--field geodesic: vertex " + std::to_string(v) + " does not exist (the mesh has " +
+                            std::to_string(num_vertices(mesh)) + " vertices)");
+  return QC::geodesic_polar_frame_field(mesh, Mesh::Vertex_index(static_cast<Mesh::size_type>(v)), frames,
+                                        QC::parameters::smoothing_time(smoothing_time_of(spec, 9)));
+}
+
+// --field file:PATH, one line per face: K0, or K0 K1.
+QC::Frame_field_report field_from_file(const std::string& path, const Mesh& mesh, Frame_map frames)
+{
+  // the vectors' lengths are sizes relative to the longest; --density gives the unit
+  auto file = QC::read_frame_field<K::Vector_3>(path);
+  QC::scale_to_longest_unit(file);
+  if(file.k1.empty()) return QC::frames_from_vectors(mesh, file.k0, frames);
+  if(file.k1.size() != num_faces(mesh))
+    throw QC::Invalid_input("the field file has " + std::to_string(file.k1.size()) + " lines of K0 K1 for a mesh of " +
+                            std::to_string(num_faces(mesh)) + " faces");
+  auto k1 = boost::make_function_property_map<Mesh::Face_index>([&](Mesh::Face_index f) { return file.k1[f]; });
+  return QC::frames_from_vectors(mesh, file.k0, frames, QC::parameters::second_vector_map(k1));
+}
+
+// The frame field --field names (checked by check_field()), in the face property "f:frame".
+Field build_field(const Options& o, Mesh& mesh)
+{
+  Frame_map frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
   QC::Frame_field_report field;
   const std::string kind = o.field.substr(0, o.field.find(':'));
+  const int cross_symmetry = o.symmetry != 0 ? o.symmetry : 4; // of the curvature and the smooth field
   if(kind == "height")
-  {
-    const std::size_t second = o.field.find(':', 7);
-    const double T = second == std::string::npos ? 0.0 : std::stod(o.field.substr(second + 1));
-    field = QC::height_frame_field(mesh, axis_of(o.field), frames, QC::parameters::smoothing_time(T));
-  }
+    field = QC::height_frame_field(mesh, axis_of(o.field), frames, QC::parameters::smoothing_time(smoothing_time_of(o.field, 7)));
   else if(kind == "around") field = QC::rotation_frame_field(mesh, axis_of(o.field), frames);
-  else if(kind == "geodesic")
-  {
-    const std::size_t v = std::stoull(o.field.substr(9));
-    if(v >= num_vertices(mesh))
-      throw QC::Invalid_input("--field geodesic: vertex " + std::to_string(v) + " does not exist (the mesh has " +
-                              std::to_string(num_vertices(mesh)) + " vertices)");
-    const std::size_t second = o.field.find(':', 9);
-    const double T = second == std::string::npos ? 0.0 : std::stod(o.field.substr(second + 1));
-    field = QC::geodesic_polar_frame_field(mesh, Mesh::Vertex_index(static_cast<Mesh::size_type>(v)), frames,
-                                           QC::parameters::smoothing_time(T));
-  }
-  else if(kind == "curvature")
-    field = QC::curvature_frame_field(mesh, frames, QC::parameters::symmetry_order(o.symmetry != 0 ? o.symmetry : 4));
+  else if(kind == "geodesic") field = geodesic_field(o.field, mesh, frames);
+  else if(kind == "curvature") field = QC::curvature_frame_field(mesh, frames, QC::parameters::symmetry_order(cross_symmetry));
   else if(kind == "smooth")
   {
     const double w = o.field.size() > 7 ? std::stod(o.field.substr(7)) : 0.0;
     field = QC::smoothest_frame_field(mesh, frames, QC::parameters::combine(
-      QC::parameters::symmetry_order(o.symmetry != 0 ? o.symmetry : 4), QC::parameters::alignment_weight(w),
+      QC::parameters::symmetry_order(cross_symmetry), QC::parameters::alignment_weight(w),
       QC::parameters::boundary_alignment(true)));
   }
-  else
-  {
-    // the vectors' lengths are sizes relative to the longest; --density gives the unit
-    auto file = QC::read_frame_field<K::Vector_3>(o.field.substr(5));
-    QC::scale_to_longest_unit(file);
-    if(file.k1.empty()) field = QC::frames_from_vectors(mesh, file.k0, frames);
-    else
-    {
-      if(file.k1.size() != num_faces(mesh))
-        throw QC::Invalid_input("the field file has " + std::to_string(file.k1.size()) + " lines of K0 K1 for a mesh of " +
-                                std::to_string(num_faces(mesh)) + " faces");
-      auto k1 = boost::make_function_property_map<Mesh::Face_index>([&](Mesh::Face_index f) { return file.k1[f]; });
-      field = QC::frames_from_vectors(mesh, file.k0, frames, QC::parameters::second_vector_map(k1));
-    }
-  }
+  else field = field_from_file(o.field.substr(5), mesh, frames);
   const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
-  clock.stage("field");
-  progress.enable(num_faces(mesh) >= 100000);
+  return Field{frames, field, symmetry};
+}
 
-  // The QuadCover solve, with the vertices of positive integral index as quad stars.
-  const std::size_t input_vertices = num_vertices(mesh), input_faces = num_faces(mesh);
-  std::size_t isolated = 0; // belong to no face: ignored by every stage
-  for(auto v : vertices(mesh)) isolated += mesh.is_isolated(v) ? 1 : 0;
-  const long chi = long(num_vertices(mesh) - isolated) - long(num_edges(mesh)) + long(num_faces(mesh));
-  auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+Input_counts count_input(const Mesh& mesh)
+{
+  Input_counts counts;
+  counts.vertices = num_vertices(mesh);
+  counts.faces = num_faces(mesh);
+  for(auto v : vertices(mesh)) counts.isolated += mesh.is_isolated(v) ? 1 : 0;
+  counts.chi = long(num_vertices(mesh) - counts.isolated) - long(num_edges(mesh)) + long(num_faces(mesh));
+  return counts;
+}
+
+// The QuadCover solve, with the vertices of positive integral index as quad stars (but with
+// --classic).
+Result parameterize(const Options& o, const Field& field, Mesh& mesh, Uv_map uv, Progress& progress)
+{
   const double density = o.edge_length > 0 ? 1 / o.edge_length : o.density; // 0: default
-  const auto options = QC::parameters::combine(QC::parameters::symmetry_order(symmetry),
+  const auto options = QC::parameters::combine(QC::parameters::symmetry_order(field.symmetry),
                                                QC::parameters::integer_singularities(o.integer_singularities),
                                                QC::parameters::rounding(o.rounding),
                                                QC::parameters::stiffening_rounds(o.stiffening),
                                                QC::parameters::untangle(o.untangle),
                                                QC::parameters::positive_index_stars(!o.classic));
   progress.begin("parameterizing " + std::to_string(num_faces(mesh)) + " faces");
-  const auto result = density > 0 ? QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::combine(options, QC::parameters::density(density)))
-                                  : QC::parameterize_with_quad_stars(mesh, frames, uv, options);
-  const auto& solved = result.parameterization;
-  const QC::Cut_graph_report& cut = result.cut_graph;
+  Result result = density > 0 ? QC::parameterize_with_quad_stars(mesh, field.frames, uv, QC::parameters::combine(options, QC::parameters::density(density)))
+                              : QC::parameterize_with_quad_stars(mesh, field.frames, uv, options);
   progress.end();
-  clock.stage("parameterization");
+  return result;
+}
+
+// The files asked for: OBJ, tessellated OBJ, SVG of the texture domain, PNG render.
+void write_outputs(const Options& o, const Mesh& mesh, Uv_map uv, Progress& progress)
+{
   if(!o.out.empty())
   {
     progress.begin("writing " + o.out);
@@ -748,26 +881,52 @@ int run(const Options& o)
     else QC::render_png(o.png, mesh, uv, common);
     progress.end();
   }
-  clock.stage("output");
+}
 
-  Summary summary = summarize(result, input_vertices, input_faces, isolated, chi);
-  summary.repair = repair;
-  print_summary(std::cout, o, source, field, symmetry, summary, result);
+void print_written_files(const Options& o)
+{
   for(const std::string* p : {&o.out, &o.tessellated, &o.svg, &o.png})
     if(!p->empty()) std::cout << "wrote " << *p << (p == &o.tessellated ? " (with its .mtl and _grid.png)" : "") << "\n";
+}
+
+void print_output_folder(const Options& o)
+{
+  if(o.output_folder.empty()) return;
+  char* here = ::realpath(o.output_folder.c_str(), nullptr);
+  std::cout << "output folder: " << (here ? std::string(here) : o.output_folder)
+            << " (the built-in sphere: OBJ, tessellated OBJ, PNG, SVG, report; see --help for options)\n";
+  std::free(here);
+}
+
+int run(const Options& o)
+{
+  Stopwatch clock;
+  Progress progress;
+  prepare_outputs(o);
+  Mesh mesh;
+  const Input input = read_input(o, mesh, progress);
+  clock.stage("input");
+  const Field field = build_field(o, mesh);
+  clock.stage("field");
+  progress.enable(num_faces(mesh) >= 100000);
+
+  const Input_counts counts = count_input(mesh);
+  Uv_map uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  const Result result = parameterize(o, field, mesh, uv, progress);
+  clock.stage("parameterization");
+  write_outputs(o, mesh, uv, progress);
+  clock.stage("output");
+
+  const Summary summary = summarize(result, input, counts, mesh);
+  print_summary(std::cout, o, input.source, field, summary, result);
+  print_written_files(o);
   const std::vector<std::string> failed = failed_checks(result, o);
   if(!o.report.empty())
   {
-    write_report(o, source, field, symmetry, summary, result, num_vertices(mesh), num_faces(mesh), failed, clock.stages());
+    write_report(o, input.source, field, summary, result, failed, clock.stages());
     std::cout << "wrote " << o.report << "\n";
   }
-  if(!o.output_folder.empty())
-  {
-    char* here = ::realpath(o.output_folder.c_str(), nullptr);
-    std::cout << "output folder: " << (here ? std::string(here) : o.output_folder)
-              << " (the built-in sphere: OBJ, tessellated OBJ, PNG, SVG, report; see --help for options)\n";
-    std::free(here);
-  }
+  print_output_folder(o);
   for(const std::string& f : failed) std::cerr << "quad_cover: check failed: " << f << "\n";
   return failed.empty() ? 0 : 5;
 }

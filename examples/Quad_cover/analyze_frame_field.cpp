@@ -86,14 +86,15 @@ int main()
   //! [height_field]
   auto frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
   const QC::Frame_field_report field = QC::height_frame_field(mesh, QC::Axis::z, frames);
-  // field.symmetry_order == 1: a gradient field is never permuted by a matching.
+  // field.symmetry_order == 1, also carried by every frame: a gradient field is never permuted
+  // by a matching.
   //! [height_field]
 
   frames_from_user_vectors(mesh);
 
   //! [period_jumps]
   auto jumps = mesh.add_property_map<Mesh::Halfedge_index, int>("h:period_jump", 0).first;
-  QC::compute_period_jumps(mesh, frames, jumps, QC::parameters::symmetry_order(field.symmetry_order));
+  QC::compute_period_jumps(mesh, frames, jumps); // with N = 1, which the frames carry
   // jumps[h]: the period jump from face(h) to face(opposite(h)), in quarter turns;
   // jumps[opposite(h)] == -jumps[h]; the matching is QC::matching(jumps[h]), in 0..3.
   //! [period_jumps]

@@ -784,17 +784,18 @@ QC::Frame_field_report geodesic_field(const std::string& spec, const Mesh& mesh,
 }
 
 // --field file:PATH, one line per face: K0, or K0 K1.
-QC::Frame_field_report field_from_file(const std::string& path, const Mesh& mesh, Frame_map frames)
+QC::Frame_field_report field_from_file(const std::string& path, const Mesh& mesh, Frame_map frames, int symmetry)
 {
   // the vectors' lengths are sizes relative to the longest; --density gives the unit
   auto file = QC::read_frame_field<K::Vector_3>(path);
   QC::scale_to_longest_unit(file);
-  if(file.k1.empty()) return QC::frames_from_vectors(mesh, file.k0, frames);
+  const auto order = QC::parameters::symmetry_order(symmetry); // --symmetry, 4 by default
+  if(file.k1.empty()) return QC::frames_from_vectors(mesh, file.k0, frames, order);
   if(file.k1.size() != num_faces(mesh))
     throw QC::Invalid_input("the field file has " + std::to_string(file.k1.size()) + " lines of K0 K1 for a mesh of " +
                             std::to_string(num_faces(mesh)) + " faces");
   auto k1 = boost::make_function_property_map<Mesh::Face_index>([&](Mesh::Face_index f) { return file.k1[f]; });
-  return QC::frames_from_vectors(mesh, file.k0, frames, QC::parameters::second_vector_map(k1));
+  return QC::frames_from_vectors(mesh, file.k0, frames, QC::parameters::combine(order, QC::parameters::second_vector_map(k1)));
 }
 
 // The frame field --field names (checked by check_field()), in the face property "f:frame".
@@ -803,7 +804,7 @@ Field build_field(const Options& o, Mesh& mesh)
   Frame_map frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
   QC::Frame_field_report field;
   const std::string kind = o.field.substr(0, o.field.find(':'));
-  const int cross_symmetry = o.symmetry != 0 ? o.symmetry : 4; // of the curvature and the smooth field
+  const int cross_symmetry = o.symmetry != 0 ? o.symmetry : 4; // of the curvature, smooth and file fields
   if(kind == "height")
     field = QC::height_frame_field(mesh, axis_of(o.field), frames, QC::parameters::smoothing_time(smoothing_time_of(o.field, 7)));
   else if(kind == "around") field = QC::rotation_frame_field(mesh, axis_of(o.field), frames);
@@ -816,7 +817,7 @@ Field build_field(const Options& o, Mesh& mesh)
       QC::parameters::symmetry_order(cross_symmetry), QC::parameters::alignment_weight(w),
       QC::parameters::boundary_alignment(true)));
   }
-  else field = field_from_file(o.field.substr(5), mesh, frames);
+  else field = field_from_file(o.field.substr(5), mesh, frames, cross_symmetry);
   const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
   return Field{frames, field, symmetry};
 }

@@ -229,7 +229,7 @@ BOOST_AUTO_TEST_CASE(index_two)
     const auto h = halfedge(f, m);
     const K::Point_3 c = CGAL::centroid(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
     const double phi = std::atan2(c.y(), c.x());
-    frames[f] = Frame{K::Vector_3(std::cos(2 * phi), std::sin(2 * phi), 0), K::Vector_3(-std::sin(2 * phi), std::cos(2 * phi), 0)};
+    frames[f] = Frame{K::Vector_3(std::cos(2 * phi), std::sin(2 * phi), 0), K::Vector_3(-std::sin(2 * phi), std::cos(2 * phi), 0), 1}; // a vector field: N = 1
   }
   Mesh out;
   UV uv = uv_map(out);
@@ -343,7 +343,7 @@ Mesh::Property_map<face_descriptor, Frame> field_with_indices(Mesh& m, const std
     const K::Point_3 c = CGAL::centroid(m.point(source(h, m)), m.point(target(h, m)), m.point(target(next(h, m), m)));
     double a = 0;
     for(const auto& [p, sign] : centres) a += sign * std::atan2(c.y() - p.y(), c.x() - p.x());
-    frames[f] = Frame{K::Vector_3(std::cos(a), std::sin(a), 0), K::Vector_3(-std::sin(a), std::cos(a), 0)};
+    frames[f] = Frame{K::Vector_3(std::cos(a), std::sin(a), 0), K::Vector_3(-std::sin(a), std::cos(a), 0), 1}; // N = 1
   }
   return frames;
 }

@@ -7,6 +7,7 @@
 /// quads of a star (paper §5.2, DESIGN §4.4).
 
 #include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/face_triangle.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -47,22 +48,17 @@ std::array<double, 2> evaluate_uv(const PolygonMesh& pm, const UVMap& uv,
   if(!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2]))
     throw Invalid_input("evaluate_uv(): the barycentric coordinates must be finite");
   auto at = [&](halfedge_descriptor h, int c) { return CGAL::to_double(c == 0 ? get(uv, h).x() : get(uv, h).y()); };
-  const halfedge_descriptor h0 = halfedge(f, pm);
-  const std::size_t degree = CGAL::halfedges_around_face(h0, pm).size();
+  const auto tri = internal::recognize_face_triangle(pm, f);
+  if(!tri) throw Invalid_input("evaluate_uv(): the face is neither a triangle nor a degenerate quad of a star");
+  const halfedge_descriptor h0 = tri->corner[0], h1 = tri->corner[1], h2 = tri->corner[2];
   std::array<double, 2> r{{0, 0}};
-  if(degree == 3)
+  if(!tri->is_quad())
   {
-    for(int c = 0; c < 2; ++c) r[c] = b[0] * at(prev(h0, pm), c) + b[1] * at(h0, c) + b[2] * at(next(h0, pm), c);
+    for(int c = 0; c < 2; ++c) r[c] = b[0] * at(h0, c) + b[1] * at(h1, c) + b[2] * at(h2, c);
     return r;
   }
-  halfedge_descriptor inner = boost::graph_traits<PolygonMesh>::null_halfedge();
-  int inner_edges = 0;
-  for(halfedge_descriptor h : CGAL::halfedges_around_face(h0, pm))
-    if(is_border(opposite(h, pm), pm)) { inner = h; ++inner_edges; }
-  if(degree != 4 || inner_edges != 1)
-    throw Invalid_input("evaluate_uv(): the face is neither a triangle nor a degenerate quad of a star");
-  // inner = q_{k+1} -> q_k, so the corners q_k, a_k, a_{k+1}, q_{k+1} follow from it.
-  const halfedge_descriptor hq0 = inner, ha0 = next(hq0, pm), ha1 = next(ha0, pm), hq1 = next(ha1, pm);
+  // h0 = q_{k+1} -> q_k is the quad's inner edge: the corners q_k, a_k, a_{k+1}, q_{k+1} follow.
+  const halfedge_descriptor hq0 = h0, ha0 = h1, ha1 = h2, hq1 = next(ha1, pm);
   const double ba = b[1] + b[2];
   const double s = 1 - b[0], t = ba != 0 ? b[2] / ba : 0.5;
   for(int c = 0; c < 2; ++c)

@@ -12,6 +12,7 @@
 #include <CGAL/Quad_cover/internal/poincare_hopf.h>
 #include <CGAL/Quad_cover/internal/seamless_layout.h>
 #include <CGAL/Quad_cover/internal/sparse_solver.h>
+#include <CGAL/Quad_cover/internal/unknowns.h>
 #include <CGAL/Quad_cover/internal/untangle.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -151,8 +152,6 @@ struct Untangle_extension
 
 namespace internal {
 
-using Form = std::vector<std::pair<int, double>>; // sum coef * unknown
-
 /// The diagonal of the bounding box of a mesh's points.
 template <class TM, class VPM>
 double bounding_box_diagonal(const TM& tm, const VPM& vpm)
@@ -214,19 +213,6 @@ std::vector<double> face_weights(const TM& tm, const FIM& fim, const NP& np)
     }
   }
   return w;
-}
-
-inline double evaluate(const Form& f, const Eigen::VectorXd& y)
-{
-  double s = 0;
-  for(const auto& t : f) s += t.second * y[t.first];
-  return s;
-}
-
-inline void add_scaled(Form& out, const Form& f, double c)
-{
-  if(c == 0) return;
-  for(const auto& t : f) out.emplace_back(t.first, c * t.second);
 }
 
 // Writes a Seam_mesh-style edge map into a per-halfedge array (both halfedges of an edge).
@@ -346,17 +332,7 @@ public:
     }
     weight_ = base_weight_;
     assemble();
-    if(decoupled_)
-    {
-      // only one block is factorized: make sure that H really is diag(B, B)
-      const Eigen::SparseMatrix<double> B = H_.topLeftCorner(half_, half_), C = H_.bottomRightCorner(half_, half_),
-                                        X = H_.topRightCorner(half_, half_);
-      if(X.norm() != 0 || (B - C).norm() > 1e-12 * B.norm())
-      {
-        decoupled_ = false;
-        half_ = 0;
-      }
-    }
+    confirm_decoupled();
     timings_.emplace_back("assembly", clock.lap());
     factorize(false);
     timings_.emplace_back("factorization", clock.lap());
@@ -402,32 +378,9 @@ public:
     }
     const Eigen::VectorXd y0 = s * y1_;
     r.energy_first_pass = energy(y0, s);
-    Eigen::VectorXd y = (rounding != Rounding::none && !fixed_.empty()) ? rounded(y0, s, rounding == Rounding::greedy) : y0;
-    std::size_t flips = flipped_faces(wedge_values(y));
-    r.flipped_faces_before_stiffening = flips;
-    // Stiffening: raise the weight of flipped faces, re-solve with the same pattern; keep the
-    // map with the fewest flips.
-    Eigen::VectorXd z = y;
-    for(int round = 0; round < rounds && flips > 0; ++round)
-    {
-      try
-      {
-        stiffen(z, s); // the faces flipped in the latest map
-        refactorize();
-      }
-      catch(const Numerical_failure&) // the weights grew beyond what the factorization takes
-      {
-        weight_ = base_weight_;
-        refactorize();
-        r.stiffening_stopped = true;
-        break; // the best map so far is kept
-      }
-      const Eigen::VectorXd z0 = s * y1_;
-      z = (rounding != Rounding::none && !fixed_.empty()) ? rounded(z0, s, rounding == Rounding::greedy) : z0;
-      ++r.stiffening_rounds;
-      const std::size_t f = flipped_faces(wedge_values(z));
-      if(f < flips) { flips = f; y = z; }
-    }
+    Eigen::VectorXd y = rounded_pass(y0, s, rounding);
+    r.flipped_faces_before_stiffening = flipped_faces(wedge_values(y));
+    stiffening_rounds(y, r.flipped_faces_before_stiffening, rounds, s, rounding, r);
     if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
     r.timings.emplace_back("rounding", clock.lap());
 
@@ -672,142 +625,65 @@ private:
     return lo.x() > hi.x() ? 0 : (hi - lo).norm();
   }
 
-  // Numbering: two unknowns per vertex reference wedge (one pinned vertex per component is
-  // left out), then the free scalar interface unknowns. Builds the linear forms of every wedge.
+  // The first pass y0 with the integer unknowns rounded (y0 itself without rounding).
+  Eigen::VectorXd rounded_pass(const Eigen::VectorXd& y0, double s, Rounding rounding)
+  {
+    return (rounding != Rounding::none && !fixed_.empty()) ? rounded(y0, s, rounding == Rounding::greedy) : y0;
+  }
+
+  // Stiffening: raise the weight of flipped faces, re-solve with the same pattern; keep in `y`
+  // the map with the fewest flips (`flips`: those of `y`).
+  void stiffening_rounds(Eigen::VectorXd& y, std::size_t flips, int rounds, double s, Rounding rounding, Report& r)
+  {
+    Eigen::VectorXd z = y;
+    for(int round = 0; round < rounds && flips > 0; ++round)
+    {
+      try
+      {
+        stiffen(z, s); // the faces flipped in the latest map
+        refactorize();
+      }
+      catch(const Numerical_failure&) // the weights grew beyond what the factorization takes
+      {
+        weight_ = base_weight_;
+        refactorize();
+        r.stiffening_stopped = true;
+        break; // the best map so far is kept
+      }
+      z = rounded_pass(s * y1_, s, rounding);
+      ++r.stiffening_rounds;
+      const std::size_t f = flipped_faces(wedge_values(z));
+      if(f < flips) { flips = f; y = z; }
+    }
+  }
+
+  // Only one block of a decoupled system is factorized: make sure that H really is diag(B, B),
+  // else the whole matrix is.
+  void confirm_decoupled()
+  {
+    if(!decoupled_) return;
+    const Eigen::SparseMatrix<double> B = H_.topLeftCorner(half_, half_), C = H_.bottomRightCorner(half_, half_),
+                                      X = H_.topRightCorner(half_, half_);
+    if(X.norm() != 0 || (B - C).norm() > 1e-12 * B.norm())
+    {
+      decoupled_ = false;
+      half_ = 0;
+    }
+  }
+
+  // The numbering of the unknowns and the linear forms of every wedge (internal/unknowns.h).
   void number_unknowns()
   {
-    const int nv = M_->nv;
-    // components of the mesh (through faces), and the pinned vertex of each: the one with the
-    // smallest coordinates, so that the choice does not depend on the vertex order, among those
-    // with no singular vertex in their ring where there are such (a pinned vertex cannot move
-    // when fold-overs are removed)
-    std::vector<int> comp(nv, -1);
-    std::vector<int> pinned;
-    std::vector<char> near_singular(nv, 0);
-    for(int v : singular_index_)
-    {
-      near_singular[v] = 1;
-      int h = M_->vertex_halfedge[v];
-      const int start = h;
-      do {
-        near_singular[M_->source(h)] = 1;
-        h = M_->opposite[M_->next[h]];
-      } while(h != start);
-    }
-    for(int v0 = 0; v0 < nv; ++v0)
-    {
-      if(comp[v0] >= 0 || M_->vertex_halfedge[v0] < 0) continue;
-      const int c = int(pinned.size());
-      std::vector<int> q{v0};
-      comp[v0] = c;
-      int best = -1;
-      bool best_clear = false;
-      for(std::size_t i = 0; i < q.size(); ++i)
-      {
-        const int v = q[i];
-        if(L_.has_ref[v])
-        {
-          const bool clear = !near_singular[v];
-          if(best < 0 || (clear && !best_clear) ||
-             (clear == best_clear && std::lexicographical_compare(M_->point[v].data(), M_->point[v].data() + 3,
-                                                                  M_->point[best].data(), M_->point[best].data() + 3)))
-          {
-            best = v;
-            best_clear = clear;
-          }
-        }
-        int h = M_->vertex_halfedge[v];
-        const int start = h;
-        do {
-          const int u = M_->source(h);
-          if(comp[u] < 0) { comp[u] = c; q.push_back(u); }
-          h = M_->opposite[M_->next[h]];
-        } while(h != start);
-      }
-      if(best < 0) // every vertex is singular: there is no regular vertex to fix the translation at
-        throw Invalid_input("every vertex of the connected component of vertex " + std::to_string(v0) + " (" + std::to_string(q.size()) +
-                            " vertices) is a singularity of the field, so none can be pinned: refine the mesh (for example with "
-                            "CGAL::Polygon_mesh_processing::isotropic_remeshing() or subdivision) or use a field with fewer singularities");
-      pinned.push_back(best);
-    }
-    std::vector<char> is_pinned(nv, 0);
-    for(int v : pinned) is_pinned[v] = 1;
-    // With only even matchings and types (always for symmetry orders 1 and 2), u and v do not
-    // mix: the system is two copies of one matrix, u unknowns first, then v unknowns in the same
-    // order, and only one copy is factorized.
-    const int ns = 2 * L_.vector_vars;
-    decoupled_ = true;
-    for(const auto& P : L_.paths) decoupled_ = decoupled_ && P.matching % 2 == 0;
-    for(const auto& w : L_.wedges) decoupled_ = decoupled_ && w.rho % 2 == 0;
-    for(int j = 0; j < ns; j += 2) decoupled_ = decoupled_ && (E_.pivot_row[j] < 0) == (E_.pivot_row[j + 1] < 0);
-    int count = 0;
-    for(int v = 0; v < nv; ++v)
-      if(L_.has_ref[v] && !is_pinned[v] && M_->vertex_halfedge[v] >= 0) ++count;
-    for(int j = 0; j < ns; j += 2) count += E_.pivot_row[j] < 0 ? 1 : 0;
-    half_ = decoupled_ ? count : 0;
-    // index of the (c = 0: first, 1: second) scalar of the k-th unknown pair
-    auto index = [&](int k, int c) { return decoupled_ ? k + c * count : 2 * k + c; };
-    ref_.assign(nv, -1);
-    int k = 0;
-    for(int v = 0; v < nv; ++v)
-      if(L_.has_ref[v] && !is_pinned[v] && M_->vertex_halfedge[v] >= 0) ref_[v] = k++;
-    std::vector<int> free_index(ns, -1);
-    for(int j = 0; j < ns; j += 2)
-      if(E_.pivot_row[j] < 0)
-      {
-        free_index[j] = index(k, 0);
-        free_index[j + 1] = index(k, 1);
-        ++k;
-      }
-    n_ = 2 * count;
-    for(int j = 0; j < ns; ++j)
-      if(free_index[j] >= 0) fixed_.push_back(free_index[j]);
-    ref_corner_.assign(nv, -1);
-    for(int g = 0; g < M_->nh; ++g)
-      if(!M_->is_border(g))
-      {
-        const int v = M_->target[g];
-        const internal::Wedge& w = L_.wedges[std::size_t(L_.wedge_of[g])];
-        if(ref_corner_[v] < 0 && w.rho == 0 && w.terms.empty()) ref_corner_[v] = g;
-      }
-    vertex_of_unknown_.assign(std::size_t(n_), -1);
-    for(int v = 0; v < nv; ++v)
-      if(ref_[v] >= 0)
-        for(int c = 0; c < 2; ++c) vertex_of_unknown_[std::size_t(index(ref_[v], c))] = v;
-    // every scalar interface unknown as a form over the unknowns
-    interface_forms_.assign(ns, internal::Form());
-    for(int j = 0; j < ns; ++j)
-    {
-      if(free_index[j] >= 0) interface_forms_[j].emplace_back(free_index[j], 1.0);
-      else
-        for(int k = 0; k < ns; ++k)
-          if(free_index[k] >= 0 && E_.expr(E_.pivot_row[j], k) != 0)
-            interface_forms_[j].emplace_back(free_index[k], E_.expr(E_.pivot_row[j], k));
-    }
-    // the u and v forms of every wedge
-    forms_.assign(2 * L_.wedges.size(), internal::Form());
-    for(std::size_t i = 0; i < L_.wedges.size(); ++i)
-    {
-      const internal::Wedge& w = L_.wedges[i];
-      internal::Form& fu = forms_[2 * i];
-      internal::Form& fv = forms_[2 * i + 1];
-      const int r = ref_[w.vertex];
-      if(r >= 0)
-      {
-        const internal::Mat2 R = internal::rotation(w.rho);
-        for(int c = 0; c < 2; ++c)
-        {
-          if(R(0, c) != 0) fu.emplace_back(ref_index(r, c), R(0, c));
-          if(R(1, c) != 0) fv.emplace_back(ref_index(r, c), R(1, c));
-        }
-      }
-      for(const internal::Term& t : w.terms)
-        for(int c = 0; c < 2; ++c)
-        {
-          internal::add_scaled(fu, interface_forms_[2 * t.var + c], t.M(0, c));
-          internal::add_scaled(fv, interface_forms_[2 * t.var + c], t.M(1, c));
-        }
-    }
+    internal::Unknowns U = internal::number_unknowns(*M_, L_, E_, singular_index_);
+    ref_ = std::move(U.ref);
+    fixed_ = std::move(U.fixed);
+    ref_corner_ = std::move(U.ref_corner);
+    vertex_of_unknown_ = std::move(U.vertex_of_unknown);
+    decoupled_ = U.decoupled;
+    half_ = U.half;
+    n_ = U.n;
+    interface_forms_ = std::move(U.interface_forms);
+    forms_ = std::move(U.forms);
   }
 
   // Per face: area, the gradient operator D (2×3, in the face basis, corners in the order of

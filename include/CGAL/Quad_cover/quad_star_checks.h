@@ -17,6 +17,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -53,6 +54,127 @@ struct Quad_star_check_report
   bool ok() const { return failures.empty(); }
 };
 
+namespace internal {
+
+// The points and (u, v) values at the corners of a star's quads, as doubles.
+template <class PolygonMesh, class VertexPointMap, class UVMap>
+struct Quad_star_corners
+{
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using halfedge_descriptor = typename boost::graph_traits<PolygonMesh>::halfedge_descriptor;
+  const PolygonMesh& pm;
+  VertexPointMap vpm;
+  const UVMap& uv;
+
+  K::Point_3 point(halfedge_descriptor h) const
+  {
+    const auto p = get(vpm, target(h, pm));
+    return K::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  Eigen::Vector2d value(halfedge_descriptor h) const
+  {
+    const auto t = get(uv, h);
+    return Eigen::Vector2d(CGAL::to_double(t.x()), CGAL::to_double(t.y()));
+  }
+};
+
+// The border cycle through `b0` (its halfedges marked in `visited`): into `inner`, its inner
+// edges h_k = opposite(b_k) = q_{k+1} -> q_k; whether every one is an edge of a quad, that is
+// whether the cycle is the inner loop of a star.
+template <class PolygonMesh, class HalfedgeIndexMap>
+bool star_inner_loop(const PolygonMesh& pm, typename boost::graph_traits<PolygonMesh>::halfedge_descriptor b0,
+                     const HalfedgeIndexMap& him, std::vector<char>& visited,
+                     std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>& inner)
+{
+  bool quads = true;
+  for(auto b : CGAL::halfedges_around_face(b0, pm))
+  {
+    visited[get(him, b)] = 1;
+    const auto h = opposite(b, pm);
+    quads = quads && CGAL::halfedges_around_face(h, pm).size() == 4;
+    inner.push_back(h);
+  }
+  return quads;
+}
+
+// Check 4 on the edge (q_k, a_k) with values (yq, ya) in the chart of Q_k and (xq, xa) in that
+// of Q_{k−1}: `r` of x ↦ J^r x + d from the edge directions, then the translations found at q_k
+// and at a_k agree to `tolerance`.
+inline bool related_by_grid_automorphism(const Eigen::Vector2d& yq, const Eigen::Vector2d& ya, const Eigen::Vector2d& xq,
+                                         const Eigen::Vector2d& xa, double tolerance)
+{
+  double best_err = 1e300;
+  Eigen::Matrix2d J;
+  J << 0, -1, 1, 0;
+  Eigen::Matrix2d R = Eigen::Matrix2d::Identity(), Rbest = R;
+  for(int r = 0; r < 4; ++r, R = J * R)
+  {
+    const double e = ((ya - yq) - R * (xa - xq)).norm();
+    if(e < best_err) { best_err = e; Rbest = R; }
+  }
+  const Eigen::Vector2d dq = yq - Rbest * xq, da = ya - Rbest * xa;
+  return (dq - da).cwiseAbs().maxCoeff() <= tolerance;
+}
+
+// Checks 1 to 4 on the quad Q_k of the star with inner edges `inner` and centre `p`; every
+// failure goes to `fail(k, defect, message)`.
+template <class PolygonMesh, class Corners, class Fail>
+void check_star_quad(const PolygonMesh& pm, const Corners& C,
+                     const std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>& inner,
+                     std::size_t k, const typename Corners::K::Point_3& p, double scale, const Fail& fail)
+{
+  using K = typename Corners::K;
+  using halfedge_descriptor = typename boost::graph_traits<PolygonMesh>::halfedge_descriptor;
+  auto p2 = [](const Eigen::Vector2d& x) { return typename K::Point_2(x.x(), x.y()); };
+  const std::size_t n = inner.size();
+  const halfedge_descriptor h = inner[k], h1 = next(h, pm), h2 = next(h1, pm), h3 = next(h2, pm);
+  if(C.point(h) != p || C.point(h3) != p) fail(k, Quad_star_defect::q_not_at_center, "an inner vertex is not at the centre");
+  if(CGAL::collinear(C.point(h), C.point(h1), C.point(h2)))
+    fail(k, Quad_star_defect::collinear_corners, "the centre and the two outer corners are collinear");
+  const Eigen::Vector2d x[4] = {C.value(h), C.value(h1), C.value(h2), C.value(h3)}; // q_k, a_k, a_{k+1}, q_{k+1}
+  bool convex = true;
+  for(int c = 0; c < 4; ++c)
+    convex = convex && CGAL::orientation(p2(x[c]), p2(x[(c + 1) % 4]), p2(x[(c + 2) % 4])) == CGAL::LEFT_TURN;
+  if(!convex) fail(k, Quad_star_defect::texture_not_convex, "the (u, v) quad is not strictly convex and counter-clockwise");
+
+  // The edge (q_k, a_k) shared with Q_{k-1}.
+  const halfedge_descriptor g = inner[(k + n - 1) % n], g2 = next(next(g, pm), pm), g3 = next(g2, pm);
+  if(opposite(h1, pm) != g3)
+  {
+    fail(k, Quad_star_defect::shared_edge_mismatch, "the quad does not share the edge (q_k, a_k) with the previous quad");
+    return;
+  }
+  // chart of Q_k: y; of Q_{k-1}: x
+  if(!related_by_grid_automorphism(x[0], x[1], C.value(g3), C.value(g2), 1e-9 * scale))
+    fail(k, Quad_star_defect::shared_edge_mismatch,
+         "the values on the edge (q_k, a_k) shared with the previous quad differ by more than a grid automorphism");
+}
+
+// Checks every quad of the star numbered `star` with inner edges `inner`, into `report`.
+template <class PolygonMesh, class Corners>
+void check_star(const PolygonMesh& pm, const Corners& C,
+                const std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor>& inner, std::size_t star,
+                Quad_star_check_report& report)
+{
+  // border b = q_k -> q_{k+1}; h = opposite(b) = q_{k+1} -> q_k; next(h) = q_k -> a_k, ...
+  double scale = 1;
+  for(auto h : inner)
+    for(auto g : CGAL::halfedges_around_face(h, pm)) scale = (std::max)(scale, C.value(g).cwiseAbs().maxCoeff());
+  const auto p = C.point(inner[0]);
+  auto fail = [&](std::size_t k, Quad_star_defect d, const std::string& what) {
+    std::ostringstream s;
+    s << "quad star " << star << ", quad " << k << ": " << what;
+    report.failures.push_back({star, k, d, s.str()});
+  };
+  for(std::size_t k = 0; k < inner.size(); ++k)
+  {
+    ++report.quads;
+    check_star_quad(pm, C, inner, k, p, scale, fail);
+  }
+}
+
+} // namespace internal
+
 /// \ingroup PkgQuadCoverRef
 /// Checks every degenerate quad star of `pm` (the output of `parameterize_with_quad_stars()`).
 ///
@@ -82,19 +204,10 @@ template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::paramete
 Quad_star_check_report check_quad_stars(const PolygonMesh& pm, const UVMap& uv,
                                         const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using halfedge_descriptor = typename boost::graph_traits<PolygonMesh>::halfedge_descriptor;
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, pm));
-  auto point = [&](halfedge_descriptor h) {
-    const auto p = get(vpm, target(h, pm));
-    return K::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  };
-  auto value = [&](halfedge_descriptor h) {
-    const auto t = get(uv, h);
-    return Eigen::Vector2d(CGAL::to_double(t.x()), CGAL::to_double(t.y()));
-  };
-  auto p2 = [](const Eigen::Vector2d& x) { return K::Point_2(x.x(), x.y()); };
+  const internal::Quad_star_corners<PolygonMesh, std::remove_const_t<decltype(vpm)>, UVMap> corners{pm, vpm, uv};
 
   Quad_star_check_report report;
   const auto him = CGAL::get_initialized_halfedge_index_map(pm, np);
@@ -106,61 +219,8 @@ Quad_star_check_report check_quad_stars(const PolygonMesh& pm, const UVMap& uv,
     if(!is_border(b0, pm) || visited[get(him, b0)]) continue;
     // The border cycle through b0; a star if every edge belongs to a quad.
     std::vector<halfedge_descriptor> inner; // h_k = q_{k+1} -> q_k, the inner edge of Q_k
-    bool quads = true;
-    for(halfedge_descriptor b : CGAL::halfedges_around_face(b0, pm))
-    {
-      visited[get(him, b)] = 1;
-      const halfedge_descriptor h = opposite(b, pm);
-      quads = quads && CGAL::halfedges_around_face(h, pm).size() == 4;
-      inner.push_back(h);
-    }
-    if(!quads) continue;
-    const std::size_t star = report.stars++, n = inner.size();
-    // border b = q_k -> q_{k+1}; h = opposite(b) = q_{k+1} -> q_k; next(h) = q_k -> a_k, ...
-    double scale = 1;
-    for(halfedge_descriptor h : inner)
-      for(halfedge_descriptor g : CGAL::halfedges_around_face(h, pm)) scale = (std::max)(scale, value(g).cwiseAbs().maxCoeff());
-    const K::Point_3 p = point(inner[0]);
-    auto fail = [&](std::size_t k, Quad_star_defect d, const std::string& what) {
-      std::ostringstream s;
-      s << "quad star " << star << ", quad " << k << ": " << what;
-      report.failures.push_back({star, k, d, s.str()});
-    };
-    for(std::size_t k = 0; k < n; ++k)
-    {
-      ++report.quads;
-      const halfedge_descriptor h = inner[k], h1 = next(h, pm), h2 = next(h1, pm), h3 = next(h2, pm);
-      if(point(h) != p || point(h3) != p) fail(k, Quad_star_defect::q_not_at_center, "an inner vertex is not at the centre");
-      if(CGAL::collinear(point(h), point(h1), point(h2)))
-        fail(k, Quad_star_defect::collinear_corners, "the centre and the two outer corners are collinear");
-      const Eigen::Vector2d x[4] = {value(h), value(h1), value(h2), value(h3)}; // q_k, a_k, a_{k+1}, q_{k+1}
-      bool convex = true;
-      for(int c = 0; c < 4; ++c)
-        convex = convex && CGAL::orientation(p2(x[c]), p2(x[(c + 1) % 4]), p2(x[(c + 2) % 4])) == CGAL::LEFT_TURN;
-      if(!convex) fail(k, Quad_star_defect::texture_not_convex, "the (u, v) quad is not strictly convex and counter-clockwise");
-
-      // The edge (q_k, a_k) shared with Q_{k-1}.
-      const halfedge_descriptor g = inner[(k + n - 1) % n], g2 = next(next(g, pm), pm), g3 = next(g2, pm);
-      if(opposite(h1, pm) != g3)
-      {
-        fail(k, Quad_star_defect::shared_edge_mismatch, "the quad does not share the edge (q_k, a_k) with the previous quad");
-        continue;
-      }
-      const Eigen::Vector2d yq = x[0], ya = x[1], xq = value(g3), xa = value(g2); // chart of Q_k: y; of Q_{k-1}: x
-      double best_err = 1e300;
-      Eigen::Matrix2d J;
-      J << 0, -1, 1, 0;
-      Eigen::Matrix2d R = Eigen::Matrix2d::Identity(), Rbest = R;
-      for(int r = 0; r < 4; ++r, R = J * R)
-      {
-        const double e = ((ya - yq) - R * (xa - xq)).norm();
-        if(e < best_err) { best_err = e; Rbest = R; }
-      }
-      const Eigen::Vector2d dq = yq - Rbest * xq, da = ya - Rbest * xa;
-      if(!((dq - da).cwiseAbs().maxCoeff() <= 1e-9 * scale))
-        fail(k, Quad_star_defect::shared_edge_mismatch,
-             "the values on the edge (q_k, a_k) shared with the previous quad differ by more than a grid automorphism");
-    }
+    if(!internal::star_inner_loop(pm, b0, him, visited, inner)) continue;
+    internal::check_star(pm, corners, inner, report.stars++, report);
   }
   return report;
 }

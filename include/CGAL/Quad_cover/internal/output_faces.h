@@ -8,6 +8,7 @@
 // read off its texture coordinates.
 
 #include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/face_triangle.h>
 #include <CGAL/Quad_cover/internal/output_file.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,45 +30,17 @@ namespace internal {
 using Point2d = std::array<double, 2>;
 using Point3d = std::array<double, 3>;
 
-// One face seen as the triangle whose barycentric coordinates evaluate_uv() takes:
-// corner[i] is the halfedge whose target is the i-th vertex of that triangle, with corner[0] =
-// p for a quad (the corners q_k, a_k, a_{k+1}); quad_inner is the quad's inner halfedge
-// (q_{k+1} -> q_k), null on a triangle.
-template <class PolygonMesh>
-struct Face_triangle
-{
-  using halfedge_descriptor = typename boost::graph_traits<PolygonMesh>::halfedge_descriptor;
-  std::array<halfedge_descriptor, 3> corner;
-  halfedge_descriptor quad_inner = boost::graph_traits<PolygonMesh>::null_halfedge();
-  bool is_quad() const { return quad_inner != boost::graph_traits<PolygonMesh>::null_halfedge(); }
-};
-
-// The same recognition as evaluate_uv(); throws Invalid_input naming the face otherwise.
+// The triangle behind face f (recognize_face_triangle()); throws Invalid_input naming the face
+// when f is neither a triangle nor a degenerate quad of a star.
 template <class PolygonMesh>
 Face_triangle<PolygonMesh> face_triangle(const PolygonMesh& pm, typename boost::graph_traits<PolygonMesh>::face_descriptor f,
                                          std::size_t face_number, const char* who)
 {
-  using halfedge_descriptor = typename boost::graph_traits<PolygonMesh>::halfedge_descriptor;
-  Face_triangle<PolygonMesh> t;
-  const halfedge_descriptor h0 = halfedge(f, pm);
-  std::size_t degree = 0, inner_edges = 0;
-  halfedge_descriptor inner = boost::graph_traits<PolygonMesh>::null_halfedge();
-  for(halfedge_descriptor h : CGAL::halfedges_around_face(h0, pm))
-  {
-    ++degree;
-    if(is_border(opposite(h, pm), pm)) { inner = h; ++inner_edges; }
-  }
-  if(degree == 3)
-  {
-    t.corner = {{prev(h0, pm), h0, next(h0, pm)}};
-    return t;
-  }
-  if(degree != 4 || inner_edges != 1)
+  const std::optional<Face_triangle<PolygonMesh>> t = recognize_face_triangle(pm, f);
+  if(!t)
     throw Invalid_input(std::string(who) + ": face " + std::to_string(face_number) +
                         " is neither a triangle nor a degenerate quad of a star");
-  t.quad_inner = inner;
-  t.corner = {{inner, next(inner, pm), next(next(inner, pm), pm)}}; // q_k, a_k, a_{k+1}
-  return t;
+  return *t;
 }
 
 template <class UVMap, class H>

@@ -84,41 +84,49 @@ struct Seamless_layout
   std::vector<char> forward;   // per halfedge on the cut: along its path's direction
 };
 
-/// Builds wedges, paths and loop relations. `cut[h]` is true on both halfedges of cut edges;
-/// `jump[h]` the combed period jumps; `type[v]` the vertex types (0 on boundary vertices);
-/// `singular[v]` non-zero index.
-inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std::vector<char>& cut,
-                                             const std::vector<int>& jump, const std::vector<int>& type,
-                                             const std::vector<char>& singular, bool integer_singularities)
+/// What the steps of `build_seamless_layout()` read about the mesh and its cut: the inputs, the
+/// cut degree and the nodes of every vertex, and the order in which vertices are visited.
+struct Layout_walk
 {
-  Seamless_layout L;
-  const int nh = M.nh, nv = M.nv;
-  std::vector<int> degree(nv, 0);
-  std::vector<char> on_border(nv, 0);
-  for(int h = 0; h < nh; ++h)
-  {
-    if(cut[h]) ++degree[M.target[h]];
-    if(M.is_border(h)) on_border[M.target[h]] = 1;
-  }
-  std::vector<char> node(nv, 0);
-  for(int v = 0; v < nv; ++v)
-    node[v] = degree[v] > 0 && (degree[v] != 2 || singular[v] || on_border[v]);
+  const Halfedge_arrays& M;
+  const std::vector<char>& cut;
+  const std::vector<int>& jump;
+  const std::vector<int>& type;
+  std::vector<int> degree;     // per vertex: its cut edges
+  std::vector<char> on_border; // per vertex
+  std::vector<char> node;      // per vertex: where cut paths end
+  std::vector<int> order;      // the vertices in point order
 
-  // Everything below is numbered in an order that depends on the geometry only (points in
-  // lexicographic order), not on the vertex or halfedge indices, so that the elimination picks
-  // the same free unknowns, and the solve gives the same map, whatever the vertex order.
-  auto less_point = [&](int a, int b) {
+  Layout_walk(const Halfedge_arrays& mesh, const std::vector<char>& cut_edges, const std::vector<int>& jumps,
+              const std::vector<int>& types, const std::vector<char>& singular)
+    : M(mesh), cut(cut_edges), jump(jumps), type(types), degree(mesh.nv, 0), on_border(mesh.nv, 0), node(mesh.nv, 0),
+      order(mesh.nv)
+  {
+    for(int h = 0; h < M.nh; ++h)
+    {
+      if(cut[h]) ++degree[M.target[h]];
+      if(M.is_border(h)) on_border[M.target[h]] = 1;
+    }
+    for(int v = 0; v < M.nv; ++v)
+      node[v] = degree[v] > 0 && (degree[v] != 2 || singular[v] || on_border[v]);
+    // Everything is numbered in an order that depends on the geometry only (points in
+    // lexicographic order), not on the vertex or halfedge indices, so that the elimination picks
+    // the same free unknowns, and the solve gives the same map, whatever the vertex order.
+    for(int v = 0; v < M.nv; ++v) order[v] = v;
+    std::sort(order.begin(), order.end(), [this](int a, int b) { return less_point(a, b); });
+  }
+
+  bool less_point(int a, int b) const
+  {
     const Vec3 &p = M.point[a], &q = M.point[b];
     return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3) ||
            (p == q && a < b);
-  };
-  std::vector<int> order(nv);
-  for(int v = 0; v < nv; ++v) order[v] = v;
-  std::sort(order.begin(), order.end(), less_point);
+  }
 
   // Halfedges pointing to v, counter-clockwise: after the border on boundary vertices, else
   // from the one whose source comes first in point order.
-  auto incoming = [&](int v) {
+  std::vector<int> incoming(int v) const
+  {
     std::vector<int> in;
     int h = M.vertex_halfedge[v];
     if(h < 0) return in; // isolated vertex
@@ -137,147 +145,187 @@ inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std
       std::rotate(in.begin(), in.begin() + first, in.end());
     }
     return in;
-  };
+  }
+};
 
-  // 1. Cut paths between nodes; cycles without a node get one.
-  L.path_of.assign(nh, -1);
-  L.forward.assign(nh, 0);
-  auto trace = [&](int h) {
-    Cut_path P;
-    for(;;)
-    {
-      P.halfedges.push_back(h);
-      L.path_of[h] = L.path_of[M.opposite[h]] = int(L.paths.size());
-      L.forward[h] = 1;
-      const int v = M.target[h];
-      if(node[v]) break;
-      int next = -1;
-      for(int g : incoming(v))
-        if(cut[g] && g != h && L.path_of[M.opposite[g]] < 0) { next = M.opposite[g]; break; }
-      if(next < 0) break; // closed a cycle back to its start
-      h = next;
-    }
-    P.matching = ((jump[P.halfedges.front()] % 4) + 4) % 4;
-    for(int g : P.halfedges)
-      if(((jump[g] % 4) + 4) % 4 != P.matching)
-        throw Numerical_failure("the matching is not constant along a cut path (the cut graph is inconsistent)");
-    L.paths.push_back(P);
-  };
-  for(int v : order)
-    if(node[v])
-      for(int g : incoming(v))
-        if(cut[g] && L.path_of[g] < 0) trace(M.opposite[g]);
-  for(int v : order) // cycles without a node: start at their first vertex in point order
-    for(int g : incoming(v))
-      if(cut[g] && L.path_of[g] < 0)
+/// The cut path that starts with halfedge `h`, up to the next node (or around its cycle), added
+/// to `L.paths`.
+inline void trace_cut_path(const Layout_walk& W, int h, Seamless_layout& L)
+{
+  const Halfedge_arrays& M = W.M;
+  Cut_path P;
+  for(;;)
+  {
+    P.halfedges.push_back(h);
+    L.path_of[h] = L.path_of[M.opposite[h]] = int(L.paths.size());
+    L.forward[h] = 1;
+    const int v = M.target[h];
+    if(W.node[v]) break;
+    int next = -1;
+    for(int g : W.incoming(v))
+      if(W.cut[g] && g != h && L.path_of[M.opposite[g]] < 0) { next = M.opposite[g]; break; }
+    if(next < 0) break; // closed a cycle back to its start
+    h = next;
+  }
+  P.matching = ((W.jump[P.halfedges.front()] % 4) + 4) % 4;
+  for(int g : P.halfedges)
+    if(((W.jump[g] % 4) + 4) % 4 != P.matching)
+      throw Numerical_failure("the matching is not constant along a cut path (the cut graph is inconsistent)");
+  L.paths.push_back(P);
+}
+
+/// Step 1: the cut paths between nodes; cycles without a node get one.
+inline void find_cut_paths(Layout_walk& W, Seamless_layout& L)
+{
+  const Halfedge_arrays& M = W.M;
+  L.path_of.assign(M.nh, -1);
+  L.forward.assign(M.nh, 0);
+  for(int v : W.order)
+    if(W.node[v])
+      for(int g : W.incoming(v))
+        if(W.cut[g] && L.path_of[g] < 0) trace_cut_path(W, M.opposite[g], L);
+  for(int v : W.order) // cycles without a node: start at their first vertex in point order
+    for(int g : W.incoming(v))
+      if(W.cut[g] && L.path_of[g] < 0)
       {
-        node[v] = 1;
-        trace(M.opposite[g]);
+        W.node[v] = 1;
+        trace_cut_path(W, M.opposite[g], L);
       }
+}
 
-  // 2. Vector unknowns: one per path, one per cone with integer singular positions.
+/// Step 2: the vector unknowns, one per path, one per cone with integer singular positions.
+inline void number_vector_unknowns(const Layout_walk& W, bool integer_singularities, Seamless_layout& L)
+{
   L.vector_vars = int(L.paths.size());
-  L.cone_var.assign(nv, -1);
-  L.has_ref.assign(nv, 1);
-  for(int v : order)
-    if(type[v] != 0)
+  L.cone_var.assign(W.M.nv, -1);
+  L.has_ref.assign(W.M.nv, 1);
+  for(int v : W.order)
+    if(W.type[v] != 0)
     {
       if(integer_singularities) L.cone_var[v] = L.vector_vars++;
       L.has_ref[v] = 0;
     }
+}
 
+/// The wedge of vertex `v` after crossing edge(h) from face(h) to face(opposite(h)), from the
+/// wedge `cur` before it (paper eq. 1).
+inline Wedge cross_cut_path(const Seamless_layout& L, const Wedge& cur, int v, int h)
+{
+  const int P = L.path_of[h];
+  const int r = L.paths[P].matching;
+  Wedge nw;
+  nw.vertex = v;
+  if(L.forward[h]) // left to right: w' = J^r w + d_P
+  {
+    nw.rho = cur.rho + r;
+    for(const Term& t : cur.terms) add_term(nw.terms, t.var, rotation(r) * t.M);
+    add_term(nw.terms, P, Mat2::Identity());
+  }
+  else // right to left: w' = J^-r (w - d_P)
+  {
+    nw.rho = cur.rho - r;
+    for(const Term& t : cur.terms) add_term(nw.terms, t.var, rotation(-r) * t.M);
+    add_term(nw.terms, P, -rotation(-r));
+  }
+  nw.rho = ((nw.rho % 4) + 4) % 4;
+  return nw;
+}
+
+/// Closes the loop around the interior vertex `v`, w_first = J^rho w_first + tau, with `nw` the
+/// wedge reached after going once around and `first` the index of the vertex's first wedge: a
+/// node of type 0 gives relations tau = 0 (into `rows`, over `ns` scalar interface unknowns); a
+/// cone's position either gets relations to its own unknown or follows from the translations.
+inline void close_vertex_loop(const Layout_walk& W, int v, int first, const Wedge& nw, int ns, Seamless_layout& L,
+                              std::vector<Eigen::RowVectorXd>& rows)
+{
+  if(nw.rho != ((W.type[v] % 4) + 4) % 4)
+    throw Numerical_failure("the matchings around a vertex do not add up to its type");
+  const Mat2 A = Mat2::Identity() - rotation(nw.rho);
+  if(nw.rho == 0)
+  {
+    Eigen::RowVectorXd r0 = Eigen::RowVectorXd::Zero(ns), r1 = Eigen::RowVectorXd::Zero(ns);
+    for(const Term& t : nw.terms)
+    {
+      r0.segment<2>(2 * t.var) += t.M.row(0);
+      r1.segment<2>(2 * t.var) += t.M.row(1);
+    }
+    if(r0.cwiseAbs().maxCoeff() > 0.5) rows.push_back(r0);
+    if(r1.cwiseAbs().maxCoeff() > 0.5) rows.push_back(r1);
+  }
+  else if(L.cone_var[v] >= 0)
+  {
+    // (I - J^t) c_v - tau = 0; then w_ref = c_v
+    Eigen::RowVectorXd r0 = Eigen::RowVectorXd::Zero(ns), r1 = Eigen::RowVectorXd::Zero(ns);
+    r0.segment<2>(2 * L.cone_var[v]) += A.row(0);
+    r1.segment<2>(2 * L.cone_var[v]) += A.row(1);
+    for(const Term& t : nw.terms)
+    {
+      r0.segment<2>(2 * t.var) -= t.M.row(0);
+      r1.segment<2>(2 * t.var) -= t.M.row(1);
+    }
+    rows.push_back(r0);
+    rows.push_back(r1);
+    for(int i = first; i < int(L.wedges.size()); ++i)
+      add_term(L.wedges[i].terms, L.cone_var[v], rotation(L.wedges[i].rho));
+  }
+  else
+  {
+    // w_ref = (I - J^t)^-1 tau: the cone's position follows from the translations
+    const Mat2 Ainv = A.inverse();
+    std::vector<Term> ref;
+    for(const Term& t : nw.terms) add_term(ref, t.var, Ainv * t.M);
+    for(int i = first; i < int(L.wedges.size()); ++i)
+      for(const Term& t : ref) add_term(L.wedges[i].terms, t.var, rotation(L.wedges[i].rho) * t.M);
+  }
+}
+
+/// Step 3 at vertex `v`: its wedges, by walking counter-clockwise around it and crossing cut
+/// paths, and the loop relations when the walk closes at a node (into `rows`).
+inline void walk_around_vertex(const Layout_walk& W, int v, int ns, Seamless_layout& L, std::vector<Eigen::RowVectorXd>& rows)
+{
+  std::vector<int> in = W.incoming(v);
+  if(W.degree[v] > 0 && !W.on_border[v])
+  {
+    // start right after a cut edge
+    std::size_t k = 0;
+    while(!W.cut[in[k]]) ++k;
+    std::rotate(in.begin(), in.begin() + (k + 1) % in.size(), in.end());
+  }
+  const int first = int(L.wedges.size());
+  L.first_corner[v] = in.front();
+  L.wedges.push_back(Wedge());
+  L.wedges.back().vertex = v;
+  for(std::size_t k = 0; k < in.size(); ++k)
+  {
+    const int h = in[k];
+    L.wedge_of[h] = int(L.wedges.size()) - 1;
+    if(!W.cut[h]) continue;
+    Wedge nw = cross_cut_path(L, L.wedges.back(), v, h);
+    if(k + 1 < in.size())
+      L.wedges.push_back(std::move(nw));
+    else
+      close_vertex_loop(W, v, first, nw, ns, L, rows); // closed the loop around an interior vertex
+  }
+}
+
+/// Builds wedges, paths and loop relations. `cut[h]` is true on both halfedges of cut edges;
+/// `jump[h]` the combed period jumps; `type[v]` the vertex types (0 on boundary vertices);
+/// `singular[v]` non-zero index.
+inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std::vector<char>& cut,
+                                             const std::vector<int>& jump, const std::vector<int>& type,
+                                             const std::vector<char>& singular, bool integer_singularities)
+{
+  Seamless_layout L;
+  Layout_walk W(M, cut, jump, type, singular);
+  find_cut_paths(W, L);                               // 1. cut paths
+  number_vector_unknowns(W, integer_singularities, L); // 2. vector unknowns
   // 3. Wedges by walking around each vertex; loop relations at nodes.
-  L.wedge_of.assign(nh, -1);
-  L.first_corner.assign(nv, -1);
+  L.wedge_of.assign(M.nh, -1);
+  L.first_corner.assign(M.nv, -1);
   std::vector<Eigen::RowVectorXd> rows;
   const int ns = 2 * L.vector_vars;
-  for(int v : order)
-  {
-    if(M.vertex_halfedge[v] < 0) continue;
-    std::vector<int> in = incoming(v);
-    if(degree[v] > 0 && !on_border[v])
-    {
-      // start right after a cut edge
-      std::size_t k = 0;
-      while(!cut[in[k]]) ++k;
-      std::rotate(in.begin(), in.begin() + (k + 1) % in.size(), in.end());
-    }
-    const int first = int(L.wedges.size());
-    L.first_corner[v] = in.front();
-    L.wedges.push_back(Wedge());
-    L.wedges.back().vertex = v;
-    for(std::size_t k = 0; k < in.size(); ++k)
-    {
-      const int h = in[k];
-      L.wedge_of[h] = int(L.wedges.size()) - 1;
-      if(!cut[h]) continue;
-      // crossing edge(h) from face(h) to face(opposite(h))
-      const int P = L.path_of[h];
-      const int r = L.paths[P].matching;
-      Wedge nw;
-      nw.vertex = v;
-      const Wedge cur = L.wedges.back();
-      if(L.forward[h]) // left to right: w' = J^r w + d_P
-      {
-        nw.rho = cur.rho + r;
-        for(const Term& t : cur.terms) add_term(nw.terms, t.var, rotation(r) * t.M);
-        add_term(nw.terms, P, Mat2::Identity());
-      }
-      else // right to left: w' = J^-r (w - d_P)
-      {
-        nw.rho = cur.rho - r;
-        for(const Term& t : cur.terms) add_term(nw.terms, t.var, rotation(-r) * t.M);
-        add_term(nw.terms, P, -rotation(-r));
-      }
-      nw.rho = ((nw.rho % 4) + 4) % 4;
-      if(k + 1 < in.size())
-        L.wedges.push_back(nw);
-      else
-      {
-        // closed the loop around an interior vertex: w_first = J^rho w_first + tau
-        if(nw.rho != ((type[v] % 4) + 4) % 4)
-          throw Numerical_failure("the matchings around a vertex do not add up to its type");
-        const Mat2 A = Mat2::Identity() - rotation(nw.rho);
-        if(nw.rho == 0)
-        {
-          Eigen::RowVectorXd r0 = Eigen::RowVectorXd::Zero(ns), r1 = Eigen::RowVectorXd::Zero(ns);
-          for(const Term& t : nw.terms)
-          {
-            r0.segment<2>(2 * t.var) += t.M.row(0);
-            r1.segment<2>(2 * t.var) += t.M.row(1);
-          }
-          if(r0.cwiseAbs().maxCoeff() > 0.5) rows.push_back(r0);
-          if(r1.cwiseAbs().maxCoeff() > 0.5) rows.push_back(r1);
-        }
-        else if(L.cone_var[v] >= 0)
-        {
-          // (I - J^t) c_v - tau = 0; then w_ref = c_v
-          Eigen::RowVectorXd r0 = Eigen::RowVectorXd::Zero(ns), r1 = Eigen::RowVectorXd::Zero(ns);
-          r0.segment<2>(2 * L.cone_var[v]) += A.row(0);
-          r1.segment<2>(2 * L.cone_var[v]) += A.row(1);
-          for(const Term& t : nw.terms)
-          {
-            r0.segment<2>(2 * t.var) -= t.M.row(0);
-            r1.segment<2>(2 * t.var) -= t.M.row(1);
-          }
-          rows.push_back(r0);
-          rows.push_back(r1);
-          for(int i = first; i < int(L.wedges.size()); ++i)
-            add_term(L.wedges[i].terms, L.cone_var[v], rotation(L.wedges[i].rho));
-        }
-        else
-        {
-          // w_ref = (I - J^t)^-1 tau: the cone's position follows from the translations
-          const Mat2 Ainv = A.inverse();
-          std::vector<Term> ref;
-          for(const Term& t : nw.terms) add_term(ref, t.var, Ainv * t.M);
-          for(int i = first; i < int(L.wedges.size()); ++i)
-            for(const Term& t : ref) add_term(L.wedges[i].terms, t.var, rotation(L.wedges[i].rho) * t.M);
-        }
-      }
-    }
-  }
-
+  for(int v : W.order)
+    if(M.vertex_halfedge[v] >= 0) walk_around_vertex(W, v, ns, L, rows);
   L.relations.resize(int(rows.size()), ns);
   for(std::size_t i = 0; i < rows.size(); ++i) L.relations.row(int(i)) = rows[i];
   return L;

@@ -488,69 +488,49 @@ private:
     if(!P.unknown.empty()) newton(y, P, o, R);
   }
 
+  // What the Newton steps of one region carry from one to the next.
+  struct Newton_state
+  {
+    Spd_solver solver;
+    bool analysed = false;  // the symbolic factorization of P.H is done
+    double mean_diag = 1;   // of the first Hessian: the scale of the definite shift
+    double scale;           // 1 + the largest |y| of the whole map: the steps' tolerance
+    Eigen::VectorXd g, step, start;
+
+    Newton_state(bool cholmod, std::size_t unknowns, double map_scale)
+      : solver(cholmod), scale(map_scale), start(Eigen::Index(unknowns))
+    {}
+  };
+
+  // The free unknowns of P in y, into x (of their size), and back.
+  static void save_free(const Problem& P, const Eigen::VectorXd& y, Eigen::VectorXd& x)
+  {
+    for(std::size_t i = 0; i < P.unknown.size(); ++i) x[Eigen::Index(i)] = y[P.unknown[i]];
+  }
+  static void restore_free(const Problem& P, const Eigen::VectorXd& x, Eigen::VectorXd& y)
+  {
+    for(std::size_t i = 0; i < P.unknown.size(); ++i) y[P.unknown[i]] = x[Eigen::Index(i)];
+  }
+
+  // The projected Newton iteration of one region, with ε decreasing by the paper's rule.
   void newton(Eigen::VectorXd& y, Problem& P, const Untangle_options& o, Untangle_result& R) const
   {
-    Spd_solver solver(o.cholmod);
-    bool analysed = false;
-    Eigen::VectorXd g, step, start(Eigen::Index(P.unknown.size()));
-    const double scale = 1 + y.cwiseAbs().maxCoeff(); // of the whole map: the steps' tolerance
+    Newton_state N(o.cholmod, P.unknown.size(), 1 + y.cwiseAbs().maxCoeff());
     double eps = o.first_eps;
     int clean_iterations = 0, stalled = 0;
     std::size_t fewest = std::numeric_limits<std::size_t>::max();
     Eigen::VectorXd best(Eigen::Index(P.unknown.size()));
-    double mean_diag = 1;
     for(int it = 0; it < o.max_iterations; ++it)
     {
       if(R.budget_spent)
       {
-        if(fewest != std::numeric_limits<std::size_t>::max())
-          for(std::size_t i = 0; i < P.unknown.size(); ++i) y[P.unknown[i]] = best[Eigen::Index(i)];
+        if(fewest != std::numeric_limits<std::size_t>::max()) restore_free(P, best, y);
         break;
       }
       ++R.iterations;
       const double E_prev = evaluate(P, y, eps, o.theta).F;
       for(int s = 0; s < o.newton_steps; ++s)
-      {
-        assemble(P, y, eps, o.theta, g);
-        if(!analysed) // a small shift keeps the projected Hessian definite
-        {
-          mean_diag = 0;
-          for(int i = 0; i < P.H.rows(); ++i) mean_diag += P.H.coeff(i, i);
-          mean_diag = mean_diag > 0 ? mean_diag / double(P.H.rows()) : 1;
-        }
-        for(int i = 0; i < P.H.rows(); ++i) P.H.coeffRef(i, i) += 1e-9 * mean_diag;
-        if(work_left_ < double(P.unknown.size()))
-        {
-          R.budget_spent = true;
-          break;
-        }
-        work_left_ -= double(P.unknown.size());
-        if(!solver.factorize(P.H, 0, analysed, {})) break;
-        analysed = true;
-        ++R.newton_steps;
-        step = -solver.solve(g);
-        const double slope = g.dot(step);
-        if(!(slope < 0) || !step.allFinite()) break;
-        const double F0 = evaluate(P, y, eps, o.theta).F;
-        double alpha = 1;
-        bool moved = false;
-        // backtracking; only the free unknowns change, so only they are saved and restored
-        // (y has the size of the whole map)
-        for(std::size_t i = 0; i < P.unknown.size(); ++i) start[Eigen::Index(i)] = y[P.unknown[i]];
-        for(int k = 0; k < 40; ++k, alpha *= 0.5)
-        {
-          for(std::size_t i = 0; i < P.unknown.size(); ++i) y[P.unknown[i]] = start[Eigen::Index(i)] + alpha * step[Eigen::Index(i)];
-          const double F1 = evaluate(P, y, eps, o.theta).F;
-          if(std::isfinite(F1) && F1 <= F0 + 1e-4 * alpha * slope)
-          {
-            moved = true;
-            break;
-          }
-        }
-        if(!moved)
-          for(std::size_t i = 0; i < P.unknown.size(); ++i) y[P.unknown[i]] = start[Eigen::Index(i)];
-        if(!moved || alpha * step.cwiseAbs().maxCoeff() < 1e-12 * scale) break;
-      }
+        if(!newton_step(y, P, N, eps, o, R)) break;
       const Sums S = evaluate(P, y, eps, o.theta);
       // Done when nothing near the region is inverted (exactly) with some margin, after a few
       // steps for distortion.
@@ -564,20 +544,74 @@ private:
       {
         fewest = now;
         stalled = 0;
-        for(std::size_t i = 0; i < P.unknown.size(); ++i) best[Eigen::Index(i)] = y[P.unknown[i]];
+        save_free(P, y, best);
       }
       else if(++stalled >= o.patience && eps < 1e-3)
       {
         // back to the first iterate with the fewest inverted elements: the later ones only
         // squeeze their neighbours harder
-        for(std::size_t i = 0; i < P.unknown.size(); ++i) y[P.unknown[i]] = best[Eigen::Index(i)];
+        restore_free(P, best, y);
         break;
       }
-      // ε update (the paper's Algorithm 1)
-      const double sigma = (std::max)(1 - S.F / E_prev, o.sigma_floor);
-      const double mu = (1 - sigma) * chi(S.det_min, eps);
-      eps = S.det_min < mu ? (std::max)(1e-9, 2 * std::sqrt(mu * (mu - S.det_min))) : 1e-9;
+      eps = next_eps(S, E_prev, eps, o.sigma_floor);
     }
+  }
+
+  // ε update (the paper's Algorithm 1)
+  static double next_eps(const Sums& S, double E_prev, double eps, double sigma_floor)
+  {
+    const double sigma = (std::max)(1 - S.F / E_prev, sigma_floor);
+    const double mu = (1 - sigma) * chi(S.det_min, eps);
+    return S.det_min < mu ? (std::max)(1e-9, 2 * std::sqrt(mu * (mu - S.det_min))) : 1e-9;
+  }
+
+  // One projected Newton step on F_ε; false when the steps at this ε stop: the work budget is
+  // spent, the factorization fails, the step is no descent direction, or it does not move y.
+  bool newton_step(Eigen::VectorXd& y, Problem& P, Newton_state& N, double eps, const Untangle_options& o,
+                   Untangle_result& R) const
+  {
+    assemble(P, y, eps, o.theta, N.g);
+    if(!N.analysed) // a small shift keeps the projected Hessian definite
+    {
+      N.mean_diag = 0;
+      for(int i = 0; i < P.H.rows(); ++i) N.mean_diag += P.H.coeff(i, i);
+      N.mean_diag = N.mean_diag > 0 ? N.mean_diag / double(P.H.rows()) : 1;
+    }
+    for(int i = 0; i < P.H.rows(); ++i) P.H.coeffRef(i, i) += 1e-9 * N.mean_diag;
+    if(work_left_ < double(P.unknown.size()))
+    {
+      R.budget_spent = true;
+      return false;
+    }
+    work_left_ -= double(P.unknown.size());
+    if(!N.solver.factorize(P.H, 0, N.analysed, {})) return false;
+    N.analysed = true;
+    ++R.newton_steps;
+    N.step = -N.solver.solve(N.g);
+    const double slope = N.g.dot(N.step);
+    if(!(slope < 0) || !N.step.allFinite()) return false;
+    double alpha = 1;
+    if(!line_search(y, P, N, eps, o.theta, slope, alpha)) return false;
+    return !(alpha * N.step.cwiseAbs().maxCoeff() < 1e-12 * N.scale);
+  }
+
+  // Backtracking along N.step from y (Armijo rule), halving `alpha`; y is left at the accepted
+  // point, or where it started when none is. Only the free unknowns change, so only they are
+  // saved and restored (y has the size of the whole map).
+  bool line_search(Eigen::VectorXd& y, const Problem& P, Newton_state& N, double eps, double theta, double slope,
+                   double& alpha) const
+  {
+    const double F0 = evaluate(P, y, eps, theta).F;
+    save_free(P, y, N.start);
+    for(int k = 0; k < 40; ++k, alpha *= 0.5)
+    {
+      for(std::size_t i = 0; i < P.unknown.size(); ++i)
+        y[P.unknown[i]] = N.start[Eigen::Index(i)] + alpha * N.step[Eigen::Index(i)];
+      const double F1 = evaluate(P, y, eps, theta).F;
+      if(std::isfinite(F1) && F1 <= F0 + 1e-4 * alpha * slope) return true;
+    }
+    restore_free(P, N.start, y);
+    return false;
   }
 
   std::vector<Untangle_element> elements_;

@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_QUAD_COVER_INTERNAL_UNKNOWNS_H
+#define CGAL_QUAD_COVER_INTERNAL_UNKNOWNS_H
+
+// The scalar unknowns of the QuadCover system (DESIGN §3.1) and the linear forms over them:
+// two unknowns per vertex reference wedge (one pinned vertex per component is left out), then
+// the free scalar interface unknowns left by the elimination of the loop relations (the
+// integer unknowns). Every wedge's u and v are forms over these unknowns.
+
+#include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/halfedge_arrays.h>
+#include <CGAL/Quad_cover/internal/seamless_layout.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+namespace internal {
+
+using Form = std::vector<std::pair<int, double>>; // sum coef * unknown
+
+inline double evaluate(const Form& f, const Eigen::VectorXd& y)
+{
+  double s = 0;
+  for(const auto& t : f) s += t.second * y[t.first];
+  return s;
+}
+
+inline void add_scaled(Form& out, const Form& f, double c)
+{
+  if(c == 0) return;
+  for(const auto& t : f) out.emplace_back(t.first, c * t.second);
+}
+
+/// The numbering of the unknowns and the forms of the interface unknowns and of the wedges.
+struct Unknowns
+{
+  std::vector<int> ref;               // per vertex: its unknown pair k, or -1 (pinned, no reference wedge, isolated)
+  std::vector<int> fixed;             // the integer unknowns: the free scalar interface unknowns
+  std::vector<int> ref_corner;        // per vertex: a halfedge whose corner is its reference wedge
+  std::vector<int> vertex_of_unknown; // per unknown: its vertex, or -1 (interface unknowns)
+  bool decoupled = false;             // u and v do not mix: u unknowns first, then v in the same order
+  int half = 0;                       // > 0 when decoupled: the unknowns of u (and of v)
+  int n = 0;                          // the scalar unknowns
+  std::vector<Form> interface_forms;  // per scalar interface unknown: its form over the unknowns
+  std::vector<Form> forms;            // per wedge i: its u form (2i) and its v form (2i + 1)
+
+  /// The index of the (c = 0: first, 1: second) scalar of the k-th unknown pair.
+  int index(int k, int c) const { return decoupled ? k + c * half : 2 * k + c; }
+};
+
+/// The singular vertices and their one-ring neighbours.
+inline std::vector<char> near_singular_vertices(const Halfedge_arrays& M, const std::vector<int>& singular_index)
+{
+  std::vector<char> near_singular(M.nv, 0);
+  for(int v : singular_index)
+  {
+    near_singular[v] = 1;
+    int h = M.vertex_halfedge[v];
+    const int start = h;
+    do {
+      near_singular[M.source(h)] = 1;
+      h = M.opposite[M.next[h]];
+    } while(h != start);
+  }
+  return near_singular;
+}
+
+/// Labels the connected component (through faces) of vertex `v0` with `c` in `comp` and returns
+/// its pinned vertex: the one with the smallest coordinates, so that the choice does not depend
+/// on the vertex order, among those with no singular vertex in their ring where there are such
+/// (a pinned vertex cannot move when fold-overs are removed).
+inline int pinned_vertex_of_component(const Halfedge_arrays& M, const Seamless_layout& L,
+                                      const std::vector<char>& near_singular, int v0, int c, std::vector<int>& comp)
+{
+  std::vector<int> q{v0};
+  comp[v0] = c;
+  int best = -1;
+  bool best_clear = false;
+  for(std::size_t i = 0; i < q.size(); ++i)
+  {
+    const int v = q[i];
+    if(L.has_ref[v])
+    {
+      const bool clear = !near_singular[v];
+      if(best < 0 || (clear && !best_clear) ||
+         (clear == best_clear && std::lexicographical_compare(M.point[v].data(), M.point[v].data() + 3,
+                                                              M.point[best].data(), M.point[best].data() + 3)))
+      {
+        best = v;
+        best_clear = clear;
+      }
+    }
+    int h = M.vertex_halfedge[v];
+    const int start = h;
+    do {
+      const int u = M.source(h);
+      if(comp[u] < 0) { comp[u] = c; q.push_back(u); }
+      h = M.opposite[M.next[h]];
+    } while(h != start);
+  }
+  if(best < 0) // every vertex is singular: there is no regular vertex to fix the translation at
+    throw Invalid_input("every vertex of the connected component of vertex " + std::to_string(v0) + " (" + std::to_string(q.size()) +
+                        " vertices) is a singularity of the field, so none can be pinned: refine the mesh (for example with "
+                        "CGAL::Polygon_mesh_processing::isotropic_remeshing() or subdivision) or use a field with fewer singularities");
+  return best;
+}
+
+/// Per vertex: whether it is the pinned vertex of its connected component.
+inline std::vector<char> pinned_vertices(const Halfedge_arrays& M, const Seamless_layout& L,
+                                         const std::vector<int>& singular_index)
+{
+  const std::vector<char> near_singular = near_singular_vertices(M, singular_index);
+  std::vector<int> comp(M.nv, -1);
+  std::vector<int> pinned;
+  for(int v0 = 0; v0 < M.nv; ++v0)
+  {
+    if(comp[v0] >= 0 || M.vertex_halfedge[v0] < 0) continue;
+    pinned.push_back(pinned_vertex_of_component(M, L, near_singular, v0, int(pinned.size()), comp));
+  }
+  std::vector<char> is_pinned(M.nv, 0);
+  for(int v : pinned) is_pinned[v] = 1;
+  return is_pinned;
+}
+
+/// With only even matchings and types (always for symmetry orders 1 and 2), u and v do not
+/// mix: the system is two copies of one matrix, u unknowns first, then v unknowns in the same
+/// order, and only one copy is factorized.
+inline bool is_decoupled(const Seamless_layout& L, const Eliminated_relations& E)
+{
+  const int ns = 2 * L.vector_vars;
+  bool decoupled = true;
+  for(const auto& P : L.paths) decoupled = decoupled && P.matching % 2 == 0;
+  for(const auto& w : L.wedges) decoupled = decoupled && w.rho % 2 == 0;
+  for(int j = 0; j < ns; j += 2) decoupled = decoupled && (E.pivot_row[j] < 0) == (E.pivot_row[j + 1] < 0);
+  return decoupled;
+}
+
+/// Numbers the unknown pairs, the vertices' first, into `U.ref`, `U.half`, `U.n` and `U.fixed`
+/// (`U.decoupled` is set); returns, per scalar interface unknown, its index if it stays free,
+/// else -1.
+inline std::vector<int> number_unknown_pairs(const Halfedge_arrays& M, const Seamless_layout& L, const Eliminated_relations& E,
+                                             const std::vector<char>& is_pinned, Unknowns& U)
+{
+  const int nv = M.nv, ns = 2 * L.vector_vars;
+  auto has_pair = [&](int v) { return L.has_ref[v] && !is_pinned[v] && M.vertex_halfedge[v] >= 0; };
+  int count = 0;
+  for(int v = 0; v < nv; ++v)
+    if(has_pair(v)) ++count;
+  for(int j = 0; j < ns; j += 2) count += E.pivot_row[j] < 0 ? 1 : 0;
+  U.half = U.decoupled ? count : 0;
+  U.ref.assign(nv, -1);
+  int k = 0;
+  for(int v = 0; v < nv; ++v)
+    if(has_pair(v)) U.ref[v] = k++;
+  std::vector<int> free_index(ns, -1);
+  for(int j = 0; j < ns; j += 2)
+    if(E.pivot_row[j] < 0)
+    {
+      free_index[j] = U.index(k, 0);
+      free_index[j + 1] = U.index(k, 1);
+      ++k;
+    }
+  U.n = 2 * count;
+  for(int j = 0; j < ns; ++j)
+    if(free_index[j] >= 0) U.fixed.push_back(free_index[j]);
+  return free_index;
+}
+
+/// Per vertex: a halfedge whose corner is its reference wedge (rotation 0, no terms), or -1.
+inline std::vector<int> reference_corners(const Halfedge_arrays& M, const Seamless_layout& L)
+{
+  std::vector<int> ref_corner(M.nv, -1);
+  for(int g = 0; g < M.nh; ++g)
+    if(!M.is_border(g))
+    {
+      const int v = M.target[g];
+      const Wedge& w = L.wedges[std::size_t(L.wedge_of[g])];
+      if(ref_corner[v] < 0 && w.rho == 0 && w.terms.empty()) ref_corner[v] = g;
+    }
+  return ref_corner;
+}
+
+/// Every scalar interface unknown as a form over the unknowns: itself if it is free, else the
+/// combination of the free ones that the elimination gives.
+inline std::vector<Form> interface_forms(const Eliminated_relations& E, const std::vector<int>& free_index)
+{
+  const int ns = int(free_index.size());
+  std::vector<Form> forms(ns, Form());
+  for(int j = 0; j < ns; ++j)
+  {
+    if(free_index[j] >= 0) forms[j].emplace_back(free_index[j], 1.0);
+    else
+      for(int k = 0; k < ns; ++k)
+        if(free_index[k] >= 0 && E.expr(E.pivot_row[j], k) != 0)
+          forms[j].emplace_back(free_index[k], E.expr(E.pivot_row[j], k));
+  }
+  return forms;
+}
+
+/// The u and v forms of every wedge, w = J^rho w_ref + Σ M_k z_k, over the unknowns of `U`.
+inline std::vector<Form> wedge_forms(const Seamless_layout& L, const Unknowns& U)
+{
+  std::vector<Form> forms(2 * L.wedges.size(), Form());
+  for(std::size_t i = 0; i < L.wedges.size(); ++i)
+  {
+    const Wedge& w = L.wedges[i];
+    Form& fu = forms[2 * i];
+    Form& fv = forms[2 * i + 1];
+    const int r = U.ref[w.vertex];
+    if(r >= 0)
+    {
+      const Mat2 R = rotation(w.rho);
+      for(int c = 0; c < 2; ++c)
+      {
+        if(R(0, c) != 0) fu.emplace_back(U.index(r, c), R(0, c));
+        if(R(1, c) != 0) fv.emplace_back(U.index(r, c), R(1, c));
+      }
+    }
+    for(const Term& t : w.terms)
+      for(int c = 0; c < 2; ++c)
+      {
+        add_scaled(fu, U.interface_forms[2 * t.var + c], t.M(0, c));
+        add_scaled(fv, U.interface_forms[2 * t.var + c], t.M(1, c));
+      }
+  }
+  return forms;
+}
+
+/// Numbers the unknowns of the layout `L` with its relations eliminated (`E`) and builds the
+/// linear forms of every wedge. `singular_index`: the vertex of every singularity.
+/// \throws Invalid_input if every vertex of a connected component is singular (none can be pinned)
+inline Unknowns number_unknowns(const Halfedge_arrays& M, const Seamless_layout& L, const Eliminated_relations& E,
+                                const std::vector<int>& singular_index)
+{
+  Unknowns U;
+  const std::vector<char> is_pinned = pinned_vertices(M, L, singular_index);
+  U.decoupled = is_decoupled(L, E);
+  const std::vector<int> free_index = number_unknown_pairs(M, L, E, is_pinned, U);
+  U.ref_corner = reference_corners(M, L);
+  U.vertex_of_unknown.assign(std::size_t(U.n), -1);
+  for(int v = 0; v < M.nv; ++v)
+    if(U.ref[v] >= 0)
+      for(int c = 0; c < 2; ++c) U.vertex_of_unknown[std::size_t(U.index(U.ref[v], c))] = v;
+  U.interface_forms = interface_forms(E, free_index);
+  U.forms = wedge_forms(L, U);
+  return U;
+}
+
+} // namespace internal
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_INTERNAL_UNKNOWNS_H

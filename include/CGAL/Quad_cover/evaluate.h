@@ -18,7 +18,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverChecks
 /// The texture coordinates of the point of face `f` with barycentric coordinates `b`.
 ///
 /// - On a triangle, `b` refers to the vertices `source(halfedge(f))`, `target(halfedge(f))`,
@@ -31,8 +31,9 @@ namespace Quad_cover {
 ///   `t = const` all run into `p`; `p` itself (`s = 0`) is given `t = ½`. The quad is
 ///   recognised by its inner edge `(q_{k+1}, q_k)`, the one whose opposite is a border halfedge.
 ///
+/// \tparam PolygonMesh a model of `FaceGraph`
 /// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point (the corner of `face(h)` at `target(h)`)
-/// \param pm the mesh of triangles and quad stars
+/// \param pm the mesh of triangles and quad stars, as written by `parameterize_with_quad_stars()`
 /// \param uv the corner texture coordinates of its faces
 /// \param f the face
 /// \param b the barycentric coordinates of the point in `f`, as above

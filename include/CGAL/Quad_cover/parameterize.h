@@ -34,7 +34,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverParameterization
 /// How the gaps (the translations `d` of the transitions) are made integral (DESIGN §3). What is
 /// rounded are the free integer unknowns: the gaps left after eliminating the loop relations
 /// and, with `parameters::integer_singularities()`, the cone positions. The eliminated gaps
@@ -47,7 +47,7 @@ enum class Rounding
   greedy  ///< one gap component at a time, the one closest to an integer first, re-solving each time
 };
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverParameterization
 /// One cut path of the parameterization and its transition `(J^r, d)`: across it, from its
 /// left faces to its right faces, `(u, v)_right = J^r (u, v)_left + d` (paper eq. 1).
 template <class HalfedgeDescriptor>
@@ -59,7 +59,7 @@ struct Cut_path_transition
   std::array<double, 2> gap{{0, 0}};            ///< `d` of the returned map (integral once rounded)
 };
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverParameterization
 /// What the fold-over removal stage did (`parameters::untangle()`). Its elements are the
 /// triangles of the map and, with `parameterize_with_quad_stars()`, the four corners of every
 /// quad of a star (a quad is strictly convex exactly when its four corner triangles are
@@ -88,7 +88,7 @@ struct Untangle_report
   double seconds = 0;               ///< time of the stage
 };
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverParameterization
 /// What a solve produced.
 template <class VertexDescriptor, class HalfedgeDescriptor>
 struct Parameterization_report
@@ -235,7 +235,7 @@ struct Seam_writer
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverParameterization
 /// Keeps what a QuadCover solve can reuse on one mesh and one frame field: the period jumps,
 /// singularities and cut graph, the layout of the unknowns, the sparse matrix and its
 /// factorization. `solve()` can then be called for several densities and rounding modes at
@@ -259,18 +259,128 @@ public:
 
   /// Analyses the field (period jumps, singularities, combing, cut graph), sets up the unknowns
   /// and factorizes the matrix.
+  ///
   /// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
-  /// \param tm the mesh; it must outlive the parameterizer and stay unchanged
+  /// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected); it must
+  ///        outlive the parameterizer and stay unchanged
   /// \param frames the frame field
-  /// \param np `vertex_point_map`, `geom_traits`, the index maps, `parameters::symmetry_order()`
-  ///        (default 4), `parameters::matching_map()`, `parameters::integer_singularities()`
-  ///        (default false), `parameters::linear_solver()` (default `Linear_solver::automatic`),
-  ///        `parameters::face_weight_map()` (default 1 on every face)
+  /// \param np an optional sequence of named parameters among the ones listed below
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+  ///                    `Kernel::Point_3` as value type}
+  ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{geom_traits}
+  ///     \cgalParamDescription{an instance of a geometric traits class}
+  ///     \cgalParamType{a model of `Kernel`}
+  ///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+  ///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+  ///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+  ///                           between `0` and `num_vertices(tm) - 1`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+  ///                    `std::size_t` as value type}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///     \cgalParamExtra{error messages name vertices by this index}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{halfedge_index_map}
+  ///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+  ///                           between `0` and `num_halfedges(tm) - 1`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+  ///                    `std::size_t` as value type}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{face_index_map}
+  ///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+  ///                           between `0` and `num_faces(tm) - 1`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+  ///                    `std::size_t` as value type}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///     \cgalParamExtra{error messages name faces by this index, and so does
+  ///                     `Parameterization_report::flipped_face_indices`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::symmetry_order}
+  ///     \cgalParamDescription{the symmetry order `N` the field is read with}
+  ///     \cgalParamType{`int`: 1, 2 or 4}
+  ///     \cgalParamDefault{the order the frames carry (`Frame::symmetry_order`, written by the
+  ///                       builders)}
+  ///     \cgalParamExtra{only a multiple of the frames' order is accepted (a vector field may be read
+  ///                     as a line or cross field, a cross field never as a vector field), else
+  ///                     `Invalid_input`; it is checked but not used when matchings or period jumps are
+  ///                     given (see `compute_period_jumps()`)}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::matching_map}
+  ///     \cgalParamDescription{matchings chosen by the caller, used in place of the ones derived from
+  ///                           the field: `p_ij` is then the integer nearest to
+  ///                           `(θ_i + κ_ij − θ_j)/(π/2)` among those `≡ r_ij (mod 4)`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and `int` as
+  ///                    value type, in 0..3}
+  ///     \cgalParamDefault{the matchings derived from the field}
+  ///     \cgalParamExtra{a value out of 0..3, or `r_ji ≠ −r_ij mod 4`, is refused (`Invalid_input`
+  ///                     naming the edge); ignored with `Quad_cover::parameters::period_jump_map`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::period_jump_map}
+  ///     \cgalParamDescription{period jumps chosen by the caller, in quarter turns, copied as they are}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and `int` as
+  ///                    value type}
+  ///     \cgalParamDefault{the period jumps derived from the field}
+  ///     \cgalParamExtra{takes precedence over `Quad_cover::parameters::matching_map` and the symmetry
+  ///                     order; jumps with `p_ji ≠ −p_ij` are refused (`Invalid_input` naming the edge)}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::singularity_index_map}
+  ///     \cgalParamDescription{receives `4·ind(v)` of every vertex (0 on boundary and isolated
+  ///                           vertices)}
+  ///     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key and `int` as
+  ///                    value type}
+  ///     \cgalParamDefault{unused}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::edge_weight_map}
+  ///     \cgalParamDescription{the lengths of the edges for the cut graph, which follows shortest paths
+  ///                           for them (see `compute_cut_graph()`)}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `edge_descriptor` as key and `double` as
+  ///                    value type}
+  ///     \cgalParamDefault{the Euclidean edge length}
+  ///     \cgalParamExtra{a negative or non-finite value is refused (`Invalid_input` naming the edge)}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::integer_singularities}
+  ///     \cgalParamDescription{whether each cone (fractional singularity) is also placed on an integer
+  ///                           point by the rounding of `solve()`, which makes the map an integer-grid
+  ///                           map}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`false`}
+  ///     \cgalParamExtra{it decides the integer unknowns of the system, so it is given here and not
+  ///                     to `solve()`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::linear_solver}
+  ///     \cgalParamDescription{the sparse solver of the QuadCover system and of the fold-over removal}
+  ///     \cgalParamType{`Linear_solver`}
+  ///     \cgalParamDefault{`Linear_solver::automatic`: CHOLMOD when the package was built with it,
+  ///                       else Eigen}
+  ///     \cgalParamExtra{`Linear_solver::cholmod` without SuiteSparse is refused (`Invalid_input`)}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::face_weight_map}
+  ///     \cgalParamDescription{the weights `w_f` of the energy
+  ///                           `E = Σ w_f A_f (|∇u − s K0|² + |∇v − s K1|²)` on the faces of `tm`}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and `double` as
+  ///                    value type}
+  ///     \cgalParamDefault{1 on every face}
+  ///     \cgalParamExtra{a weight that is not positive and finite is refused (`Invalid_input` naming
+  ///                     the face)}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
   /// \throws Invalid_input for an invalid mesh or field (see `compute_period_jumps()`), or a
   ///         face weight that is not positive and finite
   /// \throws Invalid_input also if `Linear_solver::cholmod` is asked for and the package was
   ///         built without SuiteSparse
-  /// \throws Numerical_failure if the factorization fails
+  /// \throws Numerical_failure if the factorization fails, or the singularities of a connected
+  ///         component do not sum to its Euler characteristic (Poincaré–Hopf, see
+  ///         `Parameterization_report::index_sums`)
   template <class FaceFrameMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Seamless_parameterizer(const TriangleMesh& tm, const FaceFrameMap& frames,
                          const NamedParameters& np = CGAL::parameters::default_values())
@@ -341,17 +451,60 @@ public:
   }
 
   /// Solves for one density and rounding mode and writes the corner texture coordinates.
+  /// Every solve starts from the energy with the base weights (those of
+  /// `Quad_cover::parameters::face_weight_map`); stiffening re-factorizes with the same
+  /// pattern, once per round.
+  ///
   /// \tparam UVMap a `WritablePropertyMap` from halfedges to a 2D point type constructible from
   ///         two doubles (`Kernel::Point_2`); the value of `h` is the corner of `face(h)` at
   ///         `target(h)`; border halfedges are not written
   /// \param uv receives the map; written only on success
-  /// \param np `parameters::density()` or `parameters::target_edge_length()` (default density:
-  ///        50 / bounding-box diagonal), `parameters::rounding()` (default `Rounding::direct`),
-  ///        `parameters::stiffening_rounds()` (default 0). Every solve starts from the energy
-  ///        with the base weights; stiffening re-factorizes with the same pattern, once per round.
-  /// \throws Invalid_input for a non-positive or non-finite density, or a negative number of
-  ///         stiffening rounds. When both a density and a target edge length are given, the
-  ///         target edge length is used.
+  /// \param np an optional sequence of named parameters among the ones listed below
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{Quad_cover::parameters::density}
+  ///     \cgalParamDescription{the grid density `s`, in parameter units per model length unit: the
+  ///                           energy matches `∇u` to `s·K0` and `∇v` to `s·K1`}
+  ///     \cgalParamType{`double`, positive and finite}
+  ///     \cgalParamDefault{`50 / L`, `L` the bounding-box diagonal}
+  ///     \cgalParamExtra{`Quad_cover::parameters::target_edge_length` takes precedence; a density that
+  ///                     gives more than 10<sup>12</sup> grid cells across the mesh is refused
+  ///                     (`Invalid_input`)}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::target_edge_length}
+  ///     \cgalParamDescription{the target quad edge length `h` in model units, the density `1/h` for
+  ///                           unit frames}
+  ///     \cgalParamType{`double`, positive and finite}
+  ///     \cgalParamDefault{unused: the density is used}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::rounding}
+  ///     \cgalParamDescription{how the gaps (and the cone positions with integer singularities) are
+  ///                           made integral}
+  ///     \cgalParamType{`Rounding`}
+  ///     \cgalParamDefault{`Rounding::direct`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::stiffening_rounds}
+  ///     \cgalParamDescription{the rounds of stiffening against fold-overs: after a solve, the flipped
+  ///                           and the most distorted faces get a larger weight and the map is solved
+  ///                           again, at most this many times}
+  ///     \cgalParamType{`int`, `≥ 0`}
+  ///     \cgalParamDefault{0}
+  ///     \cgalParamExtra{each round re-factorizes numerically; a negative number is refused
+  ///                     (`Invalid_input`)}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::untangle}
+  ///     \cgalParamDescription{whether the solve ends with the fold-over removal stage, which moves the
+  ///                           vertices near inverted triangles, keeping every transition, integer gap
+  ///                           and cone position}
+  ///     \cgalParamType{`bool`}
+  ///     \cgalParamDefault{`true`}
+  ///     \cgalParamExtra{it does not run when the map has vertices of positive integral index (see
+  ///                     `Untangle_report::positive_index_vertices`)}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
+  /// \throws Invalid_input for a non-positive or non-finite density or target edge length, or a
+  ///         negative number of stiffening rounds
   /// \throws Numerical_failure if the result is not finite
   template <class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
   Report solve(UVMap uv, const NamedParameters& np = CGAL::parameters::default_values())
@@ -406,6 +559,8 @@ public:
   /// edited by the caller, and writes the result back. The map is read at one corner per vertex
   /// (the others follow by the transitions); the transitions, gaps and cone positions of the last
   /// solve are kept, so that the result is seamless with the same gaps.
+  ///
+  /// \tparam UVMap a `ReadWritePropertyMap` from halfedges to a 2D point type, as in `solve()`
   /// \param uv the map to untangle, as written by `solve()`; read and written
   /// \returns the report of `solve()` for the untangled map (energy, flips, transitions, untangle)
   /// \throws Invalid_input if `solve()` was not called before, or `uv` is not finite
@@ -462,7 +617,7 @@ public:
   std::size_t factorizations() const { return factorizations_; }
   /// Whether the system splits into equal u and v blocks (only even matchings), so that only
   /// one block is factorized.
-  bool decoupled() const { return decoupled_; }
+  bool decoupled() const { return block_ > 0; }
   /// The number of scalar unknowns of the sparse system.
   std::size_t number_of_unknowns() const { return std::size_t(n_); }
 
@@ -658,17 +813,14 @@ private:
   }
 
   // Only one block of a decoupled system is factorized: make sure that H really is diag(B, B),
-  // else the whole matrix is.
+  // else the whole matrix is. (The numbering stays the decoupled one either way: ref_index().)
   void confirm_decoupled()
   {
+    block_ = 0;
     if(!decoupled_) return;
     const Eigen::SparseMatrix<double> B = H_.topLeftCorner(half_, half_), C = H_.bottomRightCorner(half_, half_),
                                       X = H_.topRightCorner(half_, half_);
-    if(X.norm() != 0 || (B - C).norm() > 1e-12 * B.norm())
-    {
-      decoupled_ = false;
-      half_ = 0;
-    }
+    if(X.norm() == 0 && (B - C).norm() <= 1e-12 * B.norm()) block_ = half_;
   }
 
   // The numbering of the unknowns and the linear forms of every wedge (internal/unknowns.h).
@@ -789,7 +941,7 @@ private:
 
   void factorize(bool same_pattern)
   {
-    const bool ok = solver_.factorize(H_, half_, same_pattern, fixed_);
+    const bool ok = solver_.factorize(H_, block_, same_pattern, fixed_);
     ++factorizations_;
     if(!ok) throw Numerical_failure("the sparse factorization of the QuadCover system failed");
   }
@@ -1027,7 +1179,8 @@ private:
   bool rounded_ = false;
   std::function<int(halfedge_descriptor)> halfedge_index_;
   bool decoupled_ = false;
-  int half_ = 0; // > 0: H is two equal diagonal blocks of this size
+  int half_ = 0; // > 0 when decoupled: the u unknowns come first, then the v unknowns in the same order
+  int block_ = 0; // > 0: H is diag(B, B) with B of this size, and only B is factorized
   std::vector<internal::Form> forms_, interface_forms_;
   int n_ = 0;
   Eigen::SparseMatrix<double> H_;
@@ -1041,13 +1194,169 @@ private:
   std::vector<std::pair<std::string, double>> timings_;
 };
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverParameterization
 /// Computes a seamless QuadCover parameterization of `tm` guided by `frames` and writes the
-/// corner texture coordinates into `uv`: the one-shot form of `Seamless_parameterizer`.
-/// \param tm the mesh, as in the constructor of `Seamless_parameterizer`
+/// corner texture coordinates into `uv`: the one-shot form of `Seamless_parameterizer`, its
+/// constructor followed by one `Seamless_parameterizer::solve()`.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph` and `VertexListGraph`, a
+///         triangle mesh
+/// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \tparam UVMap a `WritablePropertyMap` from halfedges to a 2D point type constructible from
+///         two doubles, as in `Seamless_parameterizer::solve()`
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
 /// \param frames the frame field
 /// \param uv receives the map, as in `Seamless_parameterizer::solve()`
-/// \param np the named parameters of both `Seamless_parameterizer`'s constructor and `solve()`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index, and so does
+///                     `Parameterization_report::flipped_face_indices`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::symmetry_order}
+///     \cgalParamDescription{the symmetry order `N` the field is read with}
+///     \cgalParamType{`int`: 1, 2 or 4}
+///     \cgalParamDefault{the order the frames carry (`Frame::symmetry_order`, written by the
+///                       builders)}
+///     \cgalParamExtra{only a multiple of the frames' order is accepted (a vector field may be read
+///                     as a line or cross field, a cross field never as a vector field), else
+///                     `Invalid_input`; it is checked but not used when matchings or period jumps are
+///                     given (see `compute_period_jumps()`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::matching_map}
+///     \cgalParamDescription{matchings chosen by the caller, used in place of the ones derived from
+///                           the field: `p_ij` is then the integer nearest to
+///                           `(θ_i + κ_ij − θ_j)/(π/2)` among those `≡ r_ij (mod 4)`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and `int` as
+///                    value type, in 0..3}
+///     \cgalParamDefault{the matchings derived from the field}
+///     \cgalParamExtra{a value out of 0..3, or `r_ji ≠ −r_ij mod 4`, is refused (`Invalid_input`
+///                     naming the edge); ignored with `Quad_cover::parameters::period_jump_map`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::period_jump_map}
+///     \cgalParamDescription{period jumps chosen by the caller, in quarter turns, copied as they are}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and `int` as
+///                    value type}
+///     \cgalParamDefault{the period jumps derived from the field}
+///     \cgalParamExtra{takes precedence over `Quad_cover::parameters::matching_map` and the symmetry
+///                     order; jumps with `p_ji ≠ −p_ij` are refused (`Invalid_input` naming the edge)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::singularity_index_map}
+///     \cgalParamDescription{receives `4·ind(v)` of every vertex (0 on boundary and isolated
+///                           vertices)}
+///     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key and `int` as
+///                    value type}
+///     \cgalParamDefault{unused}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::edge_weight_map}
+///     \cgalParamDescription{the lengths of the edges for the cut graph, which follows shortest paths
+///                           for them (see `compute_cut_graph()`)}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `edge_descriptor` as key and `double` as
+///                    value type}
+///     \cgalParamDefault{the Euclidean edge length}
+///     \cgalParamExtra{a negative or non-finite value is refused (`Invalid_input` naming the edge)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::integer_singularities}
+///     \cgalParamDescription{whether each cone (fractional singularity) is also placed on an integer
+///                           point, which makes the map an integer-grid map}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::linear_solver}
+///     \cgalParamDescription{the sparse solver of the QuadCover system and of the fold-over removal}
+///     \cgalParamType{`Linear_solver`}
+///     \cgalParamDefault{`Linear_solver::automatic`: CHOLMOD when the package was built with it,
+///                       else Eigen}
+///     \cgalParamExtra{`Linear_solver::cholmod` without SuiteSparse is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::face_weight_map}
+///     \cgalParamDescription{the weights `w_f` of the energy
+///                           `E = Σ w_f A_f (|∇u − s K0|² + |∇v − s K1|²)` on the faces of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and `double` as
+///                    value type}
+///     \cgalParamDefault{1 on every face}
+///     \cgalParamExtra{a weight that is not positive and finite is refused (`Invalid_input` naming
+///                     the face)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::density}
+///     \cgalParamDescription{the grid density `s`, in parameter units per model length unit: the
+///                           energy matches `∇u` to `s·K0` and `∇v` to `s·K1`}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{`50 / L`, `L` the bounding-box diagonal}
+///     \cgalParamExtra{`Quad_cover::parameters::target_edge_length` takes precedence; a density that
+///                     gives more than 10<sup>12</sup> grid cells across the mesh is refused
+///                     (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::target_edge_length}
+///     \cgalParamDescription{the target quad edge length `h` in model units, the density `1/h` for
+///                           unit frames}
+///     \cgalParamType{`double`, positive and finite}
+///     \cgalParamDefault{unused: the density is used}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::rounding}
+///     \cgalParamDescription{how the gaps (and the cone positions with integer singularities) are
+///                           made integral}
+///     \cgalParamType{`Rounding`}
+///     \cgalParamDefault{`Rounding::direct`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::stiffening_rounds}
+///     \cgalParamDescription{the rounds of stiffening against fold-overs: after a solve, the flipped
+///                           and the most distorted faces get a larger weight and the map is solved
+///                           again, at most this many times}
+///     \cgalParamType{`int`, `≥ 0`}
+///     \cgalParamDefault{0}
+///     \cgalParamExtra{each round re-factorizes numerically; a negative number is refused
+///                     (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::untangle}
+///     \cgalParamDescription{whether the solve ends with the fold-over removal stage, which moves the
+///                           vertices near inverted triangles, keeping every transition, integer gap
+///                           and cone position}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{it does not run when the map has vertices of positive integral index (see
+///                     `Untangle_report::positive_index_vertices`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the report of the solve
+/// \throws Invalid_input for invalid input, as the constructor and `solve()` of
+///         `Seamless_parameterizer`
+/// \throws Numerical_failure if the factorization or the solve fails (as there)
 template <class TriangleMesh, class FaceFrameMap, class UVMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 typename Seamless_parameterizer<TriangleMesh>::Report

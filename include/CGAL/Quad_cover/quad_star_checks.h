@@ -23,7 +23,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverChecks
 /// Why a quad of a degenerate quad star failed `check_quad_stars()`.
 enum class Quad_star_defect
 {
@@ -33,7 +33,7 @@ enum class Quad_star_defect
   shared_edge_mismatch  ///< the (u, v) values of the edge `(q_k, a_k)` shared with `Q_{k−1}` are not related by a grid automorphism
 };
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverChecks
 /// One failed check.
 struct Quad_star_failure
 {
@@ -43,7 +43,7 @@ struct Quad_star_failure
   std::string message;      ///< the same in words
 };
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverChecks
 /// The result of `check_quad_stars()`.
 struct Quad_star_check_report
 {
@@ -175,7 +175,7 @@ void check_star(const PolygonMesh& pm, const Corners& C,
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverChecks
 /// Checks every degenerate quad star of `pm` (the output of `parameterize_with_quad_stars()`).
 ///
 /// A star is found as a border cycle `q_0 q_1 … q_{n−1}` whose every edge is an edge of a
@@ -195,11 +195,33 @@ void check_star(const PolygonMesh& pm, const Corners& C,
 ///
 /// Every failure is reported; nothing is changed. A mesh whose real border runs along quads is
 /// read as a star too and fails check 1.
+///
 /// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
 /// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point (the corner of `face(h)` at `target(h)`)
 /// \param pm the mesh with its quad stars
 /// \param uv the corner texture coordinates of its faces
-/// \param np `vertex_point_map`, `halfedge_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `pm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, pm)`}
+///     \cgalParamExtra{the coordinates are converted to `double`, on which the predicates are
+///                     evaluated exactly}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `pm` a unique index}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{the indices need not be consecutive (those of a `Surface_mesh` with removed
+///                     elements are accepted)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the stars and quads found and every failed check
 template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Quad_star_check_report check_quad_stars(const PolygonMesh& pm, const UVMap& uv,
                                         const NamedParameters& np = CGAL::parameters::default_values())

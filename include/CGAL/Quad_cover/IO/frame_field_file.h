@@ -22,9 +22,11 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// The vectors of a frame-field file: `k0[i]` for face `i`, and `k1[i]` when the file gives six
 /// numbers per line (then `k1` has one entry per face; otherwise it is empty).
+///
+/// \tparam Vector_3 a 3D vector type constructible from three `double` (`Kernel::Vector_3`)
 template <class Vector_3>
 struct Frame_field_file
 {
@@ -32,10 +34,16 @@ struct Frame_field_file
   std::vector<Vector_3> k1; ///< second frame vector per face, or empty
 };
 
-/// \ingroup PkgQuadCoverRef
-/// Reads a frame-field file from `in` (`source` names it in messages).
+/// \ingroup PkgQuadCoverIO
+/// Reads a frame-field file from `in`.
 /// Numbers are read whole with `strtod` (subnormal and hexadecimal numbers included); a line may
-/// hold at most 16 MiB.
+/// hold at most 16 MiB. The number of lines is not checked against a mesh here:
+/// `frames_from_vectors()` does it.
+///
+/// \tparam Vector_3 a 3D vector type constructible from three `double` (`Kernel::Vector_3`)
+/// \param in the stream read from, up to its end
+/// \param source the name of the stream in error messages
+/// \returns the vectors of every field line, in order
 /// \throws Invalid_input naming the line when a line does not hold 3 or 6 finite numbers, when
 ///         lines of 3 and of 6 numbers are mixed, or when a line is too long
 template <class Vector_3>
@@ -78,8 +86,13 @@ Frame_field_file<Vector_3> read_frame_field(std::istream& in, const std::string&
   return out;
 }
 
-/// \ingroup PkgQuadCoverRef
-/// Reads a frame-field file by name. \throws Invalid_input if it cannot be opened, or as above.
+/// \ingroup PkgQuadCoverIO
+/// Reads the frame-field file `path`, as the overload that reads a stream.
+///
+/// \tparam Vector_3 a 3D vector type constructible from three `double` (`Kernel::Vector_3`)
+/// \param path the file; error messages name it
+/// \returns the vectors of every field line, in order
+/// \throws Invalid_input if it cannot be opened, or as the overload that reads a stream
 template <class Vector_3>
 Frame_field_file<Vector_3> read_frame_field(const std::string& path)
 {
@@ -88,12 +101,15 @@ Frame_field_file<Vector_3> read_frame_field(const std::string& path)
   return read_frame_field<Vector_3>(in, path);
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// Scales every vector of `field` by one common factor so that the longest has length 1: the
 /// lengths' ratios, which act as sizing, are kept, while their unit (a file may give them in any)
 /// no longer multiplies the grid density. Vectors shorter than the longest by more than the range
 /// of `double` become zero (and are then refused by `frames_from_vectors()`). Non-finite
 /// components are left as they are.
+///
+/// \tparam Vector_3 as for `Frame_field_file`
+/// \param field the vectors, scaled in place (nothing changes when all are zero or not finite)
 template <class Vector_3>
 void scale_to_longest_unit(Frame_field_file<Vector_3>& field)
 {
@@ -121,9 +137,15 @@ void scale_to_longest_unit(Frame_field_file<Vector_3>& field)
                    std::ldexp(CGAL::to_double(v.z()), -e) / longest);
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// Writes the frame field `frames` of `tm` in face order (six numbers per line), in a form
 /// `read_frame_field()` reads back exactly (17 significant digits).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+/// \param out the stream written to
+/// \param tm the mesh, whose `faces()` order is the order of the lines
+/// \param frames the frame of each face
 template <class TriangleMesh, class FaceFrameMap>
 void write_frame_field(std::ostream& out, const TriangleMesh& tm, const FaceFrameMap& frames)
 {

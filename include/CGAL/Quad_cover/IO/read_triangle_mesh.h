@@ -24,7 +24,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// Reads the polygon soup in `path`: its points and its polygons (indices into `points`), in
 /// the file's order, with the checks of `read_triangle_mesh()` on the file's syntax.
 ///
@@ -35,6 +35,11 @@ namespace Quad_cover {
 /// reads the file. Counts declared in an OFF or PLY header are checked against the file size
 /// before anything is allocated. Other formats (STL, ...) go to CGAL's readers. Homogeneous and
 /// n-dimensional OFF (`4OFF`, `nOFF`) and `SKEL` files are refused.
+///
+/// \tparam Point a 3D point type constructible from three coordinates (`Kernel::Point_3`)
+/// \param path the file; its extension (in any case) decides the format
+/// \param points receives the points, in the file's order
+/// \param polygons receives the polygons, each as indices into `points`, in the file's order
 /// \throws Invalid_input "PATH, line N: what is wrong" for a malformed OFF, OBJ or PLY file;
 ///         otherwise if the file cannot be opened or parsed, or has no face
 template <class Point>
@@ -65,11 +70,14 @@ void read_polygon_soup(const std::string& path, std::vector<Point>& points, std:
         throw Invalid_input("face " + std::to_string(i) + " of '" + path + "' refers to a missing vertex");
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// Reads the triangle mesh in `path` into `pm`, keeping the file's vertex and face order (so
 /// that face `i` of a field file is face `i` of the mesh), with the file checks of
 /// `read_polygon_soup()`. Nothing is repaired: see `read_and_repair_triangle_mesh()`.
+///
 /// \tparam PolygonMesh a model of `MutableFaceGraph`, default constructible and move assignable
+/// \param path the file, in a format that `read_polygon_soup()` reads
+/// \param pm receives the mesh; its previous content is replaced
 /// \throws Invalid_input as `read_polygon_soup()`, or if a face is not a triangle, or the faces
 ///         are not a 2-manifold oriented surface; the message names the first offending face,
 ///         edge or vertex by its index in the file and counts the others ("vertex 17 is
@@ -94,8 +102,8 @@ void read_triangle_mesh(const std::string& path, PolygonMesh& pm)
                         internal::and_more(not_triangle - 1, "faces are not triangles"), true);
   // the checks of CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh() for a
   // triangle soup (repeated corners, edges in more than two faces or twice in one direction,
-  // vertices with several fans), with the first fault named; sorting instead of a std::set of
-  // edges, 2.6 times faster on a million faces
+  // vertices with several fans), with the first fault named; on sorted edges rather than a
+  // std::set of them, for large soups
   const std::string fault = internal::soup_fault(points.size(), polygons);
   if(!fault.empty())
     throw Invalid_input("'" + path + "' is not a 2-manifold oriented surface: " + fault, true);
@@ -104,12 +112,17 @@ void read_triangle_mesh(const std::string& path, PolygonMesh& pm)
   pm = std::move(tmp);
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// Reads the polygon soup in `path` (as `read_polygon_soup()`) and repairs it into the
 /// triangle mesh `pm` with `repair_polygon_soup_into_triangle_mesh()`: duplicate points
 /// merged, degenerate, duplicate and non-triangle faces removed or divided, orientation made
 /// consistent, non-manifold elements cut apart, isolated vertices removed. The report says
 /// what was changed and, per vertex of `pm`, the index of the file's vertex it comes from.
+///
+/// \tparam PolygonMesh a model of `MutableFaceGraph`, default constructible and move assignable
+/// \param path the file, in a format that `read_polygon_soup()` reads
+/// \param pm receives the repaired mesh; its previous content is replaced
+/// \returns what the repair changed
 /// \throws Invalid_input as `read_polygon_soup()` or `repair_polygon_soup_into_triangle_mesh()`;
 ///         `pm` is then unchanged
 template <class PolygonMesh>

@@ -28,7 +28,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// The texture of `render_png()` (named parameter `parameters::texture_pattern()`), a function
 /// of `(u, v)` with period 1 or 2 in each.
 enum class Texture_pattern
@@ -38,7 +38,7 @@ enum class Texture_pattern
   grid          ///< the integer grid lines `u ∈ Z`, `v ∈ Z` on white
 };
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// What `render_png()` did.
 struct Render_report
 {
@@ -407,7 +407,7 @@ Rgb_image box_filter(const std::vector<float>& big, const Sample_buffer<FaceDesc
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// Renders `pm` with a texture in its map `(u, v)` into the PNG file `path`: an orthographic,
 /// z-buffered view with flat two-sided Lambert shading. The texture coordinate of every pixel
 /// is `evaluate_uv()` at the pixel's barycentric coordinates, so the map is linear on the
@@ -427,22 +427,76 @@ Rgb_image box_filter(const std::vector<float>& big, const Sample_buffer<FaceDesc
 /// \param path the PNG file; written completely or not at all
 /// \param pm the mesh
 /// \param uv the corner texture coordinates of every face
-/// \param np `vertex_point_map`, `vertex_index_map`, `face_index_map`,
-///        `parameters::image_size()` (default 800 × 600), `parameters::view_direction()`,
-///        `parameters::texture_pattern()` (default `Texture_pattern::checker_grid`),
-///        `parameters::supersampling()` (default 2, lowered to 1 when the image would need more
-///        than 2^27 samples), `parameters::mark_singularities()`
-///        (default `false`: when `true`, every singularity of the map, read off its texture
-///        angles as in `write_texture_svg()`, is a dot: red for a positive integral index,
-///        orange for a positive fractional one, blue for a negative one),
-///        `parameters::draw_edges()` (default `false`: when `true`, the mesh edges are drawn as dark
-///        lines about one pixel wide; a quad's edges are those of the triangle it covers, its
-///        zero-length inner edge excepted)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `pm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, pm)`}
+///     \cgalParamExtra{a point that is not finite is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `pm` a unique index
+///                           between `0` and `num_vertices(pm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `pm` a unique index
+///                           between `0` and `num_faces(pm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::image_size}
+///     \cgalParamDescription{the width and height of the image, in pixels}
+///     \cgalParamType{`std::array<int, 2>`, each 1 to 16384}
+///     \cgalParamDefault{800 × 600}
+///     \cgalParamExtra{a size out of 1..16384 is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::view_direction}
+///     \cgalParamDescription{the direction from the surface towards the viewer (the projection is
+///                           orthographic)}
+///     \cgalParamType{`std::array<double, 3>`, non-zero and finite}
+///     \cgalParamDefault{chosen from the bounding box, as above}
+///     \cgalParamExtra{a zero or non-finite direction is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::texture_pattern}
+///     \cgalParamDescription{the texture drawn in `(u, v)`}
+///     \cgalParamType{`Texture_pattern`}
+///     \cgalParamDefault{`Texture_pattern::checker_grid`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::supersampling}
+///     \cgalParamDescription{the samples per pixel and direction, averaged per pixel}
+///     \cgalParamType{`int`, 1 to 4}
+///     \cgalParamDefault{2, lowered to 1 when the image would need more than 2<sup>27</sup>
+///                       samples}
+///     \cgalParamExtra{a factor out of 1..4, or more than 2<sup>27</sup> samples in all, is refused
+///                     (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::mark_singularities}
+///     \cgalParamDescription{whether every singularity of the map, read off its texture angles as in
+///                           `write_texture_svg()`, is drawn as a dot: red for a positive integral
+///                           index, orange for a positive fractional one, blue for a negative one}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::draw_edges}
+///     \cgalParamDescription{whether the mesh edges are drawn as dark lines about one pixel wide; a
+///                           quad's edges are those of the triangle it covers, its zero-length inner
+///                           edge excepted}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the report
-/// \throws Invalid_input for an image size outside 1..16384, a supersampling factor outside
-///         1..4, more than 2^27 samples in all, a point that is not finite, a zero or non-finite view direction, an empty mesh, a face that is neither a
-///         triangle nor a degenerate quad of a star, a texture coordinate that is not finite, or
-///         a file that cannot be written
+/// \throws Invalid_input for a named parameter out of range (see above), a point that is not
+///         finite, an empty mesh, a face that is neither a triangle nor a degenerate quad of a
+///         star, a texture coordinate that is not finite, or a file that cannot be written
 template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Render_report render_png(const std::string& path, const PolygonMesh& pm, const UVMap& uv,
                          const NamedParameters& np = CGAL::parameters::default_values())

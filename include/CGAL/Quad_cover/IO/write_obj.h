@@ -22,15 +22,34 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// Writes `v` lines (the points), one `vt` line per distinct corner value and `f v/vt ...` lines
 /// (any polygon size) to `out`: a file MeshLab and Blender open with its texture.
+///
+/// \tparam PolygonMesh a model of `FaceListGraph` and `VertexListGraph`
 /// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point (value of the corner of
 ///         `face(h)` at `target(h)`), as written by `Seamless_parameterizer::solve()`
 /// \param out the stream written to
 /// \param pm the mesh
 /// \param uv the texture coordinates of the corners of every face
-/// \param np `vertex_point_map`, `vertex_index_map`
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `pm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, pm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `pm` a unique index
+///                           between `0` and `num_vertices(pm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{the `v` lines are written in the order of this index}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void write_obj(std::ostream& out, const PolygonMesh& pm, const UVMap& uv,
                const NamedParameters& np = CGAL::parameters::default_values())
@@ -80,8 +99,34 @@ void write_obj(std::ostream& out, const PolygonMesh& pm, const UVMap& uv,
   }
 }
 
-/// \ingroup PkgQuadCoverRef
-/// The same, into the file `path`. \throws Invalid_input if it cannot be written.
+/// \ingroup PkgQuadCoverIO
+/// Writes the same into the file `path`, completely or not at all.
+///
+/// \tparam PolygonMesh a model of `FaceListGraph` and `VertexListGraph`
+/// \tparam UVMap as for the overload that writes to a stream
+/// \param path the OBJ file
+/// \param pm the mesh
+/// \param uv the texture coordinates of the corners of every face
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `pm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, pm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `pm` a unique index
+///                           between `0` and `num_vertices(pm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{the `v` lines are written in the order of this index}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws Invalid_input if the file cannot be written
 template <class PolygonMesh, class UVMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 void write_obj(const std::string& path, const PolygonMesh& pm, const UVMap& uv,
                const NamedParameters& np = CGAL::parameters::default_values())

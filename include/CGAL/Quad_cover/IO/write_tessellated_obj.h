@@ -25,7 +25,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// The files written by `write_tessellated_obj()` and their sizes.
 struct Tessellated_obj_report
 {
@@ -201,7 +201,7 @@ inline void write_grid_material(const Tessellated_obj_report& report, const char
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// Writes the mesh with its texture as triangles only, so that any triangle renderer (MeshLab,
 /// Blender, a web viewer) shows the true map: every triangle as it is, and every degenerate quad
 /// `Q_k = (q_k, a_k, a_{k+1}, q_{k+1})` of a star divided into `k × k` cells of its bilinear
@@ -226,7 +226,33 @@ inline void write_grid_material(const Tessellated_obj_report& report, const char
 /// \param path the OBJ file; the three files are written completely or not at all
 /// \param pm the mesh: triangles and the degenerate quads of `parameterize_with_quad_stars()`
 /// \param uv the corner texture coordinates of every face
-/// \param np `vertex_point_map`, `vertex_index_map`, `parameters::tessellation_level()` (default 8)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `pm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, pm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `pm` a unique index
+///                           between `0` and `num_vertices(pm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{the mesh's `v` lines are written in the order of this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::tessellation_level}
+///     \cgalParamDescription{the number `k` of rows and columns of cells into which each degenerate
+///                           quad is divided: `2k²` triangles per quad}
+///     \cgalParamType{`int`, 1 to 1024}
+///     \cgalParamDefault{8}
+///     \cgalParamExtra{a level out of 1..1024, or one that would write more than 1 GiB (estimated
+///                     before writing), is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns the paths and sizes written
 /// \throws Invalid_input for a tessellation level outside 1..1024 or one that would write more
 ///         than 1 GiB (estimated before writing), a face that is neither a

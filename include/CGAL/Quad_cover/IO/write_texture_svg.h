@@ -21,7 +21,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// What `write_texture_svg()` drew.
 struct Texture_svg_report
 {
@@ -163,7 +163,7 @@ void write_svg_singularities(std::ostream& out, const PolygonMesh& pm, const UVM
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// Draws the texture domain of the map into the SVG file `path` (paper fig. 9): every face as
 /// one `<polygon>` at its corner values `(u, v)`, as the solve laid it out (each chart in its
 /// own place, `v` upwards); the degenerate quads of the stars shaded grey; the cut edges in red,
@@ -187,9 +187,45 @@ void write_svg_singularities(std::ostream& out, const PolygonMesh& pm, const UVM
 /// \param path the SVG file; written completely or not at all
 /// \param pm the mesh: triangles and the degenerate quads of `parameterize_with_quad_stars()`
 /// \param uv the corner texture coordinates of every face
-/// \param np `vertex_point_map`, `vertex_index_map`, `face_index_map`,
-///        `parameters::image_size()` (width and maximal height of the drawing, default
-///        1000 × 1000), `parameters::mark_singularities()` (default `true`)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `pm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, pm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `pm` a unique index
+///                           between `0` and `num_vertices(pm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `pm` a unique index
+///                           between `0` and `num_faces(pm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::image_size}
+///     \cgalParamDescription{the largest width and height of the drawing, in SVG user units
+///                           (pixels): the texture domain is scaled to fit this box, keeping its
+///                           aspect ratio (`Texture_svg_report::width`, `height` give the result)}
+///     \cgalParamType{`std::array<int, 2>`, each 1 to 16384}
+///     \cgalParamDefault{1000 × 1000}
+///     \cgalParamExtra{a size out of 1..16384 is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::mark_singularities}
+///     \cgalParamDescription{whether each singularity of the map is drawn as a dot labelled with its
+///                           index, at each of its images}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \returns what was drawn
 /// \throws Invalid_input for an empty mesh, a size outside 1..16384, a face that is neither a
 ///         triangle nor a degenerate quad of a star, a texture coordinate that is not finite, or

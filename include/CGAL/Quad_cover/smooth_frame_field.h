@@ -12,6 +12,7 @@
 #include <CGAL/Quad_cover/frame_field.h>
 #include <CGAL/Quad_cover/gradient_frame_field.h>
 #include <CGAL/Quad_cover/internal/face_connection.h>
+#include <CGAL/Quad_cover/internal/face_field_system.h>
 #include <CGAL/Quad_cover/internal/sparse_solver.h>
 #include <CGAL/Quad_cover/internal/vertex_connection.h>
 
@@ -19,7 +20,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -27,10 +27,149 @@ namespace CGAL {
 namespace Quad_cover {
 namespace internal {
 
-inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
+/// The options of `smoothest_frame_field()`.
+struct Smooth_field_options
 {
-  while(parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
+  int N = 4;                      ///< the symmetry order
+  double weight = 0;              ///< the alignment weight `w` with the principal curvature directions
+  bool automatic_coupling = true; ///< `s` not given: 1 on closed components of genus 1, 0 elsewhere
+  double coupling = 0;            ///< the curvature coupling `s`, when given
+  bool boundary = false;          ///< align with the border
+};
+
+/// The options of `np`, checked (see `smoothest_frame_field()` for what is rejected).
+template <class NamedParameters>
+Smooth_field_options smooth_field_options(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Smooth_field_options o;
+  o.N = choose_parameter(get_parameter(np, internal_np::symmetry_order), 4);
+  check_symmetry_order(o.N);
+  o.weight = choose_parameter(get_parameter(np, internal_np::alignment_weight), 0.0);
+  if(!std::isfinite(o.weight) || o.weight < 0)
+  {
+    std::ostringstream s;
+    s << "the alignment weight must be finite and non-negative, not " << o.weight;
+    throw Invalid_input(s.str());
+  }
+  if(o.weight > 0 && o.N == 1)
+    throw Invalid_input("alignment to the principal curvature directions needs symmetry order 2 or 4 "
+                        "(principal directions have no orientation)");
+  o.automatic_coupling =
+    CGAL::parameters::is_default_parameter<NamedParameters, internal_np::curvature_coupling_t>::value;
+  o.coupling = choose_parameter(get_parameter(np, internal_np::curvature_coupling), 0.0);
+  if(!(o.coupling >= -1 && o.coupling <= 1))
+  {
+    std::ostringstream s;
+    s << "the curvature coupling s must lie in [-1, 1], not " << o.coupling;
+    throw Invalid_input(s.str());
+  }
+  o.boundary = choose_parameter(get_parameter(np, internal_np::boundary_alignment), false);
+  return o;
+}
+
+/// Hard constraints: z fixed on boundary faces and on the caller's faces.
+struct Face_constraints
+{
+  std::vector<Complex> z;        ///< per face, the field; set where `fixed`
+  std::vector<char> fixed;       ///< along the border or given
+  std::vector<char> constrained; ///< given by `parameters::face_constraint_map()`
+};
+
+/// Each face with a border edge fixed along its longest border edge.
+template <class TM, class NP>
+void fix_border_faces(const TM& tm, const Mesh_setup<TM, NP>& S, int N, Face_constraints& C)
+{
+  for(auto f : faces(tm))
+  {
+    const std::size_t i = get(S.fim, f);
+    double longest = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+    {
+      if(!is_border(opposite(h, tm), tm)) continue;
+      const Vec3 d = to_vec3(get(S.vpm, target(h, tm))) - to_vec3(get(S.vpm, source(h, tm)));
+      if(d.norm() <= longest) continue;
+      longest = d.norm();
+      C.z[i] = power_of(S.basis[i], d, N);
+      C.fixed[i] = 1;
+    }
+  }
+}
+
+/// Each face with a non-zero vector in `constraint` (`parameters::face_constraint_map()`) fixed
+/// along its projection to the face.
+template <class TM, class NP, class FaceConstraintMap>
+void fix_given_faces(const TM& tm, const Mesh_setup<TM, NP>& S, const FaceConstraintMap& constraint, int N,
+                     Face_constraints& C)
+{
+  for(auto f : faces(tm))
+  {
+    const std::size_t i = get(S.fim, f);
+    const Vec3 v = to_vec3(get(constraint, f));
+    if(!is_finite(v))
+      throw Invalid_input(name("face", f, S.fim) + ": its constraint vector is not finite");
+    if(v.norm() == 0) continue;
+    const Vec3 p = S.basis[i].project(v);
+    if(p.norm() <= 1e-12 * v.norm())
+      throw Invalid_input(name("face", f, S.fim) + ": its constraint vector is normal to the face");
+    C.z[i] = power_of(S.basis[i], p, N);
+    C.fixed[i] = 1;
+    C.constrained[i] = 1;
+  }
+}
+
+/// The hard constraints of `np`: the border faces with `boundary`, then the faces of
+/// `parameters::face_constraint_map()`.
+template <class TM, class NP>
+Face_constraints hard_constraints(const TM& tm, const Mesh_setup<TM, NP>& S, const NP& np, int N, bool boundary)
+{
+  const std::size_t nf = num_faces(tm);
+  Face_constraints C{std::vector<Complex>(nf, 0.0), std::vector<char>(nf, 0), std::vector<char>(nf, 0)};
+  if(boundary) fix_border_faces(tm, S, N, C);
+  if constexpr(!CGAL::parameters::is_default_parameter<NP, internal_np::face_constraint_map_t>::value)
+    fix_given_faces(tm, S, CGAL::parameters::get_parameter(np, internal_np::face_constraint_map), N, C);
+  return C;
+}
+
+/// Soft alignment: per-face weight α_f = (w / A) c_f A_f towards the unit curvature power u_f.
+struct Soft_alignment
+{
+  std::vector<double> alpha; ///< per face, α_f (0: none)
+  std::vector<Complex> aim;  ///< per face, u_f
+
+  explicit Soft_alignment(std::size_t nf) : alpha(nf, 0.0), aim(nf, 0.0) {}
+};
+
+/// The alignment of weight `w` with the curvature powers `q = c_f e^{iNθ_f}`
+/// (`curvature_powers()`), on the faces where `|q| > 1e-9`.
+inline Soft_alignment soft_alignment(const std::vector<Complex>& q, const std::vector<Face_basis>& basis, double weight,
+                                     double total_area)
+{
+  Soft_alignment A(q.size());
+  for(std::size_t i = 0; i < q.size(); ++i)
+    if(std::abs(q[i]) > 1e-9)
+    {
+      A.alpha[i] = weight / total_area * std::abs(q[i]) * basis[i].area;
+      A.aim[i] = q[i] / std::abs(q[i]);
+    }
+  return A;
+}
+
+/// What the vertex form solves: the components of `K` not solved on the faces, the faces along
+/// the border keeping their exact direction.
+inline Vertex_field_problem vertex_field_problem(const Dual_components& K, const Face_constraints& C,
+                                                 const Soft_alignment& alignment, const Smooth_field_options& o)
+{
+  Vertex_field_problem P;
+  P.selected.resize(K.root.size());
+  for(std::size_t i = 0; i < K.root.size(); ++i) P.selected[i] = !K.on_faces[K.root[i]];
+  P.component = K.root;
+  P.coupling = K.coupling;
+  P.boundary = o.boundary;
+  if(o.weight > 0) { P.alpha = alignment.alpha; P.aim = alignment.aim; }
+  P.keep = C.fixed;
+  return P;
 }
 
 } // namespace internal
@@ -91,256 +230,61 @@ template <class TriangleMesh, class FaceFrameMap,
 Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap frames,
                                          const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-  using internal::Complex;
-  using internal::Vec3;
+  using Setup = internal::Mesh_setup<TriangleMesh, NamedParameters>;
+  using Vector_3 = typename Setup::Vector_3;
   internal::Stage_clock clock;
   Frame_field_report report;
-  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
-  using Vector_3 = typename decltype(S)::Vector_3;
-  const int N = choose_parameter(get_parameter(np, internal_np::symmetry_order), 4);
-  internal::check_symmetry_order(N);
-  const double weight = choose_parameter(get_parameter(np, internal_np::alignment_weight), 0.0);
-  if(!std::isfinite(weight) || weight < 0)
-  {
-    std::ostringstream s;
-    s << "the alignment weight must be finite and non-negative, not " << weight;
-    throw Invalid_input(s.str());
-  }
-  if(weight > 0 && N == 1)
-    throw Invalid_input("alignment to the principal curvature directions needs symmetry order 2 or 4 "
-                        "(principal directions have no orientation)");
-  constexpr bool automatic_coupling =
-    CGAL::parameters::is_default_parameter<NamedParameters, internal_np::curvature_coupling_t>::value;
-  const double coupling = choose_parameter(get_parameter(np, internal_np::curvature_coupling), 0.0);
-  if(!(coupling >= -1 && coupling <= 1))
-  {
-    std::ostringstream s;
-    s << "the curvature coupling s must lie in [-1, 1], not " << coupling;
-    throw Invalid_input(s.str());
-  }
-  const bool boundary = choose_parameter(get_parameter(np, internal_np::boundary_alignment), false);
-  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
-  const std::size_t nf = num_faces(tm);
-  const std::vector<internal::Dual_edge> E = internal::dual_edges(tm, S.vpm, S.fim, him, S.basis);
 
-  // Hard constraints: z fixed on boundary faces and on the caller's faces.
-  std::vector<Complex> z(nf, 0.0);
-  std::vector<char> fixed(nf, 0), constrained(nf, 0);
-  if(boundary)
-    for(face_descriptor f : faces(tm))
-    {
-      const std::size_t i = get(S.fim, f);
-      double longest = 0;
-      for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-      {
-        if(!is_border(opposite(h, tm), tm)) continue;
-        const Vec3 d = internal::to_vec3(get(S.vpm, target(h, tm))) - internal::to_vec3(get(S.vpm, source(h, tm)));
-        if(d.norm() <= longest) continue;
-        longest = d.norm();
-        z[i] = internal::power_of(S.basis[i], d, N);
-        fixed[i] = 1;
-      }
-    }
-  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters, internal_np::face_constraint_map_t>::value)
-  {
-    const auto constraint = get_parameter(np, internal_np::face_constraint_map);
-    for(face_descriptor f : faces(tm))
-    {
-      const std::size_t i = get(S.fim, f);
-      const Vec3 v = internal::to_vec3(get(constraint, f));
-      if(!internal::is_finite(v))
-        throw Invalid_input(internal::name("face", f, S.fim) + ": its constraint vector is not finite");
-      if(v.norm() == 0) continue;
-      const Vec3 p = S.basis[i].project(v);
-      if(p.norm() <= 1e-12 * v.norm())
-        throw Invalid_input(internal::name("face", f, S.fim) + ": its constraint vector is normal to the face");
-      z[i] = internal::power_of(S.basis[i], p, N);
-      fixed[i] = 1;
-      constrained[i] = 1;
-    }
-  }
-
-  // Soft alignment: per-face weight α_f = (w / A) c_f A_f towards the unit curvature power u_f.
-  std::vector<double> alpha(nf, 0.0);
-  std::vector<Complex> aim(nf, 0.0);
+  // Setup: the mesh, the options, the dual edges and the hard constraints.
+  const Setup S(tm, np);
+  const internal::Smooth_field_options options = internal::smooth_field_options(np);
+  const int N = options.N;
+  const std::vector<internal::Dual_edge> E = internal::dual_edges(tm, S.vpm, S.fim, S.him, S.basis);
+  internal::Face_constraints C = internal::hard_constraints(tm, S, np, N, options.boundary);
   double total_area = 0;
   for(const auto& B : S.basis) total_area += B.area;
   report.timings.emplace_back("setup", clock.lap());
-  if(weight > 0)
+
+  // Curvature, for the soft alignment.
+  internal::Soft_alignment alignment(num_faces(tm));
+  if(options.weight > 0)
   {
-    const std::vector<Complex> q = internal::curvature_powers(tm, S.vpm, vim, S.fim, S.basis, N);
+    const std::vector<internal::Complex> q = internal::curvature_powers(tm, S.vpm, S.vim, S.fim, S.basis, N);
     report.timings.emplace_back("curvature", clock.lap());
-    for(std::size_t i = 0; i < nf; ++i)
-      if(std::abs(q[i]) > 1e-9)
-      {
-        alpha[i] = weight / total_area * std::abs(q[i]) * S.basis[i].area;
-        aim[i] = q[i] / std::abs(q[i]);
-      }
+    alignment = internal::soft_alignment(q, S.basis, options.weight, total_area);
   }
 
-  // Components of the dual graph. A component with a face of parameters::face_constraint_map()
-  // is solved on the faces (one linear solve); the others on the vertices (vertex_connection.h).
-  std::vector<std::size_t> parent(nf);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  for(const auto& e : E) parent[internal::find_root(parent, e.i)] = internal::find_root(parent, e.j);
-  std::vector<std::size_t> comp(nf);
-  for(std::size_t i = 0; i < nf; ++i) comp[i] = internal::find_root(parent, i);
-  std::vector<char> on_faces(nf, 0);
-  for(std::size_t i = 0; i < nf; ++i)
-    if(constrained[i]) on_faces[comp[i]] = 1;
-
-  // The curvature term s D_f (see parameters::curvature_coupling()), and the shift c that keeps
-  // K = S − s D + c M positive definite (S is positive semi-definite): c A_f > s D_f.
-  const double sigma = 1e-6 / total_area; // far below the first non-zero eigenvalue (~ 1/A)
-  std::vector<double> curvature(nf, 0.0), component_coupling(nf, coupling);
-  if(automatic_coupling) // s = 1 on closed components of genus 1, 0 elsewhere
-  {
-    std::vector<long> chi(nf, 0);
-    std::vector<char> closed(nf, 1);
-    for(face_descriptor f : faces(tm)) ++chi[comp[get(S.fim, f)]];
-    for(auto e : edges(tm))
-    {
-      const auto h = halfedge(e, tm);
-      const auto f = is_border(h, tm) ? face(opposite(h, tm), tm) : face(h, tm);
-      --chi[comp[get(S.fim, f)]];
-      if(is_border_edge(h, tm)) closed[comp[get(S.fim, f)]] = 0;
-    }
-    for(auto v : vertices(tm))
-    {
-      if(internal::is_isolated(v, tm)) continue;
-      auto h = halfedge(v, tm);
-      if(is_border(h, tm)) h = opposite(next(h, tm), tm);
-      ++chi[comp[get(S.fim, face(h, tm))]];
-    }
-    for(std::size_t i = 0; i < nf; ++i) component_coupling[i] = (comp[i] == i && closed[i] && chi[i] == 0) ? 1.0 : 0.0;
-  }
-  double shift = 0;
-  const bool any_on_faces = std::any_of(on_faces.begin(), on_faces.end(), [](char c) { return c != 0; });
-  if(any_on_faces && (automatic_coupling || coupling != 0)) // the face form's term; the vertices have their own
-  {
-    std::vector<double> defect(num_vertices(tm), 2 * CGAL_PI), star(num_vertices(tm), 0.0);
-    for(face_descriptor f : faces(tm))
-      for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-      {
-        defect[get(vim, target(h, tm))] -= internal::corner_angle(h, tm, S.vpm);
-        star[get(vim, target(h, tm))] += S.basis[get(S.fim, f)].area;
-      }
-    for(auto h : halfedges(tm))
-      if(is_border(h, tm)) defect[get(vim, target(h, tm))] = 0; // boundary vertices carry no Gaussian curvature
-    for(face_descriptor f : faces(tm))
-    {
-      const std::size_t i = get(S.fim, f);
-      if(!on_faces[comp[i]]) continue; // the others are solved on the vertices
-      for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
-        curvature[i] += component_coupling[comp[i]] * N * defect[get(vim, v)] * S.basis[i].area / star[get(vim, v)];
-      shift = (std::max)(shift, curvature[i] / S.basis[i].area);
-    }
-  }
+  // Components of the dual graph, each solved on the faces or on the vertices.
+  const internal::Dual_components K =
+    internal::dual_components(tm, S.fim, E, C.constrained, options.automatic_coupling, options.coupling);
+  internal::Face_curvature curvature;
+  curvature.term.assign(num_faces(tm), 0.0);
+  if(K.any_on_faces() && (options.automatic_coupling || options.coupling != 0)) // the face form's term; the vertices have their own
+    curvature = internal::face_curvature_term(tm, S.vpm, S.vim, S.fim, S.basis, N, K);
+  const internal::Vertex_field_problem P = internal::vertex_field_problem(K, C, alignment, options);
+  report.timings.emplace_back("components", clock.lap());
 
   // On the vertices: the smallest eigenvector, or with alignment or the border fixed a linear
   // solve; the faces along the border keep their exact direction. The eigenvector's faces are
   // then polished.
-  internal::Vertex_field_problem P;
-  P.selected.resize(nf);
-  for(std::size_t i = 0; i < nf; ++i) P.selected[i] = !on_faces[comp[i]];
-  P.component = comp;
-  P.coupling = component_coupling;
-  P.boundary = boundary;
-  if(weight > 0) { P.alpha = alpha; P.aim = aim; }
-  P.keep = fixed;
-  report.timings.emplace_back("components", clock.lap());
-  const std::vector<char> eigen_faces =
-    internal::smoothest_vertex_field(tm, S.vpm, vim, S.fim, him, S.basis, N, P, internal::use_cholmod(np), z, report.timings);
+  const std::vector<char> eigen_faces = internal::smoothest_vertex_field(
+    tm, S.vpm, S.vim, S.fim, S.him, S.basis, N, P, internal::use_cholmod(np), C.z, report.timings);
   clock.lap(); // the vertex stages have their own timings
-  internal::polish(E, z, N, eigen_faces, 3);
+  internal::polish(E, C.z, N, eigen_faces, 3);
   report.timings.emplace_back("polish", clock.lap());
 
-  // The components with constraints: one linear solve on the faces. Unknowns: (Re z, Im z) of every free
-  // face, interleaved; K = S_ff + diag(α), − s D + (c + σ) M with the curvature term; S is real
-  // symmetric in this form (the block of an edge is −w R(Nκ)).
-  std::vector<int> unknown(nf, -1);
-  int n = 0;
-  for(std::size_t i = 0; i < nf; ++i)
-    if(!fixed[i] && on_faces[comp[i]]) { unknown[i] = n; n += 2; }
-  std::vector<Eigen::Triplet<double>> T;
-  T.reserve(8 * E.size() + 2 * nf);
-  Eigen::VectorXd drive = Eigen::VectorXd::Zero(n);
-  auto diagonal = [&](std::size_t i, double d) {
-    T.emplace_back(unknown[i], unknown[i], d);
-    T.emplace_back(unknown[i] + 1, unknown[i] + 1, d);
-  };
-  for(const auto& e : E)
-  {
-    if(!on_faces[comp[e.i]]) continue;
-    const double c = std::cos(N * e.kappa), s = std::sin(N * e.kappa);
-    const int a = unknown[e.i], b = unknown[e.j];
-    // w |z_j − R z_i|² = w (|z_i|² + |z_j|² − 2 z_jᵀ R z_i), R = [c −s; s c]
-    if(a >= 0) diagonal(e.i, e.w);
-    if(b >= 0) diagonal(e.j, e.w);
-    if(a >= 0 && b >= 0)
-    {
-      const double R[2][2] = {{c, -s}, {s, c}};
-      for(int r = 0; r < 2; ++r)
-        for(int q = 0; q < 2; ++q)
-        {
-          T.emplace_back(b + r, a + q, -e.w * R[r][q]);
-          T.emplace_back(a + q, b + r, -e.w * R[r][q]);
-        }
-    }
-    else if(a >= 0) // z_j fixed: −2 w z_jᵀ R z_i moves to the right-hand side as w Rᵀ z_j
-    {
-      const Complex t = std::conj(std::polar(1.0, N * e.kappa)) * z[e.j];
-      drive[a] += e.w * t.real();
-      drive[a + 1] += e.w * t.imag();
-    }
-    else if(b >= 0)
-    {
-      const Complex t = std::polar(1.0, N * e.kappa) * z[e.i];
-      drive[b] += e.w * t.real();
-      drive[b + 1] += e.w * t.imag();
-    }
-  }
-  for(std::size_t i = 0; i < nf; ++i)
-  {
-    if(unknown[i] < 0) continue;
-    if(alpha[i] > 0)
-    {
-      diagonal(i, alpha[i]);
-      drive[unknown[i]] += alpha[i] * aim[i].real();
-      drive[unknown[i] + 1] += alpha[i] * aim[i].imag();
-    }
-    if(shift > 0 || curvature[i] != 0) diagonal(i, (shift + sigma) * S.basis[i].area - curvature[i]);
-  }
+  // The components with constraints: one linear solve on the faces.
+  internal::Face_system F = internal::face_unknowns(C.fixed, K, E.size());
+  internal::add_edge_terms(F, E, N, K, C.z);
+  internal::add_face_terms(F, alignment.alpha, alignment.aim, curvature, S.basis, total_area);
+  internal::solve_face_system(F, internal::use_cholmod(np), C.z, clock, report.timings);
 
-  if(n > 0)
-  {
-    internal::Sparse_matrix K(n, n);
-    K.setFromTriplets(T.begin(), T.end());
-    report.timings.emplace_back("face_system", clock.lap());
-    internal::Spd_solver solver(internal::use_cholmod(np));
-    if(!solver.factorize(K, 0, false, {}, 2)) // (Re z, Im z) pairs
-      throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
-    report.timings.emplace_back("face_factorization", clock.lap());
-    const Eigen::VectorXd x = solver.solve(drive);
-    for(std::size_t i = 0; i < nf; ++i)
-      if(unknown[i] >= 0)
-      {
-        z[i] = Complex(x[unknown[i]], x[unknown[i] + 1]);
-        if(!std::isfinite(z[i].real()) || !std::isfinite(z[i].imag()))
-          throw Numerical_failure("the smoothest-field solve is not finite");
-      }
-    report.timings.emplace_back("face_solve", clock.lap());
-  }
-
-  for(face_descriptor f : faces(tm))
+  // Output: K0 at angle arg(z) / N, K1 = n × K0.
+  for(auto f : faces(tm))
   {
     const std::size_t i = get(S.fim, f);
-    const Vec3 d = internal::direction_of(S.basis[i], z[i], N);
-    put(frames, f, Frame<Vector_3>{internal::to_vector<Vector_3>(d), internal::to_vector<Vector_3>(S.basis[i].rotate(d))});
+    const internal::Vec3 d = internal::direction_of(S.basis[i], C.z[i], N);
+    put(frames, f, Frame<Vector_3>{internal::to_vector<Vector_3>(d), internal::to_vector<Vector_3>(S.basis[i].rotate(d)), N});
   }
   report.symmetry_order = N;
   report.timings.emplace_back("output", clock.lap());
@@ -357,9 +301,9 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
 /// \param tm the mesh, a triangle mesh
 /// \param frames the field (only `K0` is read)
 /// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `halfedge_index_map`,
-///        `parameters::symmetry_order()` (default 4)
-/// \throws Invalid_input if the mesh is invalid or a vector `K0` is zero, not finite or
-///         normal to its face
+///        `parameters::symmetry_order()` (default: the frames' own, see `compute_period_jumps()`)
+/// \throws Invalid_input if the mesh is invalid, a vector `K0` is zero, not finite or
+///         normal to its face, or the symmetry order is not the field's (see there)
 template <class TriangleMesh, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 double smoothness_energy(const TriangleMesh& tm, const FaceFrameMap& frames,
@@ -367,10 +311,8 @@ double smoothness_energy(const TriangleMesh& tm, const FaceFrameMap& frames,
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  internal::Builder_setup<TriangleMesh, NamedParameters> S(tm, np);
-  const int N = choose_parameter(get_parameter(np, internal_np::symmetry_order), 4);
-  internal::check_symmetry_order(N);
-  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
+  internal::Mesh_setup<TriangleMesh, NamedParameters> S(tm, np);
+  const int N = internal::field_symmetry_order(tm, frames, S.fim, np);
   std::vector<internal::Complex> z(num_faces(tm));
   for(auto f : faces(tm))
   {
@@ -380,7 +322,7 @@ double smoothness_energy(const TriangleMesh& tm, const FaceFrameMap& frames,
       throw Invalid_input(internal::name("face", f, S.fim) + ": its frame vector K0 is zero, not finite or normal to the face");
     z[i] = internal::power_of(S.basis[i], k, N);
   }
-  return internal::smoothness(internal::dual_edges(tm, S.vpm, S.fim, him, S.basis), z, N);
+  return internal::smoothness(internal::dual_edges(tm, S.vpm, S.fim, S.him, S.basis), z, N);
 }
 
 } // namespace Quad_cover

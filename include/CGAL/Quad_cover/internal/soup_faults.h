@@ -23,24 +23,28 @@ inline std::string and_more(std::size_t more, const char* what)
   return more == 0 ? std::string() : "; " + std::to_string(more) + " more " + what;
 }
 
-/// The first fault of `polygons` (triangles, indices in range) as a sentence, or "" if the soup
-/// is a 2-manifold oriented mesh. Checked in order: a face repeating a vertex, an edge in more
-/// than two faces, an edge that two faces use in the same direction, a vertex whose faces form
-/// several fans.
+/// The first face of `polygons` that repeats a corner, as a sentence, or "".
 template <class PolygonRange>
-std::string soup_fault(std::size_t num_points, const PolygonRange& polygons)
+std::string repeated_corner_fault(const PolygonRange& polygons)
 {
   const std::size_t nf = polygons.size();
-  { // repeated corners
-    std::size_t first = nf, count = 0;
-    for(std::size_t f = 0; f < nf; ++f)
-    {
-      const auto& p = polygons[f];
-      if(p[0] == p[1] || p[1] == p[2] || p[0] == p[2]) { if(count++ == 0) first = f; }
-    }
-    if(count)
-      return "face " + std::to_string(first) + " repeats a vertex" + and_more(count - 1, "faces repeat a vertex");
+  std::size_t first = nf, count = 0;
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const auto& p = polygons[f];
+    if(p[0] == p[1] || p[1] == p[2] || p[0] == p[2]) { if(count++ == 0) first = f; }
   }
+  if(count)
+    return "face " + std::to_string(first) + " repeats a vertex" + and_more(count - 1, "faces repeat a vertex");
+  return std::string();
+}
+
+/// The first edge of `polygons` in more than two faces, else the first that two faces use in
+/// the same direction, as a sentence, or "".
+template <class PolygonRange>
+std::string edge_fault(const PolygonRange& polygons)
+{
+  const std::size_t nf = polygons.size();
   // directed edges (from, to, face), sorted by the undirected edge
   struct Directed { std::size_t lo, hi, face; bool forward; };
   std::vector<Directed> E;
@@ -80,7 +84,38 @@ std::string soup_fault(std::size_t num_points, const PolygonRange& polygons)
   }
   if(many_count) return many + and_more(many_count - 1, "non-manifold edges");
   if(same_count) return same + and_more(same_count - 1, "edges between inconsistently oriented faces");
+  return std::string();
+}
 
+/// The number of fans of the faces around one vertex, given their link edges `[first, last)`
+/// (`a`, `b`: the next and previous corners): the components of the link. `link` and `parent`
+/// are work space.
+template <class CornerIterator>
+std::size_t fan_count(CornerIterator first, CornerIterator last, std::vector<std::size_t>& link,
+                      std::vector<std::size_t>& parent)
+{
+  link.clear();
+  for(auto c = first; c != last; ++c) { link.push_back(c->a); link.push_back(c->b); }
+  std::sort(link.begin(), link.end());
+  link.erase(std::unique(link.begin(), link.end()), link.end());
+  parent.resize(link.size());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto root = [&](std::size_t x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
+  auto id = [&](std::size_t v) { return std::size_t(std::lower_bound(link.begin(), link.end(), v) - link.begin()); };
+  std::size_t fans = link.size();
+  for(auto c = first; c != last; ++c)
+  {
+    const std::size_t x = root(id(c->a)), y = root(id(c->b));
+    if(x != y) { parent[x] = y; --fans; }
+  }
+  return fans;
+}
+
+/// The first vertex of `polygons` whose faces form several fans, as a sentence, or "".
+template <class PolygonRange>
+std::string fan_fault(std::size_t num_points, const PolygonRange& polygons)
+{
+  const std::size_t nf = polygons.size();
   // Fans: around each vertex, the link edges (next, previous corner) of its faces; the faces
   // form one fan when the link is connected.
   struct Corner { std::size_t v, a, b; };
@@ -95,20 +130,7 @@ std::string soup_fault(std::size_t num_points, const PolygonRange& polygons)
   {
     std::size_t j = i;
     while(j < C.size() && C[j].v == C[i].v) ++j;
-    link.clear();
-    for(std::size_t k = i; k < j; ++k) { link.push_back(C[k].a); link.push_back(C[k].b); }
-    std::sort(link.begin(), link.end());
-    link.erase(std::unique(link.begin(), link.end()), link.end());
-    parent.resize(link.size());
-    std::iota(parent.begin(), parent.end(), std::size_t(0));
-    auto root = [&](std::size_t x) { while(parent[x] != x) x = parent[x] = parent[parent[x]]; return x; };
-    auto id = [&](std::size_t v) { return std::size_t(std::lower_bound(link.begin(), link.end(), v) - link.begin()); };
-    std::size_t fans = link.size();
-    for(std::size_t k = i; k < j; ++k)
-    {
-      const std::size_t x = root(id(C[k].a)), y = root(id(C[k].b));
-      if(x != y) { parent[x] = y; --fans; }
-    }
+    const std::size_t fans = fan_count(C.begin() + std::ptrdiff_t(i), C.begin() + std::ptrdiff_t(j), link, parent);
     if(fans > 1 && count++ == 0) { first = C[i].v; first_fans = fans; }
     i = j;
   }
@@ -116,6 +138,19 @@ std::string soup_fault(std::size_t num_points, const PolygonRange& polygons)
     return "vertex " + std::to_string(first) + " is non-manifold (its faces form " + std::to_string(first_fans) +
            " fans)" + and_more(count - 1, "non-manifold vertices");
   return std::string();
+}
+
+/// The first fault of `polygons` (triangles, indices in range) as a sentence, or "" if the soup
+/// is a 2-manifold oriented mesh. Checked in order: a face repeating a vertex, an edge in more
+/// than two faces, an edge that two faces use in the same direction, a vertex whose faces form
+/// several fans.
+template <class PolygonRange>
+std::string soup_fault(std::size_t num_points, const PolygonRange& polygons)
+{
+  std::string fault = repeated_corner_fault(polygons);
+  if(fault.empty()) fault = edge_fault(polygons);
+  if(fault.empty()) fault = fan_fault(num_points, polygons);
+  return fault;
 }
 
 } // namespace internal

@@ -190,6 +190,251 @@ struct Vertex_field_problem
   std::vector<char> keep;                  ///< faces whose z is already set (aligned with the border)
 };
 
+/// The mesh with its vertex tangent spaces (`vertex_tangent_angles()`) and cotangent weights
+/// (`half_cotangents()`), and the transports between them.
+template <class TM, class VPM, class VIM, class FIM, class HIM>
+struct Vertex_connection
+{
+  using halfedge_descriptor = typename boost::graph_traits<TM>::halfedge_descriptor;
+  const TM& tm;
+  const VPM& vpm;
+  const VIM& vim;
+  const FIM& fim;
+  const HIM& him;
+  const std::vector<Face_basis>& basis;
+  int N;
+  std::vector<double> angle_sum; ///< per vertex index, the sum of its corner angles
+  std::vector<double> theta;     ///< per halfedge index, its scaled angle at its source
+  std::vector<double> half_cot;  ///< per halfedge index, `half_cotangents()`
+
+  Vertex_connection(const TM& tm, const VPM& vpm, const VIM& vim, const FIM& fim, const HIM& him,
+                    const std::vector<Face_basis>& basis, int N)
+    : tm(tm), vpm(vpm), vim(vim), fim(fim), him(him), basis(basis), N(N)
+  {
+    theta = vertex_tangent_angles(tm, vpm, vim, him, angle_sum);
+    half_cot = half_cotangents(tm, vpm, him);
+  }
+
+  /// The transport of u at source(h) into the basis of the face of index `f`.
+  Complex to_face(halfedge_descriptor h, std::size_t f) const
+  {
+    const Vec3 d = to_vec3(get(vpm, target(h, tm))) - to_vec3(get(vpm, source(h, tm)));
+    return std::polar(1.0, N * (basis[f].angle_of(d) - theta[get(him, h)]));
+  }
+};
+
+/// The numbering of the vertices of the selected faces: fixed (on the border, with
+/// `P.boundary`) or free, the free ones numbered component by component (each a range of
+/// rows), in face order within.
+struct Vertex_numbering
+{
+  std::vector<int> unknown;      ///< per vertex index, its row, or -1
+  std::vector<char> fixed;       ///< per vertex index, fixed along the border (`u_v = 1`)
+  std::vector<std::size_t> rank; ///< per root face, the rank of its component
+  std::vector<int> range;        ///< rows of the c-th component: [range[c], range[c + 1])
+
+  int rows() const { return range.back(); }
+};
+
+/// The `Vertex_numbering` of the vertices of the faces `P.selected`.
+template <class Connection>
+Vertex_numbering number_vertices(const Connection& C, const Vertex_field_problem& P)
+{
+  const auto& tm = C.tm;
+  Vertex_numbering V;
+  V.unknown.assign(num_vertices(tm), -1);
+  V.fixed.assign(num_vertices(tm), 0);
+  V.rank.assign(num_faces(tm), std::size_t(-1));
+  std::vector<std::size_t> seen; // free vertices, in order of first appearance
+  std::vector<std::size_t> count;
+  for(auto f : faces(tm))
+  {
+    const std::size_t i = get(C.fim, f);
+    if(!P.selected[i]) continue;
+    const std::size_t c = P.component[i];
+    if(V.rank[c] == std::size_t(-1)) { V.rank[c] = count.size(); count.push_back(0); }
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+    {
+      const std::size_t iv = get(C.vim, v);
+      if(V.unknown[iv] >= 0 || V.fixed[iv]) continue;
+      if(P.boundary && is_border(v, tm)) { V.fixed[iv] = 1; continue; }
+      V.unknown[iv] = int(V.rank[c]); // its component's rank, for now
+      ++count[V.rank[c]];
+      seen.push_back(iv);
+    }
+  }
+  V.range.assign(count.size() + 1, 0);
+  for(std::size_t c = 0; c < count.size(); ++c) V.range[c + 1] = V.range[c] + int(count[c]);
+  std::vector<int> next(V.range.begin(), V.range.end() - 1);
+  for(std::size_t v : seen) V.unknown[v] = next[std::size_t(V.unknown[v])]++;
+  return V;
+}
+
+/// The energy `E(u)` of `smoothest_vertex_field()` on the free vertices, per row.
+struct Vertex_system
+{
+  std::vector<double> mass;              ///< the vertex area A_v (a third of each face's)
+  std::vector<double> defect;            ///< the angle defect K_v (0 on the border)
+  std::vector<double> coupling;          ///< s_v
+  std::vector<double> alpha;             ///< α_v
+  Eigen::VectorXcd b;                    ///< the right-hand side: alignment and fixed neighbours
+  std::vector<char> driven;              ///< per component rank, whether it has a right-hand side
+  std::vector<Eigen::Triplet<Complex>> T; ///< the lower triangle, off the diagonal
+  std::vector<double> diagonal;          ///< the diagonal of the connection Laplacian and the alignment
+  std::vector<double> curvature;         ///< s_v N K_v
+  double shift = 0;                      ///< c, such that c A_v > s_v N K_v
+};
+
+/// Each selected face's share of the vertex terms of its corners: area, coupling, border, and
+/// alignment `α_v |u_v − q_v|²` (`q_v` the unit mean of the faces' aims in v's tangent space).
+template <class Connection>
+Vertex_system gather_vertex_terms(const Connection& C, const Vertex_field_problem& P, const Vertex_numbering& V)
+{
+  const auto& tm = C.tm;
+  const std::size_t n = std::size_t(V.rows());
+  Vertex_system S;
+  S.mass.assign(n, 0.0);
+  S.defect.assign(n, 2 * CGAL_PI);
+  S.coupling.assign(n, 0.0);
+  S.alpha.assign(n, 0.0);
+  S.b = Eigen::VectorXcd::Zero(Eigen::Index(n));
+  S.driven.assign(V.range.size() - 1, 0);
+  for(auto f : faces(tm))
+  {
+    const std::size_t i = get(C.fim, f);
+    if(!P.selected[i]) continue;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+    {
+      const auto v = source(h, tm);
+      if(V.fixed[get(C.vim, v)]) { S.driven[V.rank[P.component[i]]] = 1; continue; }
+      const std::size_t row = std::size_t(V.unknown[get(C.vim, v)]);
+      S.mass[row] += C.basis[i].area / 3;
+      S.coupling[row] = P.coupling[P.component[i]];
+      if(is_border(v, tm)) S.defect[row] = 0; // border vertices carry no Gaussian curvature
+      if(!P.alpha.empty() && P.alpha[i] > 0)
+      {
+        S.alpha[row] += P.alpha[i] / 3;
+        S.b[Eigen::Index(row)] += P.alpha[i] / 3 * std::conj(C.to_face(h, i)) * P.aim[i]; // q_f in v's tangent space
+        S.driven[V.rank[P.component[i]]] = 1;
+      }
+    }
+  }
+  for(Eigen::Index k = 0; k < Eigen::Index(n); ++k)
+    if(S.alpha[std::size_t(k)] > 0 && std::abs(S.b[k]) > 0) S.b[k] = S.alpha[std::size_t(k)] * S.b[k] / std::abs(S.b[k]); // α_v q_v, |q_v| = 1
+  return S;
+}
+
+/// Adds the connection Laplacian `Σ_ij w_ij |u_j − r_ij u_i|²` of the edges of the selected
+/// faces to `S` (lower triangle, Hermitian); a fixed neighbour moves to the right-hand side.
+template <class Connection>
+void add_connection_laplacian(const Connection& C, const Vertex_field_problem& P, const Vertex_numbering& V,
+                              Vertex_system& S)
+{
+  const auto& tm = C.tm;
+  const auto& him = C.him;
+  S.T.reserve(num_edges(tm) + std::size_t(V.rows()));
+  S.diagonal = S.alpha;
+  for(auto f : faces(tm))
+  {
+    if(!P.selected[get(C.fim, f)]) continue;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+    {
+      const auto o = opposite(h, tm);
+      if(!(is_border(o, tm) || get(him, h) < get(him, o))) continue; // each edge once
+      double w = C.half_cot[get(him, h)] + C.half_cot[get(him, o)]; // (cot α + cot β) / 2
+      if(!(w >= 1e-4)) w = 1e-4;
+      const std::size_t si = get(C.vim, source(h, tm)), sj = get(C.vim, target(h, tm));
+      const Complex r = std::polar(1.0, C.N * (C.theta[get(him, o)] + CGAL_PI - C.theta[get(him, h)])); // u_i → u_j
+      if(V.fixed[si] && V.fixed[sj]) continue;
+      const int i = V.unknown[si], j = V.unknown[sj];
+      if(V.fixed[si]) { S.diagonal[std::size_t(j)] += w; S.b[j] += w * r; continue; }           // u_i = 1
+      if(V.fixed[sj]) { S.diagonal[std::size_t(i)] += w; S.b[i] += w * std::conj(r); continue; } // u_j = 1
+      S.diagonal[std::size_t(i)] += w;
+      S.diagonal[std::size_t(j)] += w;
+      if(j > i) S.T.emplace_back(j, i, -w * r);
+      else S.T.emplace_back(i, j, -w * std::conj(r));
+    }
+  }
+}
+
+/// The curvature term `s_v N K_v` of each free vertex, and the shift c M that keeps `E`
+/// positive definite: c A_v > s N K_v.
+template <class Connection>
+void add_curvature_term(const Connection& C, const Vertex_numbering& V, Vertex_system& S)
+{
+  const auto& tm = C.tm;
+  for(auto v : vertices(tm))
+    if(V.unknown[get(C.vim, v)] >= 0 && !is_border(v, tm)) S.defect[std::size_t(V.unknown[get(C.vim, v)])] -= C.angle_sum[get(C.vim, v)];
+  S.curvature.assign(S.mass.size(), 0.0);
+  for(std::size_t k = 0; k < S.mass.size(); ++k)
+  {
+    S.curvature[k] = S.coupling[k] * C.N * S.defect[k];
+    S.shift = (std::max)(S.shift, S.curvature[k] / S.mass[k]);
+  }
+}
+
+/// `E` as a Hermitian matrix (lower triangle) with the curvature term, regularized by σ M;
+/// `S.T` is consumed.
+inline Complex_matrix vertex_system_matrix(Vertex_system& S)
+{
+  const int n = int(S.mass.size());
+  double total_area = 0;
+  for(double a : S.mass) total_area += a;
+  const double sigma = 1e-6 / total_area; // far below the first non-zero eigenvalue (~ 1/A)
+  for(int k = 0; k < n; ++k)
+    S.T.emplace_back(k, k, S.diagonal[std::size_t(k)] - S.curvature[std::size_t(k)] + sigma * S.mass[std::size_t(k)]);
+  Complex_matrix A(n, n);
+  A.setFromTriplets(S.T.begin(), S.T.end());
+  A.makeCompressed();
+  S.T = {};
+  return A;
+}
+
+/// Factorizes `A + c M` into `solver`. The curvature term can make E indefinite, and a shift
+/// slows the iteration down like (λ1 + c) / (λ2 + c): the smallest shift c of 0, shift/100 and
+/// shift that factorizes, added to `A`.
+inline void factorize_shifted(Complex_matrix& A, const std::vector<double>& mass, double shift, Hermitian_solver& solver)
+{
+  const int n = int(mass.size());
+  double applied = 0;
+  for(const double c : {0.0, shift / 100, shift})
+  {
+    if(c < applied || (c == applied && c > 0)) continue;
+    for(int k = 0; k < n; ++k) A.coeffRef(k, k) += (c - applied) * mass[std::size_t(k)];
+    applied = c;
+    if(solver.factorize(A)) break;
+    if(c == shift) throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
+  }
+}
+
+/// Per selected face not in `P.keep`, `z_f` = the mean of its corners' values `x` (1 at the fixed
+/// ones) in the face basis. Returns, per face, whether its component took the eigenvector.
+template <class Connection>
+std::vector<char> vertex_values_to_faces(const Connection& C, const Vertex_field_problem& P, const Vertex_numbering& V,
+                                         const std::vector<char>& driven, const Eigen::VectorXcd& x,
+                                         std::vector<Complex>& z)
+{
+  const auto& tm = C.tm;
+  std::vector<char> eigen_faces(num_faces(tm), 0);
+  for(auto f : faces(tm))
+  {
+    const std::size_t i = get(C.fim, f);
+    if(!P.selected[i]) continue;
+    eigen_faces[i] = !driven[V.rank[P.component[i]]];
+    if(!P.keep.empty() && P.keep[i]) continue;
+    Complex s = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
+    {
+      const std::size_t iv = get(C.vim, source(h, tm));
+      s += C.to_face(h, i) * (V.fixed[iv] ? Complex(1) : x[V.unknown[iv]]);
+    }
+    if(!std::isfinite(s.real()) || !std::isfinite(s.imag()))
+      throw Numerical_failure("the smoothest-field solve is not finite");
+    z[i] = s;
+  }
+  return eigen_faces;
+}
+
 /// The field on the vertices of the faces `P.selected`, per connected component, minimizing
 /// `E(u) = Σ_ij w_ij |u_j − r_ij u_i|² − Σ_v s_v N K_v |u_v|² + Σ_v α_v |u_v − q_v|²`
 /// (`w_ij` the cotangent weights, at least 1e-4 so that E is positive semi-definite on any mesh;
@@ -209,162 +454,31 @@ std::vector<char> smoothest_vertex_field(const TM& tm, const VPM& vpm, const VIM
                                          bool cholmod, std::vector<Complex>& z,
                                          std::vector<std::pair<std::string, double>>& timings)
 {
-  using Cx = std::complex<double>;
   Stage_clock clock;
-  const std::size_t nv = num_vertices(tm), nf = num_faces(tm);
-  std::vector<char> eigen_faces(nf, 0);
-  std::vector<double> angle_sum;
-  const std::vector<double> theta = vertex_tangent_angles(tm, vpm, vim, him, angle_sum);
-  const std::vector<double> half_cot = half_cotangents(tm, vpm, him);
-  auto to_face = [&](typename boost::graph_traits<TM>::halfedge_descriptor h, std::size_t f) { // u at source(h) → face f
-    const Vec3 d = to_vec3(get(vpm, target(h, tm))) - to_vec3(get(vpm, source(h, tm)));
-    return std::polar(1.0, N * (basis[f].angle_of(d) - theta[get(him, h)]));
-  };
-
-  // Fixed vertices (on the border, with P.boundary) and the free ones, numbered component by
-  // component (each a range of rows), in face order within.
-  std::vector<int> unknown(nv, -1);
-  std::vector<char> fixed(nv, 0);
-  std::vector<std::size_t> seen;           // free vertices, in order of first appearance
-  std::vector<std::size_t> rank(nf, std::size_t(-1)), count;
-  for(auto f : faces(tm))
-  {
-    const std::size_t i = get(fim, f);
-    if(!P.selected[i]) continue;
-    const std::size_t c = P.component[i];
-    if(rank[c] == std::size_t(-1)) { rank[c] = count.size(); count.push_back(0); }
-    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
-    {
-      const std::size_t iv = get(vim, v);
-      if(unknown[iv] >= 0 || fixed[iv]) continue;
-      if(P.boundary && is_border(v, tm)) { fixed[iv] = 1; continue; }
-      unknown[iv] = int(rank[c]); // its component's rank, for now
-      ++count[rank[c]];
-      seen.push_back(iv);
-    }
-  }
-  std::vector<int> range(count.size() + 1, 0); // rows of the c-th component: [range[c], range[c + 1])
-  for(std::size_t c = 0; c < count.size(); ++c) range[c + 1] = range[c] + int(count[c]);
-  const int n = range.back();
-  {
-    std::vector<int> next(range.begin(), range.end() - 1);
-    for(std::size_t v : seen) unknown[v] = next[std::size_t(unknown[v])]++;
-  }
-  std::vector<double> mass(std::size_t(n), 0.0), defect(std::size_t(n), 2 * CGAL_PI), coupling(std::size_t(n), 0.0);
-  std::vector<double> alpha(std::size_t(n), 0.0);
-  Eigen::VectorXcd b = Eigen::VectorXcd::Zero(n); // the right-hand side: alignment and fixed neighbours
-  std::vector<char> driven(count.size(), 0);
-  for(auto f : faces(tm))
-  {
-    const std::size_t i = get(fim, f);
-    if(!P.selected[i]) continue;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-    {
-      const auto v = source(h, tm);
-      if(fixed[get(vim, v)]) { driven[rank[P.component[i]]] = 1; continue; }
-      const std::size_t row = std::size_t(unknown[get(vim, v)]);
-      mass[row] += basis[i].area / 3;
-      coupling[row] = P.coupling[P.component[i]];
-      if(is_border(v, tm)) defect[row] = 0; // border vertices carry no Gaussian curvature
-      if(!P.alpha.empty() && P.alpha[i] > 0)
-      {
-        alpha[row] += P.alpha[i] / 3;
-        b[Eigen::Index(row)] += P.alpha[i] / 3 * std::conj(to_face(h, i)) * P.aim[i]; // q_f in v's tangent space
-        driven[rank[P.component[i]]] = 1;
-      }
-    }
-  }
-  for(int k = 0; k < n; ++k)
-    if(alpha[std::size_t(k)] > 0 && std::abs(b[k]) > 0) b[k] = alpha[std::size_t(k)] * b[k] / std::abs(b[k]); // α_v q_v, |q_v| = 1
-
-  // E as a Hermitian matrix (lower triangle), with the curvature term and the shift c M that
-  // keeps it positive definite: c A_v > s N K_v.
-  std::vector<Eigen::Triplet<Cx>> T;
-  T.reserve(num_edges(tm) + std::size_t(n));
-  std::vector<double> diagonal(alpha);
-  for(auto f : faces(tm))
-  {
-    if(!P.selected[get(fim, f)]) continue;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-    {
-      const auto o = opposite(h, tm);
-      if(!(is_border(o, tm) || get(him, h) < get(him, o))) continue; // each edge once
-      double w = half_cot[get(him, h)] + half_cot[get(him, o)]; // (cot α + cot β) / 2
-      if(!(w >= 1e-4)) w = 1e-4;
-      const std::size_t si = get(vim, source(h, tm)), sj = get(vim, target(h, tm));
-      const Cx r = std::polar(1.0, N * (theta[get(him, o)] + CGAL_PI - theta[get(him, h)])); // u_i → u_j
-      if(fixed[si] && fixed[sj]) continue;
-      const int i = unknown[si], j = unknown[sj];
-      if(fixed[si]) { diagonal[std::size_t(j)] += w; b[j] += w * r; continue; }           // u_i = 1
-      if(fixed[sj]) { diagonal[std::size_t(i)] += w; b[i] += w * std::conj(r); continue; } // u_j = 1
-      diagonal[std::size_t(i)] += w;
-      diagonal[std::size_t(j)] += w;
-      if(j > i) T.emplace_back(j, i, -w * r);
-      else T.emplace_back(i, j, -w * std::conj(r));
-    }
-  }
-  for(auto v : vertices(tm))
-    if(unknown[get(vim, v)] >= 0 && !is_border(v, tm)) defect[std::size_t(unknown[get(vim, v)])] -= angle_sum[get(vim, v)];
-  double total_area = 0, shift = 0;
-  for(double a : mass) total_area += a;
-  std::vector<double> curvature(std::size_t(n), 0.0);
-  for(std::size_t k = 0; k < std::size_t(n); ++k)
-  {
-    curvature[k] = coupling[k] * N * defect[k];
-    shift = (std::max)(shift, curvature[k] / mass[k]);
-  }
+  const Vertex_connection<TM, VPM, VIM, FIM, HIM> C(tm, vpm, vim, fim, him, basis, N);
+  const Vertex_numbering V = number_vertices(C, P);
+  Vertex_system S = gather_vertex_terms(C, P, V);
+  add_connection_laplacian(C, P, V, S);
+  add_curvature_term(C, V, S);
+  const int n = V.rows();
   Eigen::VectorXcd x = Eigen::VectorXcd::Zero(n);
   if(n > 0)
   {
-    const double sigma = 1e-6 / total_area; // far below the first non-zero eigenvalue (~ 1/A)
-    for(int k = 0; k < n; ++k)
-      T.emplace_back(k, k, diagonal[std::size_t(k)] - curvature[std::size_t(k)] + sigma * mass[std::size_t(k)]);
-    Complex_matrix A(n, n);
-    A.setFromTriplets(T.begin(), T.end());
-    A.makeCompressed();
-    T = {};
+    Complex_matrix A = vertex_system_matrix(S);
     timings.emplace_back("vertex_system", clock.lap());
-    // The curvature term can make E indefinite, and a shift slows the iteration down like
-    // (λ1 + c) / (λ2 + c): the smallest shift of 0, c/100 and c that factorizes.
     Hermitian_solver solver(cholmod);
-    double applied = 0;
-    for(const double c : {0.0, shift / 100, shift})
-    {
-      if(c < applied || (c == applied && c > 0)) continue;
-      for(int k = 0; k < n; ++k) A.coeffRef(k, k) += (c - applied) * mass[std::size_t(k)];
-      applied = c;
-      if(solver.factorize(A)) break;
-      if(c == shift) throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
-    }
+    factorize_shifted(A, S.mass, S.shift, solver);
     timings.emplace_back("vertex_factorization", clock.lap());
-    if(std::any_of(driven.begin(), driven.end(), [](char c) { return c != 0; }))
+    if(std::any_of(S.driven.begin(), S.driven.end(), [](char c) { return c != 0; }))
     {
-      x = solver.solve(b); // 0 on the undriven components, whose right-hand side is 0
+      x = solver.solve(S.b); // 0 on the undriven components, whose right-hand side is 0
       if(!x.allFinite()) throw Numerical_failure("the smoothest-field solve is not finite");
       timings.emplace_back("vertex_solve", clock.lap());
     }
-    smallest_eigenvectors(tm, vpm, vim, unknown, range, driven, A, solver, mass, x);
+    smallest_eigenvectors(tm, vpm, vim, V.unknown, V.range, S.driven, A, solver, S.mass, x);
     timings.emplace_back("eigenvector", clock.lap());
   }
-
-  // per face: the mean of its corners' values in the face basis
-  for(auto f : faces(tm))
-  {
-    const std::size_t i = get(fim, f);
-    if(!P.selected[i]) continue;
-    eigen_faces[i] = !driven[rank[P.component[i]]];
-    if(!P.keep.empty() && P.keep[i]) continue;
-    Cx s = 0;
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
-    {
-      const std::size_t iv = get(vim, source(h, tm));
-      s += to_face(h, i) * (fixed[iv] ? Cx(1) : x[unknown[iv]]);
-    }
-    if(!std::isfinite(s.real()) || !std::isfinite(s.imag()))
-      throw Numerical_failure("the smoothest-field solve is not finite");
-    z[i] = s;
-  }
-  return eigen_faces;
+  return vertex_values_to_faces(C, P, V, S.driven, x, z);
 }
 
 } // namespace internal

@@ -32,7 +32,7 @@
 namespace CGAL {
 namespace Quad_cover {
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// What `repair_polygon_soup_into_triangle_mesh()` changed, by kind, and where each vertex of
 /// the repaired mesh comes from.
 struct Mesh_repair_report
@@ -245,14 +245,15 @@ void copy_repaired_mesh(const CGAL::Surface_mesh<Point>& W, const Input_points<P
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverIO
 /// Repairs the polygon soup (`points`, `polygons`) into the triangle mesh `pm`, with CGAL's
 /// Polygon Mesh Processing functions in this order:
 /// 1. on the soup: `merge_duplicate_points_in_polygon_soup()` (exactly equal points), repeated
-///    consecutive corners removed and polygons of fewer than 3 corners dropped,
-///    `merge_duplicate_polygons_in_polygon_soup()`, `remove_isolated_points_in_polygon_soup()`,
-///    `repair_polygon_soup()` (pinched polygons), `orient_polygon_soup()` (orients each
-///    component, cuts non-manifold edges and vertices apart by duplicating points);
+///    consecutive corners removed, polygons of fewer than 3 corners dropped and pinched polygons
+///    (through a corner twice) split into their loops, `merge_duplicate_polygons_in_polygon_soup()`,
+///    `remove_isolated_points_in_polygon_soup()`, `repair_polygon_soup()` (whatever the steps
+///    before left), `orient_polygon_soup()` (orients each component, cuts non-manifold edges and
+///    vertices apart by duplicating points);
 /// 2. `polygon_soup_to_polygon_mesh()`, then on the mesh: `triangulate_faces()`,
 ///    `stitch_borders()`, `remove_degenerate_faces()`, `duplicate_non_manifold_vertices()`,
 ///    `remove_isolated_vertices()`.
@@ -260,11 +261,18 @@ void copy_repaired_mesh(const CGAL::Surface_mesh<Point>& W, const Input_points<P
 /// Every step is counted in the returned report. The geometry is not otherwise changed:
 /// slivers (almost degenerate faces) are kept, and no hole is filled. A soup that is already
 /// a valid triangle mesh comes out with the same vertices and faces in the same order.
+///
+/// \tparam Point a 3D point type (`Kernel::Point_3`); the vertex points of `pm` are assigned from it
 /// \tparam PolygonMesh a model of `MutableFaceGraph`, default constructible and move assignable
+///
+/// \param points the points of the soup
+/// \param polygons the polygons of the soup, each as indices into `points`
+/// \param pm receives the repaired mesh; its previous content is replaced
+/// \returns what the repair changed, and the input point of each vertex of `pm`
 /// \throws Invalid_input if a point used by a polygon has a non-finite coordinate, a polygon
 ///         names a point that does not exist, nothing is left after the repair, or a step fails
-///         (a face that cannot be triangulated, a degeneracy that cannot be removed); `pm` is
-///         then unchanged.
+///         (a face that cannot be triangulated, a degeneracy that cannot be removed, polygons
+///         that cannot be oriented into a 2-manifold surface); `pm` is then unchanged
 template <class Point, class PolygonMesh>
 Mesh_repair_report repair_polygon_soup_into_triangle_mesh(std::vector<Point> points,
                                                           std::vector<std::vector<std::size_t>> polygons,

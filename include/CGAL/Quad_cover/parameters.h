@@ -260,9 +260,14 @@ inline Option<int, internal_np::tessellation_level_t> tessellation_level(int k)
 { return Option<int, internal_np::tessellation_level_t>(k); }
 
 /// \ingroup PkgQuadCoverNamedParameters
-/// The size of the image in pixels, width and height (each 1 to 16384). `render_png()`:
-/// default 800 × 600; `write_texture_svg()`: the width of the drawing (default 1000; the height
-/// follows from the aspect ratio of the texture domain) and a maximal height (default 1000).
+/// The size of the image, width and height (each 1 to 16384).
+/// - `render_png()`: the width and height of the image in pixels (default 800 × 600). With the
+///   supersampling it makes at most 2^27 samples: the default supersampling drops to 1 to fit,
+///   and a size (with the supersampling given) that still does not fit is refused.
+/// - `write_texture_svg()`: the largest width and height of the drawing, in SVG user units
+///   (default 1000 × 1000). The texture domain, with a margin of 2 %, is scaled to fit this box
+///   keeping its aspect ratio, so that it reaches one of the two; `Texture_svg_report::width`
+///   and `Texture_svg_report::height` give the drawing's size.
 inline Option<std::array<int, 2>, internal_np::image_size_t> image_size(int width, int height)
 { return Option<std::array<int, 2>, internal_np::image_size_t>(std::array<int, 2>{{width, height}}); }
 

@@ -174,9 +174,8 @@ inline Vertex_field_problem vertex_field_problem(const Dual_components& K, const
 
 } // namespace internal
 
-/// \ingroup PkgQuadCoverRef
-/// The smoothest frame field (`--field smooth[:ALIGN_WEIGHT]` of the command-line tool), after
-/// Knöppel et al. 2013. Each face carries `z_f = e^{iNθ_f}`, `θ_f` the angle of `K0` in the face
+/// \ingroup PkgQuadCoverFrameFields
+/// The smoothest frame field, after Knöppel et al. 2013. Each face carries `z_f = e^{iNθ_f}`, `θ_f` the angle of `K0` in the face
 /// basis, and the field minimizes the discrete Dirichlet energy
 /// `E_smooth(z) = Σ_e w_e |z_j − e^{iNκ_ij} z_i|²` (see `smoothness_energy()`):
 /// - per connected component without constraints, the globally smoothest field (paper §4) in its
@@ -213,17 +212,100 @@ inline Vertex_field_problem vertex_field_problem(const Dual_components& K, const
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`
 /// \tparam FaceFrameMap a `WritablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+///
 /// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
 /// \param frames receives the frame of each face
-/// \param np `vertex_point_map`, `geom_traits`, `vertex_index_map`, `face_index_map`,
-///        `halfedge_index_map`, `parameters::symmetry_order()` (default 4),
-///        `parameters::linear_solver()`, `parameters::alignment_weight()` (default 0), `parameters::boundary_alignment()`
-///        (default `false`), `parameters::face_constraint_map()`, `parameters::curvature_coupling()`
-///        (default: 1 on closed components of genus 1, else 0)
-/// \returns the symmetry order (no face is filled)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::symmetry_order}
+///     \cgalParamDescription{the symmetry order `N` of the field, written into every frame
+///                           (`Frame::symmetry_order`) and into the report}
+///     \cgalParamType{`int`: 1, 2 or 4}
+///     \cgalParamDefault{4, a cross field}
+///     \cgalParamExtra{the alignment with the principal curvature directions needs 2 or 4}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::linear_solver}
+///     \cgalParamDescription{the sparse solver of the vertex and face systems}
+///     \cgalParamType{`Linear_solver`}
+///     \cgalParamDefault{`Linear_solver::automatic`: CHOLMOD when the package was built with it,
+///                       else Eigen}
+///     \cgalParamExtra{`Linear_solver::cholmod` without SuiteSparse is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::alignment_weight}
+///     \cgalParamDescription{the weight `w` of the soft alignment with the principal curvature
+///                           directions (see `Quad_cover::parameters::alignment_weight()`)}
+///     \cgalParamType{`double`, finite and `≥ 0`}
+///     \cgalParamDefault{0, no alignment}
+///     \cgalParamExtra{a negative or non-finite `w`, and `w > 0` with symmetry order 1 (principal
+///                     directions have no orientation), are refused (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::boundary_alignment}
+///     \cgalParamDescription{whether the faces with a border edge keep the direction of their
+///                           longest border edge exactly}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::face_constraint_map}
+///     \cgalParamDescription{the hard constraints: a face whose vector is not zero keeps `K0` along
+///                           its projection to the face; a zero vector leaves the face free}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `Kernel::Vector_3` as value type}
+///     \cgalParamDefault{no constrained face}
+///     \cgalParamExtra{it overrides `Quad_cover::parameters::boundary_alignment` on the faces it
+///                     constrains; a vector that is not finite or normal to its face is refused
+///                     (`Invalid_input` naming the face)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::curvature_coupling}
+///     \cgalParamDescription{the parameter `s` of Knöppel et al.'s energy family (see
+///                           `Quad_cover::parameters::curvature_coupling()`)}
+///     \cgalParamType{`double` in [−1, 1]}
+///     \cgalParamDefault{1 on the closed components of genus 1, 0 (the smoothest field) on the
+///                       others}
+///     \cgalParamExtra{a value outside [−1, 1] is refused (`Invalid_input`)}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the report (the symmetry order, no filled face)
 /// \throws Invalid_input if the mesh is invalid, the weight is negative or not finite, `s` is not
-///         in [−1, 1], alignment
-///         is asked with symmetry order 1, or a constraint vector is not finite or normal to its face
+///         in [−1, 1], alignment is asked with symmetry order 1, or a constraint vector is not
+///         finite or normal to its face
 /// \throws Numerical_failure if the sparse factorization fails
 template <class TriangleMesh, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -291,19 +373,72 @@ Frame_field_report smoothest_frame_field(const TriangleMesh& tm, FaceFrameMap fr
   return report;
 }
 
-/// \ingroup PkgQuadCoverRef
+/// \ingroup PkgQuadCoverFrameFields
 /// The smoothness energy `E_smooth = Σ_e w_e |z_j − e^{iNκ_ij} z_i|²` of a frame field, with
 /// `z_f = e^{iNθ_f}` the unit `N`-th power of `K0` in the face basis, `κ_ij` the transport
 /// angle across the edge (DESIGN §1) and `w_e = ℓ_e / (|c_i − m_e| + |m_e − c_j|)` (`ℓ_e` the
 /// edge length, `m_e` its midpoint, `c` the face centroids). It is 0 for a parallel field and
 /// does not change with the mesh's scale; fields of the same `N` on one mesh compare by it.
 ///
-/// \param tm the mesh, a triangle mesh
-/// \param frames the field (only `K0` is read)
-/// \param np `vertex_point_map`, `geom_traits`, `face_index_map`, `halfedge_index_map`,
-///        `parameters::symmetry_order()` (default: the frames' own, see `compute_period_jumps()`)
-/// \throws Invalid_input if the mesh is invalid, a vector `K0` is zero, not finite or
-///         normal to its face, or the symmetry order is not the field's (see there)
+/// \tparam TriangleMesh a model of `FaceListGraph`
+/// \tparam FaceFrameMap a `ReadablePropertyMap` from faces to `Frame<Kernel::Vector_3>`
+///
+/// \param tm the mesh, a triangle mesh (see `Invalid_input` for what is rejected)
+/// \param frames the field (only `K0` and `Frame::symmetry_order` are read)
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `Kernel::Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///     \cgalParamExtra{its `Collinear_3` decides which faces are degenerate, exactly with
+///                     `CGAL::Exact_predicates_inexact_constructions_kernel`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index
+///                           between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name vertices by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{halfedge_index_map}
+///     \cgalParamDescription{a property map associating to each halfedge of `tm` a unique index
+///                           between `0` and `num_halfedges(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `halfedge_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index
+///                           between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and
+///                    `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{error messages name faces by this index}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::symmetry_order}
+///     \cgalParamDescription{the symmetry order `N` the field is read with}
+///     \cgalParamType{`int`: 1, 2 or 4}
+///     \cgalParamDefault{the order the frames carry (`Frame::symmetry_order`, written by the
+///                       builders)}
+///     \cgalParamExtra{only a multiple of the frames' order is accepted (a vector field may be read
+///                     as a line or cross field, a cross field never as a vector field), else
+///                     `Invalid_input`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the energy `E_smooth`
+/// \throws Invalid_input if the mesh is invalid, the frames do not all carry the same symmetry
+///         order, the symmetry order is not a multiple of theirs, or a vector `K0` is zero, not
+///         finite or normal to its face
 template <class TriangleMesh, class FaceFrameMap,
           class NamedParameters = CGAL::parameters::Default_named_parameters>
 double smoothness_energy(const TriangleMesh& tm, const FaceFrameMap& frames,

@@ -97,9 +97,8 @@ public:
   Cholmod_factor& operator=(const Cholmod_factor&) = delete;
 
   // A fill-reducing order of the lower triangle `H`: AMD. (CHOLMOD's default analysis also tries
-  // METIS on large systems; on the QuadCover system of a million-face mesh that cost more time
-  // in the ordering than it saved in the factorization: 12-14 s against 9 s in all, for 12 %
-  // less memory.)
+  // METIS on large systems; on the QuadCover system the ordering then costs more time than it
+  // saves in the factorization; the manual's performance section has the figures.)
   std::vector<int> ordering(Sparse_matrix& H) override
   {
     cholmod_sparse A = view(H);

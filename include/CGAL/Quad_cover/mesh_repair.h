@@ -1,4 +1,12 @@
+// Copyright (c) 2026 The CGAL Quad_cover package authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Quad_cover package: QuadCover parameterization with
+// singularities of positive integral index, for CGAL.
+//
 // SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The CGAL Quad_cover package authors
 #ifndef CGAL_QUAD_COVER_MESH_REPAIR_H
 #define CGAL_QUAD_COVER_MESH_REPAIR_H
 

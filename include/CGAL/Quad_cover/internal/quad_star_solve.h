@@ -1,4 +1,12 @@
+// Copyright (c) 2026 The CGAL Quad_cover package authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Quad_cover package: QuadCover parameterization with
+// singularities of positive integral index, for CGAL.
+//
 // SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The CGAL Quad_cover package authors
 #ifndef CGAL_QUAD_COVER_INTERNAL_QUAD_STAR_SOLVE_H
 #define CGAL_QUAD_COVER_INTERNAL_QUAD_STAR_SOLVE_H
 
@@ -463,33 +471,37 @@ void solve_cut_open(S& sol, const FrameMap& frames, const std::vector<double>& u
   report_on_input(sol, C, solver);
 }
 
-// Everything except touching an output mesh. Throws before any output is written.
-template <class TM, class FrameMap, class NP>
-auto solve_with_quad_stars(const TM& tm, const FrameMap& frames, const NP& np)
+// Step 1 (Algorithm 1, lines 1-2): the index of every vertex on the input, which also
+// validates the mesh, and the working copy of the input in normalized points, carrying the
+// residual rotations ε (see frame_rotations()).
+template <class TM>
+struct Input_analysis
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using Point = CGAL::Epick::Point_3;
-  Stage_clock clock;
-  Quad_star_solution<TM, Point> sol;
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm));
+  std::vector<int> jump; // the period jumps, by halfedge index
+  std::vector<Singularity<typename boost::graph_traits<TM>::vertex_descriptor>> singularities;
+  std::vector<double> user_weight; // parameters::face_weight_map(), by face index
+};
+
+template <class S, class TM, class FrameMap, class NP>
+Input_analysis<TM> analyze_input(S& sol, const TM& tm, const FrameMap& frames, const NP& np)
+{
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, tm));
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
-
-  // 1. Index of every vertex on the input (Algorithm 1, lines 1-2). This also validates the mesh.
-  std::vector<int> jump(num_halfedges(tm), 0);
-  const auto jump_map = boost::make_iterator_property_map(jump.begin(), him);
-  compute_period_jumps(tm, frames, jump_map, np);
+  Input_analysis<TM> A;
+  A.jump.assign(num_halfedges(tm), 0);
+  const auto jump_map = boost::make_iterator_property_map(A.jump.begin(), him);
+  compute_period_jumps(tm, frames, jump_map, np); // checks the mesh, once for all stages
   const auto checked = parameters::combine(np, CGAL::Named_function_parameters<bool, internal_np::mesh_checked_t>(true));
-  const auto input_singularities = compute_singularities(tm, jump_map, checked);
-  const std::vector<double> user_weight = face_weights(tm, fim, np);
+  A.singularities = compute_singularities(tm, jump_map, checked);
+  A.user_weight = face_weights(tm, fim, np);
   const auto normalized = normalized_point_map(tm, vpm); // see normalized_points.h
   sol.centre = normalized.centre;
   sol.length_exponent = normalized.exponent;
   std::vector<double> residual = frame_rotations(tm, normalized, [&](auto f) { return get(frames, f); }, fim, him);
-  for(std::size_t h = 0; h < residual.size(); ++h) residual[h] -= jump[h];
-  const double analysis_time = clock.lap();
+  for(std::size_t h = 0; h < residual.size(); ++h) residual[h] -= A.jump[h];
 
   sol.vertex.resize(num_vertices(tm));
   sol.face.resize(num_faces(tm));
@@ -498,14 +510,22 @@ auto solve_with_quad_stars(const TM& tm, const FrameMap& frames, const NP& np)
   for(auto f : faces(tm)) sol.face[get(fim, f)] = f;
   for(auto h : halfedges(tm)) sol.halfedge[get(him, h)] = h;
   make_working_mesh(sol, tm, normalized, vim, him, residual);
+  return A;
+}
 
-  // 2. The stars to cut open (lines 3-5), in vertex order, refined into clean disks.
+// Step 2 (lines 3-5): the stars of the vertices of positive integral index, in vertex order,
+// refined into clean disks (star_refinement.h), then cut open: p gets one copy p_k per petal.
+template <class S, class Singularities, class VIM, class NP>
+void find_refine_and_cut_stars(S& sol, const Singularities& singularities, const VIM& vim, const NP& np)
+{
+  using W_mesh = typename S::Mesh;
   std::vector<char> singular(sol.vertex.size(), 0);
   std::vector<std::size_t> centers;
-  for(const auto& x : input_singularities)
+  const bool stars = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::positive_index_stars), true);
+  for(const auto& x : singularities)
   {
     singular[get(vim, x.vertex)] = 1;
-    if(x.kind() == Singularity_class::positive_integer && choose_parameter(get_parameter(np, internal_np::positive_index_stars), true))
+    if(stars && x.kind() == Singularity_class::positive_integer)
     {
       centers.push_back(get(vim, x.vertex));
       sol.stars.emplace_back();
@@ -516,33 +536,58 @@ auto solve_with_quad_stars(const TM& tm, const FrameMap& frames, const NP& np)
   std::sort(sol.stars.begin(), sol.stars.end(), [](const Star_layout& a, const Star_layout& b) { return a.center < b.center; });
   std::sort(centers.begin(), centers.end());
   sol.steps = refine_around_stars(sol.W, centers, singular,
-                                  sol.W.template property_map<typename decltype(sol.W)::Face_index, std::size_t>("f:parent").first,
-                                  sol.W.template property_map<typename decltype(sol.W)::Halfedge_index, double>("h:residual").first,
-                                  sol.W.template property_map<typename decltype(sol.W)::Halfedge_index, std::size_t>("h:input").first);
+                                  sol.W.template property_map<typename W_mesh::Face_index, std::size_t>("f:parent").first,
+                                  sol.W.template property_map<typename W_mesh::Halfedge_index, double>("h:residual").first,
+                                  sol.W.template property_map<typename W_mesh::Halfedge_index, std::size_t>("h:input").first);
   sol.working_ids = num_vertices(sol.W);
   collect_stars(sol);
   cut_open(sol);
-  const double refinement_time = clock.lap();
+}
 
-  // 3. The solve of the cut-open mesh (line 8) and the quads' texture coordinates (lines 9-12).
-  solve_cut_open(sol, frames, user_weight, np, bounding_box_diagonal(sol.W));
+// Poincaré–Hopf on the result: the map's singularities and the stars are the input field's,
+// vertex by vertex, and each component's indices sum to its Euler characteristic.
+template <class S, class TM, class FrameMap, class NP>
+void check_indices_on_input(S& sol, const TM& tm, const FrameMap& frames, const Input_analysis<TM>& A, const NP& np)
+{
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, tm));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  const auto him = CGAL::get_initialized_halfedge_index_map(tm, np);
   auto& R = sol.report.parameterization;
-  R.timings.insert(R.timings.begin(), {{"input_analysis", analysis_time}, {"refinement_and_cut", refinement_time}});
-  R.timings.emplace_back("quad_stars", clock.lap());
-  for(const Star_layout& L : sol.stars) sol.report.refined_stars += L.refined;
-  sol.report.refinement_vertices = sol.working_ids - sol.vertex.size();
-
-  // Poincaré–Hopf: the map's singularities and the stars are the input field's, vertex by vertex.
   std::vector<int> quarter(sol.vertex.size(), 0), expected(sol.vertex.size(), 0);
-  for(const auto& x : input_singularities) expected[get(vim, x.vertex)] = x.quarter_index;
+  for(const auto& x : A.singularities) expected[get(vim, x.vertex)] = x.quarter_index;
   for(const auto& x : R.singularities) quarter[get(vim, x.vertex)] = x.quarter_index;
   for(const Star_layout& L : sol.stars) quarter[L.center] = L.quarter_index;
   for(std::size_t v = 0; v < quarter.size(); ++v)
     if(quarter[v] != expected[v])
       throw Numerical_failure("the index of vertex " + std::to_string(v) + " in the map (" + std::to_string(quarter[v] / 4.0) +
                               ") is not the field's (" + std::to_string(expected[v] / 4.0) + ")");
-  R.index_sums = index_sums(tm, vpm, frames, quarter, jump, vim, fim, him);
+  R.index_sums = index_sums(tm, vpm, frames, quarter, A.jump, vim, fim, him);
   check_index_sums(R.index_sums);
+}
+
+// Algorithm 1 up to the output mesh. Throws before any output is written.
+template <class TM, class FrameMap, class NP>
+auto solve_with_quad_stars(const TM& tm, const FrameMap& frames, const NP& np)
+{
+  Stage_clock clock;
+  Quad_star_solution<TM, CGAL::Epick::Point_3> sol;
+  // 1. the index of every vertex, the working copy
+  const Input_analysis<TM> A = analyze_input(sol, tm, frames, np);
+  const double analysis_time = clock.lap();
+  // 2. the stars, refined and cut open
+  find_refine_and_cut_stars(sol, A.singularities, CGAL::get_initialized_vertex_index_map(tm, np), np);
+  const double refinement_time = clock.lap();
+  // 3. the solve of the cut-open mesh (line 8) and the quads' texture coordinates (lines 9-12)
+  solve_cut_open(sol, frames, A.user_weight, np, bounding_box_diagonal(sol.W));
+  auto& R = sol.report.parameterization;
+  R.timings.insert(R.timings.begin(), {{"input_analysis", analysis_time}, {"refinement_and_cut", refinement_time}});
+  R.timings.emplace_back("quad_stars", clock.lap());
+  for(const Star_layout& L : sol.stars) sol.report.refined_stars += L.refined;
+  sol.report.refinement_vertices = sol.working_ids - sol.vertex.size();
+  // 4. what it claims: every index where the field has it
+  check_indices_on_input(sol, tm, frames, A, np);
   return sol;
 }
 

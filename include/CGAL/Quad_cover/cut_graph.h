@@ -390,7 +390,7 @@ Cut_graph_report compute_cut_graph(const TriangleMesh& tm, PeriodJumpMap period_
                                    const NamedParameters& np = CGAL::parameters::default_values())
 {
   using edge_descriptor = typename boost::graph_traits<TriangleMesh>::edge_descriptor;
-  const internal::Mesh_setup<TriangleMesh, NamedParameters> S(tm, np);
+  const internal::Mesh_setup<TriangleMesh, NamedParameters> S(tm, np, false); // lengths only: no face bases
   auto length = boost::make_function_property_map<edge_descriptor>([&](edge_descriptor e) {
     const auto h = halfedge(e, tm);
     return (internal::to_vec3(get(S.vpm, target(h, tm))) - internal::to_vec3(get(S.vpm, source(h, tm)))).norm();

@@ -43,8 +43,9 @@ private:
 };
 
 // The checked mesh with its maps: the normalized points (normalized_points.h), the index maps
-// of `np` (CGAL's, initialized when internal) and the face bases. Constructing it throws
-// Invalid_input for a mesh that is not a valid triangle mesh (check_triangle_mesh()).
+// of `np` (CGAL's, initialized when internal) and, unless a stage needs none, the face bases.
+// Constructing it throws Invalid_input for a mesh that is not a valid triangle mesh
+// (check_triangle_mesh()).
 template <class TM, class NP>
 struct Mesh_setup
 {
@@ -54,9 +55,9 @@ struct Mesh_setup
   typename CGAL::GetInitializedVertexIndexMap<TM, NP>::const_type vim;
   typename CGAL::GetInitializedHalfedgeIndexMap<TM, NP>::const_type him;
   typename CGAL::GetInitializedFaceIndexMap<TM, NP>::const_type fim;
-  std::vector<Face_basis> basis; // by face index
+  std::vector<Face_basis> basis; // by face index (empty without `with_face_bases`)
 
-  Mesh_setup(const TM& tm, const NP& np)
+  Mesh_setup(const TM& tm, const NP& np, bool with_face_bases = true)
     : vpm(normalized_point_map(tm, CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                                       get_const_property_map(CGAL::vertex_point, tm)))),
       vim(CGAL::get_initialized_vertex_index_map(tm, np)),
@@ -65,7 +66,7 @@ struct Mesh_setup
   {
     const GT gt = CGAL::parameters::choose_parameter<GT>(CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits));
     check_triangle_mesh(tm, vpm, gt, np);
-    basis = face_bases(tm, vpm, fim);
+    if(with_face_bases) basis = face_bases(tm, vpm, fim);
   }
 
   const Face_basis& basis_of(typename boost::graph_traits<TM>::face_descriptor f) const { return basis[get(fim, f)]; }

@@ -35,6 +35,8 @@ enum stiffening_rounds_t { stiffening_rounds };
 enum face_weight_map_t { face_weight_map };
 enum positive_index_stars_t { positive_index_stars };
 enum face_origin_map_t { face_origin_map };
+enum vertex_location_map_t { vertex_location_map };
+enum face_cover_map_t { face_cover_map };
 enum confidence_map_t { confidence_map };
 enum alignment_weight_t { alignment_weight };
 enum smoothing_time_t { smoothing_time };
@@ -200,6 +202,24 @@ inline Option<bool, internal_np::positive_index_stars_t> positive_index_stars(bo
 template <class PMap>
 Option<PMap, internal_np::face_origin_map_t> face_origin_map(const PMap& m)
 { return Option<PMap, internal_np::face_origin_map_t>(m); }
+
+/// \ingroup PkgQuadCoverNamedParameters
+/// A writable vertex property map of the quad mesh built by `extract_quad_mesh()`: for each of
+/// its vertices, the face of the parameterized mesh it lies in and its barycentric coordinates
+/// there, as a `std::pair<face_descriptor, std::array<double, 3>>` (the form of
+/// `CGAL::Polygon_mesh_processing::Face_location`; on a degenerate quad, the coordinates refer
+/// to the triangle `(p, a_k, a_{k+1})` it covers, as in `evaluate_uv()`).
+template <class PMap>
+Option<PMap, internal_np::vertex_location_map_t> vertex_location_map(const PMap& m)
+{ return Option<PMap, internal_np::vertex_location_map_t>(m); }
+
+/// \ingroup PkgQuadCoverNamedParameters
+/// A writable face property map of the quad mesh built by `extract_quad_mesh()`: for each of
+/// its faces, the faces of the parameterized mesh that it covers (whose interior it meets), as a
+/// `std::vector<face_descriptor>` in increasing index order.
+template <class PMap>
+Option<PMap, internal_np::face_cover_map_t> face_cover_map(const PMap& m)
+{ return Option<PMap, internal_np::face_cover_map_t>(m); }
 
 /// \ingroup PkgQuadCoverNamedParameters
 /// A writable face property map (value `double`) that receives, from

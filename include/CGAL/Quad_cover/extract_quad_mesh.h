@@ -1,0 +1,510 @@
+// Copyright (c) 2026 The CGAL Quad_cover package authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Quad_cover package: QuadCover parameterization with
+// singularities of positive integral index, for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The CGAL Quad_cover package authors
+#ifndef CGAL_QUAD_COVER_EXTRACT_QUAD_MESH_H
+#define CGAL_QUAD_COVER_EXTRACT_QUAD_MESH_H
+
+/// \file extract_quad_mesh.h
+/// The quad mesh of an integer-grid map: its vertices are the points where `u` and `v` are both
+/// integers, its edges follow the integer iso-lines, through the cut and into the poles of the
+/// degenerate quad stars.
+
+#include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/quad_mesh_assembly.h>
+#include <CGAL/Quad_cover/internal/setup.h>
+#include <CGAL/Quad_cover/parameters.h>
+
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverParameterization
+/// What `extract_quad_mesh()` built.
+struct Quad_mesh_extraction_report
+{
+  std::size_t vertices = 0, faces = 0;
+  std::size_t quads = 0;          ///< faces with four sides
+  std::size_t triangles = 0;      ///< faces with three sides: the poles' fans, and clipped cells at a border
+  std::size_t pole_triangles = 0; ///< the triangles with a pole as a corner
+  std::size_t other_polygons = 0; ///< faces with five or more sides (clipped at a border, or about a vertex that is not an integer point)
+  std::size_t pole_vertices = 0;  ///< one per star: every iso-line that runs into the star's inner loop ends there
+  /// interior vertices by valence (4 is regular: a cone of index ±1/4 gives 3 or 5, a pole its star's period)
+  std::map<std::size_t, std::size_t> interior_valences;
+  std::size_t irregular_vertices = 0; ///< interior vertices whose valence is not 4
+  std::size_t boundary_loops = 0;
+  long euler_characteristic = 0;      ///< `V − E + F` of the quad mesh
+  /// The faces of the parameterized mesh (their positions in its `faces()` range) that no face of
+  /// the quad mesh covers: fold-overs of the map, where the iso-lines do not meet consistently,
+  /// and the parts of faces dropped (see `dropped_polygons`). Empty for a map without fold-overs.
+  std::vector<std::size_t> unextracted_faces;
+  std::size_t folded_faces = 0;     ///< faces of the map whose texture polygon is not strictly convex and positive
+  std::size_t dropped_polygons = 0; ///< cells not output: met an inconsistent iso-line, or not a simple polygon
+  std::size_t split_vertices = 0;   ///< vertices duplicated to keep the output manifold (0 without `unextracted_faces`)
+  /// border loops that no integer iso-line crosses (holes smaller than a cell): the face about
+  /// such a hole is output without it
+  std::size_t border_loops_without_iso_lines = 0;
+  double parameter_area = 0;        ///< the map's area in `(u, v)`: `Σ` over the faces that are not folded
+  double min_quad_angle = 0, max_quad_angle = 0; ///< the extreme corner angles of the quads on the surface, in degrees
+  double seconds = 0;
+  /// whether the whole map was extracted: no face left out, none dropped, no vertex split
+  bool complete() const { return unextracted_faces.empty() && dropped_polygons == 0 && split_vertices == 0; }
+};
+
+namespace internal {
+
+// The point of face f at (u, v) x: the face, its barycentric coordinates in the convention of
+// evaluate_uv() (on a quad, of the triangle (p, a_k, a_{k+1}), from the bilinear map's (s, t)),
+// and the point on the surface.
+struct Surface_location
+{
+  int face = 0;
+  std::array<double, 3> b{{1, 0, 0}};
+  Vec3 point = Vec3::Zero();
+};
+
+inline std::array<double, 2> inverse_bilinear(const std::array<Uv, 4>& Q, const Uv& x)
+{
+  double s = 0.5, t = 0.5;
+  for(int it = 0; it < 40; ++it)
+  {
+    Uv F, Ds, Dt;
+    for(int c = 0; c < 2; ++c)
+    {
+      F[c] = (1 - s) * ((1 - t) * Q[0][c] + t * Q[3][c]) + s * ((1 - t) * Q[1][c] + t * Q[2][c]) - x[c];
+      Ds[c] = (1 - t) * (Q[1][c] - Q[0][c]) + t * (Q[2][c] - Q[3][c]);
+      Dt[c] = (1 - s) * (Q[3][c] - Q[0][c]) + s * (Q[2][c] - Q[1][c]);
+    }
+    const double det = Ds[0] * Dt[1] - Ds[1] * Dt[0];
+    if(det == 0) break;
+    const double ds = (F[0] * Dt[1] - F[1] * Dt[0]) / det, dt = (Ds[0] * F[1] - Ds[1] * F[0]) / det;
+    s = (std::min)(1.0, (std::max)(0.0, s - ds));
+    t = (std::min)(1.0, (std::max)(0.0, t - dt));
+    if(std::abs(ds) + std::abs(dt) < 1e-15) break;
+  }
+  return {{s, t}};
+}
+
+inline Surface_location locate_on_surface(const Integer_grid_map& M, int f, const Uv& x)
+{
+  Surface_location L;
+  L.face = f;
+  std::array<int, 3> v;
+  if(M.quad_inner[f] < 0)
+  {
+    const int h = M.face_halfedge[f];
+    const Uv &c0 = M.uv[M.prev[h]], &c1 = M.uv[h], &c2 = M.uv[M.next[h]];
+    v = {{M.source(h), M.target[h], M.target[M.next[h]]}};
+    const double e1u = c1[0] - c0[0], e1v = c1[1] - c0[1], e2u = c2[0] - c0[0], e2v = c2[1] - c0[1];
+    const double xu = x[0] - c0[0], xv = x[1] - c0[1], det = e1u * e2v - e1v * e2u;
+    double b1 = det != 0 ? (xu * e2v - xv * e2u) / det : 0, b2 = det != 0 ? (e1u * xv - e1v * xu) / det : 0;
+    b1 = (std::max)(0.0, b1);
+    b2 = (std::max)(0.0, b2);
+    const double sum = b1 + b2 > 1 ? b1 + b2 : 1;
+    L.b = {{1 - (b1 + b2) / sum, b1 / sum, b2 / sum}};
+  }
+  else
+  {
+    const int h = M.quad_inner[f];
+    const std::array<Uv, 4> Q{{M.uv[h], M.uv[M.next[h]], M.uv[M.next[M.next[h]]], M.uv[M.prev[h]]}};
+    v = {{M.target[h], M.target[M.next[h]], M.target[M.next[M.next[h]]]}};
+    const auto st = inverse_bilinear(Q, x);
+    L.b = {{1 - st[0], st[0] * (1 - st[1]), st[0] * st[1]}};
+  }
+  for(int i = 0; i < 3; ++i) L.point += L.b[std::size_t(i)] * M.point[std::size_t(v[std::size_t(i)])];
+  return L;
+}
+
+// Where each piece of a traced iso-line runs: (face, fixed axis, line, direction sign, lower
+// end of its unit interval) -> halfedge, for the faces that no iso-line crosses.
+struct Piece_key
+{
+  int face, axis, sign;
+  double line, low;
+  bool operator==(const Piece_key& o) const { return face == o.face && axis == o.axis && sign == o.sign && line == o.line && low == o.low; }
+};
+struct Piece_key_hash
+{
+  std::size_t operator()(const Piece_key& k) const
+  {
+    std::size_t h = std::hash<int>()(k.face * 8 + k.axis * 2 + (k.sign > 0));
+    h ^= std::hash<double>()(k.line) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    h ^= std::hash<double>()(k.low) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+
+// The traces, with what the face covers need: per halfedge the faces it meets, and the pieces.
+struct Traced_iso_lines
+{
+  std::vector<std::pair<int, int>> met; // (halfedge, face of the map): the face is on the line's left, or under it
+  std::unordered_map<Piece_key, int, Piece_key_hash> piece;
+  std::vector<char> crossed; // per face of the map
+};
+
+// For the faces of the map no iso-line crosses: the quad-mesh face about them, through the
+// pieces bounding their cell in a crossed neighbour (-1 where none is found).
+inline std::vector<int> enclosing_faces(const Integer_grid_map& M, const Traced_iso_lines& T, const Quad_mesh_halfedges& Q,
+                                        const std::vector<int>& face_of_halfedge)
+{
+  std::vector<int> result(std::size_t(M.nf), -1);
+  std::vector<char> seen(std::size_t(M.nf), 0);
+  auto lookup = [&](int g, const Uv& lo) {
+    const Piece_key sides[4] = {{g, 1, 1, lo[1], lo[0]}, {g, 0, 1, lo[0] + 1, lo[1]}, {g, 1, -1, lo[1] + 1, lo[0]}, {g, 0, -1, lo[0], lo[1]}};
+    for(const Piece_key& k : sides)
+    {
+      auto it = T.piece.find(k);
+      if(it != T.piece.end() && face_of_halfedge[std::size_t(it->second)] >= 0) return face_of_halfedge[std::size_t(it->second)];
+      Piece_key r = k;
+      r.sign = -k.sign;
+      it = T.piece.find(r);
+      if(it != T.piece.end() && Q.twin[std::size_t(it->second)] >= 0 && face_of_halfedge[std::size_t(Q.twin[std::size_t(it->second)])] >= 0)
+        return face_of_halfedge[std::size_t(Q.twin[std::size_t(it->second)])];
+    }
+    return -1;
+  };
+  for(int f0 = 0; f0 < M.nf; ++f0)
+  {
+    if(seen[std::size_t(f0)] || T.crossed[std::size_t(f0)] || M.folded[std::size_t(f0)]) continue;
+    Uv lo0{{1e300, 1e300}};
+    for(int h = M.face_halfedge[f0], k = 0; k < M.degree(f0); h = M.next[h], ++k)
+      for(int c = 0; c < 2; ++c) lo0[std::size_t(c)] = (std::min)(lo0[std::size_t(c)], std::floor(M.uv[std::size_t(h)][std::size_t(c)]));
+    std::vector<std::pair<int, Uv>> stack{{f0, lo0}}, component;
+    seen[std::size_t(f0)] = 1;
+    int found = -1;
+    while(!stack.empty())
+    {
+      const auto [f, lo] = stack.back();
+      stack.pop_back();
+      component.emplace_back(f, lo);
+      for(int h = M.face_halfedge[f], k = 0; k < M.degree(f); h = M.next[h], ++k)
+      {
+        const int o = M.opposite[h];
+        if(M.is_border(o)) continue;
+        const int g = M.face[o];
+        const Grid_transition& X = M.transition[h];
+        Uv glo{{1e300, 1e300}};
+        for(const Uv& c : {lo, Uv{{lo[0] + 1, lo[1]}}, Uv{{lo[0], lo[1] + 1}}, Uv{{lo[0] + 1, lo[1] + 1}}})
+        {
+          const Uv y = transform_uv(X, c);
+          glo = {{(std::min)(glo[0], y[0]), (std::min)(glo[1], y[1])}};
+        }
+        if(T.crossed[std::size_t(g)]) { if(found < 0) found = lookup(g, glo); }
+        else if(!seen[std::size_t(g)] && !M.folded[std::size_t(g)])
+        {
+          seen[std::size_t(g)] = 1;
+          stack.emplace_back(g, glo);
+        }
+      }
+    }
+    for(const auto& c : component) result[std::size_t(c.first)] = found;
+  }
+  return result;
+}
+
+inline double uv_area(const Integer_grid_map& M, int f)
+{
+  double a = 0;
+  const int h0 = M.face_halfedge[f];
+  int h = h0;
+  do
+  {
+    const Uv &p = M.source_uv(h), &q = M.uv[h];
+    a += p[0] * q[1] - p[1] * q[0];
+    h = M.next[h];
+  } while(h != h0);
+  return a / 2;
+}
+
+// The counts, valences, Euler characteristic, boundary loops and quad angles of the output;
+// is_pole[i]: whether the i-th vertex (in vertices() order) is a pole.
+template <class QuadMesh>
+void summarize_quad_mesh(const QuadMesh& qm, const std::vector<char>& is_pole, Quad_mesh_extraction_report& R)
+{
+  using q_vertex = typename boost::graph_traits<QuadMesh>::vertex_descriptor;
+  using q_halfedge = typename boost::graph_traits<QuadMesh>::halfedge_descriptor;
+  const auto vpm = get(CGAL::vertex_point, qm);
+  const auto vim = CGAL::get_initialized_vertex_index_map(qm);
+  const auto him = CGAL::get_initialized_halfedge_index_map(qm);
+  std::vector<char> pole(num_vertices(qm), 0);
+  std::size_t i = 0;
+  for(q_vertex v : vertices(qm)) pole[get(vim, v)] = i < is_pole.size() && is_pole[i++];
+  R.vertices = num_vertices(qm);
+  R.faces = num_faces(qm);
+  R.euler_characteristic = long(num_vertices(qm)) - long(num_edges(qm)) + long(num_faces(qm));
+  R.min_quad_angle = 360;
+  R.max_quad_angle = 0;
+  for(auto f : faces(qm))
+  {
+    std::vector<q_halfedge> hs;
+    for(q_halfedge h : CGAL::halfedges_around_face(halfedge(f, qm), qm)) hs.push_back(h);
+    if(hs.size() == 3)
+    {
+      ++R.triangles;
+      for(q_halfedge h : hs) if(pole[get(vim, target(h, qm))]) { ++R.pole_triangles; break; }
+    }
+    else if(hs.size() == 4)
+    {
+      ++R.quads;
+      for(q_halfedge h : hs)
+      {
+        const Vec3 a = to_vec3(get(vpm, source(h, qm))), b = to_vec3(get(vpm, target(h, qm))), c = to_vec3(get(vpm, target(next(h, qm), qm)));
+        const Vec3 x = a - b, y = c - b;
+        const double angle = std::atan2(x.cross(y).norm(), x.dot(y)) * 180 / CGAL_PI;
+        R.min_quad_angle = (std::min)(R.min_quad_angle, angle);
+        R.max_quad_angle = (std::max)(R.max_quad_angle, angle);
+      }
+    }
+    else ++R.other_polygons;
+  }
+  if(R.quads == 0) R.min_quad_angle = R.max_quad_angle = 0;
+  for(q_vertex v : vertices(qm))
+  {
+    if(CGAL::is_border(v, qm)) continue;
+    std::size_t valence = 0;
+    for(q_halfedge h : CGAL::halfedges_around_target(halfedge(v, qm), qm)) { (void)h; ++valence; }
+    ++R.interior_valences[valence];
+    if(valence != 4) ++R.irregular_vertices;
+  }
+  std::vector<char> seen(num_halfedges(qm), 0);
+  for(q_halfedge h : halfedges(qm))
+  {
+    if(!CGAL::is_border(h, qm) || seen[get(him, h)]) continue;
+    ++R.boundary_loops;
+    for(q_halfedge g : CGAL::halfedges_around_face(h, qm)) seen[get(him, g)] = 1;
+  }
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadCoverParameterization
+/// Builds the quad mesh of an integer-grid map: its vertices are the points where `u` and `v`
+/// are both integers, its edges follow the integer iso-lines of the map, and its faces are the
+/// cells between them.
+///
+/// - The map is the one `parameterize_with_quad_stars()` writes (triangles linear, degenerate
+///   quads bilinear; or `parameterize()`'s, triangles only), after rounding and with
+///   `parameters::integer_singularities(true)`: across every edge the two sides differ by a
+///   rotation by a multiple of 90° and an integral translation, and every cone lies on an integer
+///   point. A map that is not one is refused, naming the edge or the cone.
+/// - Iso-lines are traced across the cut with the transitions `J^r (u, v) + d`, so the quad mesh
+///   has no seam. A cone of index ±1/4 becomes a vertex of valence 3 or 5.
+/// - At a star of index `+k` the iso-lines that run into the star's inner loop all end at one
+///   vertex, the pole `p`, which gets one triangle per pair of consecutive lines: a fan whose
+///   valence is the star's period (paper fig. 1, right). Every other face of a closed map is a quad.
+/// - Where a point lies (in a face, on an edge, on a vertex) and which way an iso-line leaves it
+///   are decided with exact predicates (the corner coordinates are first made exactly consistent
+///   across the cut, then compared exactly or through CGAL's filtered exact orientation), so that
+///   every tie is decided once, as in QEx (Ebke et al. 2013).
+/// - At a border that is not on an iso-line the quad mesh ends with polygons clipped by it: their
+///   corners on the border are where the iso-lines cross it (the border's own vertices between
+///   them are not kept). A border on an iso-line gives quads.
+/// - A map with fold-overs left is extracted where it is consistent; the faces of the map that
+///   could not be extracted are reported, and the output stays manifold (a vertex is split where
+///   needed).
+///
+/// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point (the corner of `face(h)` at `target(h)`)
+/// \tparam QuadMesh a model of `MutableFaceGraph` with an internal point map (`Surface_mesh` in the examples)
+/// \param pm the parameterized mesh, as written by `parameterize_with_quad_stars()` or `parameterize()`
+/// \param uv its corner texture coordinates
+/// \param quad_mesh receives the quad mesh; it must be empty
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `pm`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::vertex_descriptor` as key type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, pm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `pm` a unique index between `0` and `num_vertices(pm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `pm` a unique index between `0` and `num_faces(pm) - 1`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///     \cgalParamExtra{the indices of `Quad_mesh_extraction_report::unextracted_faces` are these}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::vertex_location_map}
+///     \cgalParamDescription{receives, for each vertex of `quad_mesh`, the face of `pm` it lies in and its barycentric coordinates there}
+///     \cgalParamType{a model of `WritablePropertyMap` with the vertices of `QuadMesh` as key type and
+///                    `std::pair<boost::graph_traits<PolygonMesh>::face_descriptor, std::array<double, 3>>` as value type}
+///     \cgalParamDefault{unused}
+///     \cgalParamExtra{the coordinates follow `evaluate_uv()`: on a degenerate quad they refer to the triangle `(p, a_k, a_{k+1})`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::face_cover_map}
+///     \cgalParamDescription{receives, for each face of `quad_mesh`, the faces of `pm` whose interior it meets}
+///     \cgalParamType{a model of `WritablePropertyMap` with the faces of `QuadMesh` as key type and
+///                    `std::vector<boost::graph_traits<PolygonMesh>::face_descriptor>` as value type}
+///     \cgalParamDefault{unused}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the report
+/// \throws Invalid_input if `pm` is empty or has a face that is neither a triangle nor a
+///         degenerate quad of a star, if the map is not an integer-grid map (naming the edge or
+///         the cone), or if `quad_mesh` is not empty
+template <class PolygonMesh, class UVMap, class QuadMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Quad_mesh_extraction_report extract_quad_mesh(const PolygonMesh& pm, const UVMap& uv, QuadMesh& quad_mesh,
+                                              const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using pm_face = typename boost::graph_traits<PolygonMesh>::face_descriptor;
+  using q_vertex = typename boost::graph_traits<QuadMesh>::vertex_descriptor;
+  using q_face = typename boost::graph_traits<QuadMesh>::face_descriptor;
+  using Point = typename boost::property_traits<typename boost::property_map<QuadMesh, CGAL::vertex_point_t>::type>::value_type;
+  internal::Stage_clock clock;
+  Quad_mesh_extraction_report R;
+  if(num_faces(pm) == 0) throw Invalid_input("extract_quad_mesh(): the mesh has no face");
+  if(num_vertices(quad_mesh) != 0 || num_faces(quad_mesh) != 0)
+    throw Invalid_input("extract_quad_mesh(): the output quad mesh must be empty");
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pm));
+  const internal::Integer_grid_map M = internal::make_integer_grid_map(pm, uv, vpm, np, 1e-6);
+  const internal::Grid_points P = internal::find_grid_points(M);
+
+  // 1. Trace every start of every grid point.
+  internal::Traced_iso_lines T;
+  T.crossed.assign(std::size_t(M.nf), 0);
+  auto trace = [&](int i, int k, int h) {
+    const internal::Grid_start& s = P.point[std::size_t(i)].starts[std::size_t(k)];
+    auto pass = [&](int f, int dir, const internal::Uv& G) {
+      const int fa = internal::fixed_axis(dir), ma = internal::moving_axis(dir), sg = internal::direction_sign(dir);
+      T.piece.emplace(internal::Piece_key{f, fa, sg, G[std::size_t(fa)], sg > 0 ? G[std::size_t(ma)] - 1 : G[std::size_t(ma)]}, h);
+      T.met.emplace_back(h, f);
+      T.crossed[std::size_t(f)] = 1;
+    };
+    auto touch = [&](int f) { T.met.emplace_back(h, f); };
+    return internal::trace_iso_line(M, P, s.face, s.x, s.dir, pass, touch);
+  };
+  const internal::Quad_mesh_halfedges Q = internal::assemble_quad_mesh(M, P, trace);
+
+  // 2. The faces, and what they cover.
+  std::vector<std::vector<int>> loops;
+  std::vector<std::vector<int>> polygons = internal::quad_mesh_faces(Q, R.dropped_polygons, &loops);
+  std::vector<int> face_of_halfedge(Q.from.size(), -1);
+  for(std::size_t f = 0; f < loops.size(); ++f)
+    for(int h : loops[f]) face_of_halfedge[std::size_t(h)] = int(f);
+  std::vector<std::pair<int, int>> cover; // (quad face, face of the map)
+  for(const auto& m : T.met)
+    if(face_of_halfedge[std::size_t(m.first)] >= 0) cover.emplace_back(face_of_halfedge[std::size_t(m.first)], m.second);
+  const std::vector<int> enclosing = internal::enclosing_faces(M, T, Q, face_of_halfedge);
+  for(int f = 0; f < M.nf; ++f)
+    if(enclosing[std::size_t(f)] >= 0) cover.emplace_back(enclosing[std::size_t(f)], f);
+  std::sort(cover.begin(), cover.end());
+  cover.erase(std::unique(cover.begin(), cover.end()), cover.end());
+  std::vector<char> covered(std::size_t(M.nf), 0);
+  for(const auto& c : cover) covered[std::size_t(c.second)] = 1;
+  for(int f = 0; f < M.nf; ++f)
+  {
+    if(!covered[std::size_t(f)]) R.unextracted_faces.push_back(std::size_t(f));
+    R.folded_faces += M.folded[std::size_t(f)] ? 1 : 0;
+  }
+
+  // 3. The vertices on the surface, and the soup.
+  std::vector<int> used(Q.around.size(), -1);
+  std::vector<Point> points;
+  std::vector<internal::Surface_location> where;
+  std::vector<int> point_vertex; // soup point -> vertex of Q
+  for(auto& poly : polygons)
+    for(int& v : poly)
+    {
+      if(used[std::size_t(v)] < 0)
+      {
+        used[std::size_t(v)] = int(points.size());
+        point_vertex.push_back(v);
+        const internal::Grid_point& g = P.point[std::size_t(Q.vertex_point[std::size_t(v)])];
+        internal::Surface_location L = internal::locate_on_surface(M, g.face, g.x);
+        if(g.pole >= 0) L.point = M.pole_point[std::size_t(g.pole)];
+        else if(g.kind == 2) L.point = M.point[std::size_t(g.element)];
+        where.push_back(L);
+        points.emplace_back(L.point[0], L.point[1], L.point[2]);
+      }
+      v = used[std::size_t(v)];
+    }
+  std::vector<std::size_t> origin(points.size());
+  for(std::size_t i = 0; i < origin.size(); ++i) origin[i] = i;
+  std::vector<std::vector<std::size_t>> soup(polygons.size());
+  for(std::size_t f = 0; f < polygons.size(); ++f) soup[f].assign(polygons[f].begin(), polygons[f].end());
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(soup))
+  {
+    struct Visitor : CGAL::Polygon_mesh_processing::Default_orientation_visitor
+    {
+      std::vector<std::size_t>* origin;
+      void duplicated_vertex(std::size_t from, std::size_t to)
+      {
+        if(origin->size() <= to) origin->resize(to + 1);
+        (*origin)[to] = (*origin)[from];
+      }
+    } visitor;
+    visitor.origin = &origin;
+    const std::size_t before = points.size();
+    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, soup, CGAL::parameters::visitor(visitor));
+    R.split_vertices = points.size() - before;
+  }
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup, quad_mesh);
+
+  // 4. The output maps and the report.
+  const pm_face no_face = boost::graph_traits<PolygonMesh>::null_face();
+  std::vector<pm_face> pm_faces(std::size_t(M.nf), no_face);
+  {
+    const auto fim = CGAL::get_initialized_face_index_map(pm, np);
+    for(pm_face f : faces(pm)) pm_faces[get(fim, f)] = f;
+  }
+  auto vloc = choose_parameter(get_parameter(np, internal_np::vertex_location_map),
+                               CGAL::Constant_property_map<q_vertex, std::pair<pm_face, std::array<double, 3>>>());
+  auto fcov = choose_parameter(get_parameter(np, internal_np::face_cover_map), CGAL::Constant_property_map<q_face, std::vector<pm_face>>());
+  std::size_t i = 0;
+  for(q_vertex v : vertices(quad_mesh))
+  {
+    const internal::Surface_location& L = where[origin[i++]];
+    put(vloc, v, std::make_pair(pm_faces[std::size_t(L.face)], L.b));
+  }
+  std::vector<std::size_t> first(polygons.size() + 1, 0); // cover is sorted by quad face
+  for(const auto& c : cover) ++first[std::size_t(c.first) + 1];
+  for(std::size_t f = 0; f < polygons.size(); ++f) first[f + 1] += first[f];
+  i = 0;
+  for(q_face f : faces(quad_mesh))
+  {
+    std::vector<pm_face> c;
+    for(std::size_t k = first[i]; k < first[i + 1]; ++k) c.push_back(pm_faces[std::size_t(cover[k].second)]);
+    put(fcov, f, c);
+    ++i;
+  }
+  std::vector<char> is_pole(points.size(), 0);
+  for(std::size_t k = 0; k < points.size(); ++k)
+    is_pole[k] = P.point[std::size_t(Q.vertex_point[std::size_t(point_vertex[origin[k]])])].pole >= 0;
+  internal::summarize_quad_mesh(quad_mesh, is_pole, R);
+  for(int f = 0; f < M.nf; ++f) if(!M.folded[std::size_t(f)]) R.parameter_area += internal::uv_area(M, f);
+  R.pole_vertices = M.pole_point.size();
+  R.border_loops_without_iso_lines = Q.border_loops_without_points;
+  R.seconds = clock.lap();
+  return R;
+}
+
+} // namespace Quad_cover
+} // namespace CGAL
+
+#endif // CGAL_QUAD_COVER_EXTRACT_QUAD_MESH_H

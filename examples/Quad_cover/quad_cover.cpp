@@ -3,10 +3,10 @@
 // surface), builds a frame field, reports its exact singularity indices, and computes the
 // QuadCover parameterization with the vertices of positive integral index as degenerate quad
 // stars (or, with --classic, without), and writes what was asked for: OBJ, tessellated OBJ, SVG
-// of the texture domain, PNG render. Without arguments it writes all of them for the built-in
+// of the texture domain, PNG render, and the quad mesh extracted from the integer-grid map. Without arguments it writes all of them for the built-in
 // sphere into the folder quad_cover_output. Exit codes: 0 success, 2 bad usage, 3 invalid input,
 // 4 numerical failure, 5 result written but failing a check (flipped triangles, star checks,
-// seams), which stderr and the report name.
+// seams, an incomplete quad mesh), which stderr and the report name.
 #include <CGAL/Quad_cover.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -44,7 +44,8 @@ const char* const usage =
   "                  [--integer-singularities] [--stiffening ROUNDS] [--no-untangle] [--classic]\n"
   "                  [--tessellated FILE.obj] [--tessellation K] [--svg FILE.svg]\n"
   "                  [--png FILE.png] [--view VIEW] [--size WxH] [--texture PATTERN] [--marks] [--edges]\n"
-  "  (no arguments: the built-in sphere's OBJ, tessellated OBJ, PNG, SVG and report into the\n"
+  "                  [--quads FILE.obj|FILE.off] [--quads-png FILE.png]\n"
+  "  (no arguments: the built-in sphere's OBJ, tessellated OBJ, PNG, SVG, quad mesh and report into the\n"
   "  folder quad_cover_output)\n"
   "  MESH             OFF, OBJ, PLY or STL triangle mesh; without it the built-in sphere (--demo) is used\n"
   "  --repair         repair the mesh first (duplicate points merged, degenerate, duplicate and\n"
@@ -87,9 +88,15 @@ const char* const usage =
   "  --texture NAME   checker-grid (default), checker or grid\n"
   "  --marks          mark the singularities in the PNG (red +1, orange other positive, blue negative)\n"
   "  --edges          draw the mesh edges in the PNG\n"
+  "  --quads FILE     extract the quad mesh of the integer-grid map (vertices at the integer points,\n"
+  "                   edges along the integer iso-lines, a fan of triangles at each pole) and write\n"
+  "                   it as OBJ or OFF; turns --integer-singularities on\n"
+  "  --quads-png FILE render the quad mesh with its edges (--view and --size apply); turns\n"
+  "                   --integer-singularities on\n"
   "  --help           this text\n"
   "  exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure, 5 result written but\n"
-  "  failing a check (flipped triangles, quad star checks, seams; listed on stderr and in the report)\n";
+  "  failing a check (flipped triangles, quad star checks, seams, parts of the map left out of the quad\n"
+  "  mesh; listed on stderr and in the report)\n";
 
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
@@ -98,6 +105,7 @@ struct Options
   std::string mesh, demo = "sphere", field, report, out; // field "" : height:z, around:z on the torus
   bool demo_given = false; // --demo, which excludes a mesh
   std::string tessellated, svg, png;
+  std::string quads, quads_png; // the extracted quad mesh (OBJ or OFF) and its render
   int tessellation = 8;
   std::array<int, 2> size{{800, 600}};
   bool view_given = false, marks = false, edges = false;
@@ -122,6 +130,7 @@ void set_default_outputs(Options& o)
   o.tessellated = o.output_folder + "/sphere_tessellated.obj";
   o.svg = o.output_folder + "/sphere_texture.svg";
   o.png = o.output_folder + "/sphere.png";
+  o.quads = o.output_folder + "/sphere_quads.obj";
 }
 
 // Whether `s` is a whole number of 1 to `max_digits` decimal digits (no sign, no space).
@@ -267,6 +276,8 @@ const Option_rule option_rules[] = {
   {"--texture", true, [](Options& o, const std::string& v) { o.texture = parse_texture(v); }},
   {"--marks", false, [](Options& o, const std::string&) { o.marks = true; }},
   {"--edges", false, [](Options& o, const std::string&) { o.edges = true; }},
+  {"--quads", true, [](Options& o, const std::string& v) { o.quads = v; }},
+  {"--quads-png", true, [](Options& o, const std::string& v) { o.quads_png = v; }},
 };
 
 // The arguments in order: the options of option_rules with their values, and at most one mesh.
@@ -300,6 +311,11 @@ void check_choices(const Options& o)
     throw Usage_error("--demo takes sphere, torus or graph, not '" + o.demo + "'");
   if(o.demo_given && !o.mesh.empty()) throw Usage_error("give either a mesh or --demo, not both");
   if(o.density > 0 && o.edge_length > 0) throw Usage_error("give either --density or --edge-length, not both");
+  const std::string ext = o.quads.size() >= 4 ? o.quads.substr(o.quads.size() - 4) : "";
+  if(!o.quads.empty() && ext != ".obj" && ext != ".off" && ext != ".OBJ" && ext != ".OFF")
+    throw Usage_error("--quads writes OBJ or OFF: the file name must end in .obj or .off, not '" + o.quads + "'");
+  if((!o.quads.empty() || !o.quads_png.empty()) && o.rounding == QC::Rounding::none)
+    throw Usage_error("--quads and --quads-png need an integer-grid map: --rounding direct or greedy, not none");
 }
 
 // --field KIND[:ARG]: the argument each kind takes, checked before the mesh is read.
@@ -354,6 +370,7 @@ Options parse(int argc, char** argv)
   if(o.field.empty()) o.field = (o.mesh.empty() && o.demo == "torus") ? "around:z" : "height:z";
   check_field(o);
   check_distinct_outputs(o);
+  if(!o.quads.empty() || !o.quads_png.empty()) o.integer_singularities = true; // every cone on an integer point
   return o;
 }
 
@@ -369,7 +386,8 @@ void check_writable(const std::string& path)
 // Two outputs that name the same file (after links and "..") would overwrite each other.
 void check_distinct_outputs(const Options& o)
 {
-  std::vector<std::pair<std::string, std::string>> files{{"--report", o.report}, {"--out", o.out}, {"--svg", o.svg}, {"--png", o.png}};
+  std::vector<std::pair<std::string, std::string>> files{{"--report", o.report}, {"--out", o.out}, {"--svg", o.svg}, {"--png", o.png},
+                                                         {"--quads", o.quads}, {"--quads-png", o.quads_png}};
   if(!o.tessellated.empty())
   {
     const auto companions = QC::internal::tessellated_companions(o.tessellated);
@@ -541,8 +559,10 @@ std::string number(double x)
   return s.str();
 }
 
+using Extraction = std::optional<QC::Quad_mesh_extraction_report>;
+
 // What the result claims and does not hold: the exit code is 5 when this is not empty.
-std::vector<std::string> failed_checks(const Result& result, const Options& o)
+std::vector<std::string> failed_checks(const Result& result, const Extraction& quads, const Options& o)
 {
   std::vector<std::string> failed;
   const auto& P = result.parameterization;
@@ -569,6 +589,15 @@ std::vector<std::string> failed_checks(const Result& result, const Options& o)
   if(!(P.cone_max_error <= 1e-9))
     failed.push_back("a cone is off the integer grid by " + number(P.cone_max_error) + " (relative), though --integer-singularities asks for it");
   if(!std::isfinite(P.energy)) failed.push_back("the energy is not finite (the map's values overflow)");
+  if(quads && !quads->complete())
+  {
+    std::ostringstream s;
+    s << "quad mesh incomplete: " << quads->unextracted_faces.size() << " face(s) of the map not extracted";
+    for(std::size_t i = 0; i < quads->unextracted_faces.size() && i < 8; ++i) s << (i ? " " : " (") << quads->unextracted_faces[i];
+    if(!quads->unextracted_faces.empty()) s << (quads->unextracted_faces.size() > 8 ? " ...)" : ")");
+    s << ", " << quads->dropped_polygons << " cell(s) dropped, " << quads->split_vertices << " vertex(es) split";
+    failed.push_back(s.str());
+  }
   return failed;
 }
 
@@ -624,6 +653,20 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
   out << ", seam error " << solved.seam_max_error << "\n";
 }
 
+void print_quad_mesh_summary(std::ostream& out, const QC::Quad_mesh_extraction_report& q)
+{
+  out << "quad mesh: " << q.vertices << " vertices, " << q.faces << " faces (" << q.quads << " quads, " << q.triangles
+      << " triangles, " << q.pole_triangles << " of them about " << q.pole_vertices << " pole(s), " << q.other_polygons
+      << " other polygons), interior valences";
+  for(const auto& v : q.interior_valences) out << " " << v.first << ":" << v.second;
+  out << ", Euler characteristic " << q.euler_characteristic << ", " << q.boundary_loops << " boundary loop(s), quad angles "
+      << number(q.min_quad_angle) << " to " << number(q.max_quad_angle) << " degrees, " << number(q.seconds) << " s";
+  if(!q.complete())
+    out << "; " << q.unextracted_faces.size() << " face(s) of the map not extracted (" << q.folded_faces << " folded), "
+        << q.dropped_polygons << " cell(s) dropped, " << q.split_vertices << " vertex(es) split";
+  out << "\n";
+}
+
 template <class List, class Item>
 void json_list(std::ostream& out, const List& list, const Item& item, const char* indent = "\n    ")
 {
@@ -676,8 +719,31 @@ void write_timings_json(std::ostream& out, const std::vector<std::pair<std::stri
   out << "}";
 }
 
+void write_quad_mesh_json(std::ostream& out, const Extraction& quads)
+{
+  if(!quads) { out << "null"; return; }
+  const QC::Quad_mesh_extraction_report& q = *quads;
+  out << "{\"vertices\": " << q.vertices << ", \"faces\": " << q.faces << ", \"quads\": " << q.quads << ", \"triangles\": " << q.triangles
+      << ", \"pole_triangles\": " << q.pole_triangles << ", \"other_polygons\": " << q.other_polygons << ", \"pole_vertices\": " << q.pole_vertices
+      << ",\n    \"interior_valences\": {";
+  bool first = true;
+  for(const auto& v : q.interior_valences)
+  {
+    out << (first ? "" : ", ") << "\"" << v.first << "\": " << v.second;
+    first = false;
+  }
+  out << "}, \"irregular_vertices\": " << q.irregular_vertices << ", \"boundary_loops\": " << q.boundary_loops
+      << ", \"euler_characteristic\": " << q.euler_characteristic << ",\n    \"unextracted_faces\": " << q.unextracted_faces.size()
+      << ", \"unextracted_face_list\": ";
+  json_list(out, q.unextracted_faces, [&](std::size_t f) { out << f; }, " ");
+  out << ", \"folded_faces\": " << q.folded_faces << ", \"dropped_polygons\": " << q.dropped_polygons << ", \"split_vertices\": " << q.split_vertices
+      << ", \"border_loops_without_iso_lines\": " << q.border_loops_without_iso_lines << ",\n    \"parameter_area\": " << number(q.parameter_area)
+      << ", \"min_quad_angle\": " << number(q.min_quad_angle) << ", \"max_quad_angle\": " << number(q.max_quad_angle)
+      << ", \"complete\": " << (q.complete() ? "true" : "false") << ", \"seconds\": " << number(q.seconds) << "}";
+}
+
 void write_report(const Options& o, const std::string& source, const Field& F, const Summary& S, const Result& result,
-                  const std::vector<std::string>& failed, const std::vector<std::pair<std::string, double>>& stages)
+                  const Extraction& quads, const std::vector<std::string>& failed, const std::vector<std::pair<std::string, double>>& stages)
 {
   const QC::Frame_field_report& field = F.report;
   const auto& solved = result.parameterization;
@@ -724,6 +790,8 @@ void write_report(const Options& o, const std::string& source, const Field& F, c
     out << "{\"edges\": " << P.halfedges.size() << ", \"matching\": " << P.matching << ", \"first_pass\": [" << number(P.gap_first_pass[0])
         << ", " << number(P.gap_first_pass[1]) << "], \"rounded\": [" << number(P.gap[0]) << ", " << number(P.gap[1]) << "]}";
   });
+  out << ",\n  \"quad_mesh\": ";
+  write_quad_mesh_json(out, quads);
   out << ",\n  \"failed_checks\": ";
   json_list(out, failed, [&](const std::string& f) { out << json_string(f); });
   out << ",\n  \"timings\": ";
@@ -741,7 +809,7 @@ void write_report(const Options& o, const std::string& source, const Field& F, c
 void prepare_outputs(const Options& o)
 {
   if(!o.output_folder.empty()) ::mkdir(o.output_folder.c_str(), 0777); // exists already: fine
-  for(const std::string* p : {&o.report, &o.out, &o.tessellated, &o.svg, &o.png}) check_writable(*p);
+  for(const std::string* p : {&o.report, &o.out, &o.tessellated, &o.svg, &o.png, &o.quads, &o.quads_png}) check_writable(*p);
 }
 
 // Reads the mesh (repaired with --repair) or builds the demo surface.
@@ -884,9 +952,89 @@ void write_outputs(const Options& o, const Mesh& mesh, Uv_map uv, Progress& prog
   }
 }
 
+// The quad mesh as OBJ or OFF, by the file name's ending.
+void write_quad_mesh(const std::string& path, const Mesh& q)
+{
+  QC::internal::Output_file file(path, "the quad mesh");
+  std::ostream& out = file.stream();
+  out.precision(17);
+  const std::string ext = path.substr(path.size() - 4);
+  const bool off = ext == ".off" || ext == ".OFF";
+  if(off) out << "OFF\n" << num_vertices(q) << ' ' << num_faces(q) << " 0\n";
+  for(Mesh::Vertex_index v : vertices(q))
+  {
+    const K::Point_3& p = q.point(v);
+    out << (off ? "" : "v ") << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  }
+  for(Mesh::Face_index f : faces(q))
+  {
+    if(off) out << q.degree(f);
+    else out << 'f';
+    for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(q.halfedge(f), q)) out << ' ' << std::size_t(q.target(h)) + (off ? 0 : 1);
+    out << '\n';
+  }
+  file.commit();
+}
+
+// The quad mesh rendered with its edges: each polygon as a fan of triangles about its centroid,
+// with texture coordinates that put each polygon edge, and only it, on a grid line.
+void render_quad_mesh_png(const Options& o, const Mesh& q)
+{
+  Mesh t;
+  Uv_map uv = t.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  for(Mesh::Vertex_index v : vertices(q)) t.add_vertex(q.point(v));
+  for(Mesh::Face_index f : faces(q))
+  {
+    std::vector<Mesh::Vertex_index> corners;
+    for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(q.halfedge(f), q)) corners.push_back(q.target(h));
+    double c[3] = {0, 0, 0};
+    for(Mesh::Vertex_index v : corners)
+      for(int i = 0; i < 3; ++i) c[i] += q.point(v)[i] / double(corners.size());
+    const Mesh::Vertex_index centre = t.add_vertex(K::Point_3(c[0], c[1], c[2]));
+    for(std::size_t k = 0; k < corners.size(); ++k)
+    {
+      const Mesh::Vertex_index a = corners[k], b = corners[(k + 1) % corners.size()];
+      const Mesh::Face_index g = t.add_face(centre, a, b);
+      if(g == Mesh::null_face()) continue;
+      for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(t.halfedge(g), t))
+        uv[h] = t.target(h) == centre ? K::Point_2(0.5, 0.5) : t.target(h) == a ? K::Point_2(0, 0) : K::Point_2(1, 0);
+    }
+  }
+  const auto common = QC::parameters::combine(QC::parameters::image_size(o.size[0], o.size[1]),
+                                              QC::parameters::texture_pattern(QC::Texture_pattern::grid));
+  if(o.view_given) QC::render_png(o.quads_png, t, uv, QC::parameters::combine(common, QC::parameters::view_direction(o.view[0], o.view[1], o.view[2])));
+  else QC::render_png(o.quads_png, t, uv, common);
+}
+
+// With --quads or --quads-png: the quad mesh of the map, written and rendered.
+Extraction extract_quads(const Options& o, const Mesh& mesh, Uv_map uv, Progress& progress)
+{
+  if(o.quads.empty() && o.quads_png.empty()) return std::nullopt;
+  progress.begin("extracting the quad mesh");
+  Mesh q;
+  QC::Quad_mesh_extraction_report r;
+  try
+  {
+    r = QC::extract_quad_mesh(mesh, uv, q);
+  }
+  catch(const QC::Invalid_input& e) // the solve's own map: not the user's input
+  {
+    throw QC::Numerical_failure(std::string("the map is not an integer-grid map: ") + e.what());
+  }
+  progress.end();
+  if(!o.quads.empty()) write_quad_mesh(o.quads, q);
+  if(!o.quads_png.empty())
+  {
+    progress.begin("rendering " + o.quads_png);
+    render_quad_mesh_png(o, q);
+    progress.end();
+  }
+  return r;
+}
+
 void print_written_files(const Options& o)
 {
-  for(const std::string* p : {&o.out, &o.tessellated, &o.svg, &o.png})
+  for(const std::string* p : {&o.out, &o.tessellated, &o.svg, &o.png, &o.quads, &o.quads_png})
     if(!p->empty()) std::cout << "wrote " << *p << (p == &o.tessellated ? " (with its .mtl and _grid.png)" : "") << "\n";
 }
 
@@ -895,7 +1043,7 @@ void print_output_folder(const Options& o)
   if(o.output_folder.empty()) return;
   char* here = ::realpath(o.output_folder.c_str(), nullptr);
   std::cout << "output folder: " << (here ? std::string(here) : o.output_folder)
-            << " (the built-in sphere: OBJ, tessellated OBJ, PNG, SVG, report; see --help for options)\n";
+            << " (the built-in sphere: OBJ, tessellated OBJ, PNG, SVG, quad mesh, report; see --help for options)\n";
   std::free(here);
 }
 
@@ -917,14 +1065,17 @@ int run(const Options& o)
   clock.stage("parameterization");
   write_outputs(o, mesh, uv, progress);
   clock.stage("output");
+  const Extraction quads = extract_quads(o, mesh, uv, progress);
+  if(quads) clock.stage("quad mesh");
 
   const Summary summary = summarize(result, input, counts, mesh);
   print_summary(std::cout, o, input.source, field, summary, result);
+  if(quads) print_quad_mesh_summary(std::cout, *quads);
   print_written_files(o);
-  const std::vector<std::string> failed = failed_checks(result, o);
+  const std::vector<std::string> failed = failed_checks(result, quads, o);
   if(!o.report.empty())
   {
-    write_report(o, input.source, field, summary, result, failed, clock.stages());
+    write_report(o, input.source, field, summary, result, quads, failed, clock.stages());
     std::cout << "wrote " << o.report << "\n";
   }
   print_output_folder(o);

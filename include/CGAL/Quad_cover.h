@@ -30,6 +30,7 @@
 #include <CGAL/Quad_cover/quad_star_report.h>
 #include <CGAL/Quad_cover/positive_index_stars.h>
 #include <CGAL/Quad_cover/evaluate.h>
+#include <CGAL/Quad_cover/extract_quad_mesh.h>
 #include <CGAL/Quad_cover/reference_surfaces.h>
 #include <CGAL/Quad_cover/mesh_repair.h>
 #include <CGAL/Quad_cover/IO/frame_field_file.h>

@@ -397,7 +397,7 @@ Quad_mesh_extraction_report extract_quad_mesh(const PolygonMesh& pm, const UVMap
       T.crossed[std::size_t(f)] = 1;
     };
     auto touch = [&](int f) { T.met.emplace_back(h, f); };
-    return internal::trace_iso_line(M, P, s.face, s.x, s.dir, pass, touch);
+    return internal::trace_iso_line(M, P, s, pass, touch);
   };
   const internal::Quad_mesh_halfedges Q = internal::assemble_quad_mesh(M, P, trace);
 
@@ -407,6 +407,12 @@ Quad_mesh_extraction_report extract_quad_mesh(const PolygonMesh& pm, const UVMap
   std::vector<int> face_of_halfedge(Q.from.size(), -1);
   for(std::size_t f = 0; f < loops.size(); ++f)
     for(int h : loops[f]) face_of_halfedge[std::size_t(h)] = int(f);
+  for(std::size_t h = 0; h < Q.from.size(); ++h) // a collapsed two-sided face went to a neighbour
+  {
+    int g = int(h);
+    for(std::size_t n = 0; Q.removed[std::size_t(g)] && n < Q.from.size(); ++n) g = Q.merged_into[std::size_t(g)];
+    if(g != int(h)) face_of_halfedge[h] = face_of_halfedge[std::size_t(g)];
+  }
   std::vector<std::pair<int, int>> cover; // (quad face, face of the map)
   for(const auto& m : T.met)
     if(face_of_halfedge[std::size_t(m.first)] >= 0) cover.emplace_back(face_of_halfedge[std::size_t(m.first)], m.second);

@@ -105,12 +105,21 @@ struct Grid_point_key_hash
   }
 };
 
-// An iso-line leaving a grid point: in face `face`, where the point is at `x`, in direction `dir`.
+// An iso-line leaving a grid point: in face `face`, where the point is at `x`, in direction `dir`;
+// `ahead` is the first point of the line beyond x whose moving coordinate is an integer.
 struct Grid_start
 {
   int face = 0, dir = 0;
-  Uv x{{0, 0}};
+  Uv x{{0, 0}}, ahead{{0, 0}};
 };
+
+inline Uv first_integer_ahead(const Uv& x, int dir)
+{
+  Uv G = x;
+  const int ma = moving_axis(dir);
+  G[ma] = direction_sign(dir) > 0 ? std::floor(x[ma]) + 1 : std::ceil(x[ma]) - 1;
+  return G;
+}
 
 struct Grid_point
 {
@@ -143,7 +152,7 @@ inline void add_starts(const Integer_grid_map& M, int f, const Uv& x, Grid_point
   for(int d = 0; d < 4; ++d)
     if(is_integral(x[fixed_axis(d)]) && starts_in(M, f, x, d)) found[n++] = d;
   if(n == 2 && found[0] == 0 && found[1] == 3) std::swap(found[0], found[1]); // -v then +u
-  for(int i = 0; i < n; ++i) p.starts.push_back({f, found[i], x});
+  for(int i = 0; i < n; ++i) p.starts.push_back({f, found[i], x, first_integer_ahead(x, found[i])});
 }
 
 inline void register_point(Grid_points& P, const Grid_point_key& k, Grid_point&& p)
@@ -207,7 +216,21 @@ inline void add_edge_points(const Integer_grid_map& M, Grid_points& P)
       p.x = x;
       p.pole = border ? M.pole[o] : -1;
       p.border = border && p.pole < 0;
-      if(k.kind == 3) p.fixed = int(k.a);
+      if(k.kind == 3) // x[ma] is rounded: the side of the edge decides, and `ahead` by the exact orientation
+      {
+        p.fixed = int(k.a);
+        for(int d = 0; d < 4; ++d)
+        {
+          if(fixed_axis(d) != p.fixed || cross_sign(A, B, d) <= 0) continue;
+          Uv G = first_integer_ahead(x, d);
+          const int ma = moving_axis(d), s = direction_sign(d);
+          while(uv_orientation(A, B, G) <= 0) G[ma] += s;
+          for(Uv back = G; back[ma] -= s, uv_orientation(A, B, back) > 0;) G = back;
+          p.starts.push_back({M.face[h], d, x, G});
+        }
+        register_point(P, k, std::move(p));
+        return;
+      }
       add_starts(M, M.face[h], x, p);
       if(!border) add_starts(M, M.face[o], transform_uv(M.transition[h], x), p);
       register_point(P, k, std::move(p));
@@ -275,7 +298,7 @@ inline void add_face_points(const Integer_grid_map& M, Grid_points& P)
         Grid_point p;
         p.face = f;
         p.x = x;
-        for(int d = 0; d < 4; ++d) p.starts.push_back({f, d, x});
+        for(int d = 0; d < 4; ++d) p.starts.push_back({f, d, x, first_integer_ahead(x, d)});
         register_point(P, {0, f, i, j}, std::move(p));
       }
   }
@@ -354,16 +377,15 @@ inline Face_exit face_exit(const Integer_grid_map& M, int f, int dir, double L)
   return Face_exit{};
 }
 
-// Follows the iso-line that leaves grid point x of face f in direction dir to the next grid
+// Follows the iso-line of `start` to the next grid
 // point. `pass(face, dir, G)` is called for every face the line runs through (G: the next
 // integer point of the line ahead, in that face's chart) and `touch(face)` for the faces the
 // line only meets at a vertex, on its left.
 template <class Pass, class Touch>
-Trace_end trace_iso_line(const Integer_grid_map& M, const Grid_points& P, int f, const Uv& x, int dir, const Pass& pass, const Touch& touch)
+Trace_end trace_iso_line(const Integer_grid_map& M, const Grid_points& P, const Grid_start& start, const Pass& pass, const Touch& touch)
 {
-  const int ma0 = moving_axis(dir);
-  Uv G = x; // the next point of the line with an integral moving coordinate
-  G[ma0] = direction_sign(dir) > 0 ? std::floor(x[ma0]) + 1 : std::ceil(x[ma0]) - 1;
+  int f = start.face, dir = start.dir;
+  Uv G = start.ahead; // the next point of the line with an integral moving coordinate
   for(long step = 0; step < 4L * M.nf + 16; ++step)
   {
     if(M.folded[f]) return Trace_end{};

@@ -33,6 +33,8 @@ struct Quad_mesh_halfedges
 {
   std::vector<int> from, twin;     // per halfedge: origin vertex (of the quad mesh), its pair (-1: none)
   std::vector<char> border, bad;   // a border halfedge (no face); a halfedge that could not be traced consistently
+  std::vector<char> removed;       // one side of a collapsed two-sided face
+  std::vector<int> merged_into;    // for a removed halfedge: the halfedge whose face took its side
   std::vector<std::vector<int>> around; // per vertex: its outgoing halfedges counter-clockwise
   std::vector<int> position;       // per halfedge: its position in around[from]
   std::vector<int> vertex_of_point; // grid point -> vertex
@@ -47,9 +49,24 @@ struct Quad_mesh_halfedges
     twin.push_back(-1);
     border.push_back(is_border);
     bad.push_back(0);
+    removed.push_back(0);
+    merged_into.push_back(-1);
     return int(from.size()) - 1;
   }
   int to(int h) const { return twin[h] < 0 ? -1 : from[twin[h]]; }
+  // The next halfedge of h's face: the one before twin(h) about h's target.
+  int next(int h) const
+  {
+    const int t = twin[std::size_t(h)];
+    const std::vector<int>& A = around[std::size_t(from[std::size_t(t)])];
+    const int k = position[std::size_t(t)];
+    return A[std::size_t((k + int(A.size()) - 1) % int(A.size()))];
+  }
+  void set_positions(int v)
+  {
+    const std::vector<int>& A = around[std::size_t(v)];
+    for(std::size_t k = 0; k < A.size(); ++k) position[std::size_t(A[k])] = int(k);
+  }
 };
 
 // The position of a border grid point along the edge of halfedge h (from source to target),
@@ -119,6 +136,58 @@ inline std::vector<std::pair<int, std::vector<int>>> loop_points(const Integer_g
     }
   }
   return loops;
+}
+
+// Where a star's inner loop crosses an iso-line twice, two lines that leave the pole end at the
+// same grid point and bound a face of two sides: the two are one edge of the quad mesh (the
+// face's halfedges are removed and their twins paired); or the line runs from the pole back to
+// it with no grid point between and bounds a face of one side (its edge is removed). Until no
+// such face is left.
+inline void collapse_two_sided_faces(Quad_mesh_halfedges& Q)
+{
+  bool changed = true;
+  while(changed)
+  {
+    changed = false;
+    for(std::size_t h = 0; h < Q.from.size(); ++h)
+    {
+      if(Q.removed[h] || Q.bad[h] || Q.border[h]) continue;
+      const int g = Q.next(int(h));
+      if(g == int(h)) // a line from a pole back to it, no grid point between: a face of one side
+      {
+        const int t = Q.twin[h];
+        if(Q.bad[std::size_t(t)] || Q.border[std::size_t(t)]) continue;
+        const int keep = Q.next(t);
+        for(int x : {int(h), t})
+        {
+          Q.removed[std::size_t(x)] = 1;
+          Q.merged_into[std::size_t(x)] = keep;
+          std::vector<int>& A = Q.around[std::size_t(Q.from[std::size_t(x)])];
+          A.erase(std::find(A.begin(), A.end(), x));
+        }
+        Q.set_positions(Q.from[h]);
+        Q.position[h] = Q.position[std::size_t(t)] = -1;
+        changed = true;
+        continue;
+      }
+      if(Q.removed[std::size_t(g)] || Q.bad[std::size_t(g)] || Q.border[std::size_t(g)] || Q.next(g) != int(h) || g == int(h)) continue;
+      const int a = Q.twin[h], b = Q.twin[std::size_t(g)];
+      if(a == g) continue; // an isolated edge: not a face
+      Q.twin[std::size_t(a)] = b;
+      Q.twin[std::size_t(b)] = a;
+      Q.merged_into[h] = b;
+      Q.merged_into[std::size_t(g)] = a;
+      for(int x : {int(h), g})
+      {
+        Q.removed[std::size_t(x)] = 1;
+        std::vector<int>& A = Q.around[std::size_t(Q.from[std::size_t(x)])];
+        A.erase(std::find(A.begin(), A.end(), x));
+        Q.set_positions(Q.from[std::size_t(x)]);
+        Q.position[std::size_t(x)] = -1;
+      }
+      changed = true;
+    }
+  }
 }
 
 // The vertices, the traced halfedges (trace: start -> Trace_end) and the loops' halfedges.
@@ -200,8 +269,8 @@ Quad_mesh_halfedges assemble_quad_mesh(const Integer_grid_map& M, const Grid_poi
     if(backward[i] >= 0) A.push_back(backward[i]);
   }
   Q.position.assign(Q.from.size(), -1);
-  for(const auto& A : Q.around)
-    for(std::size_t k = 0; k < A.size(); ++k) Q.position[std::size_t(A[k])] = int(k);
+  for(std::size_t v = 0; v < Q.around.size(); ++v) Q.set_positions(int(v));
+  collapse_two_sided_faces(Q);
   return Q;
 }
 
@@ -211,18 +280,13 @@ inline std::vector<std::vector<int>> quad_mesh_faces(const Quad_mesh_halfedges& 
                                                      std::vector<std::vector<int>>* face_halfedges)
 {
   const std::size_t nh = Q.from.size();
-  auto next = [&](int h) {
-    const int t = Q.twin[std::size_t(h)];
-    const std::vector<int>& A = Q.around[std::size_t(Q.from[std::size_t(t)])];
-    const int k = Q.position[std::size_t(t)];
-    return A[std::size_t((k + int(A.size()) - 1) % int(A.size()))];
-  };
+  auto next = [&](int h) { return Q.next(h); };
   std::vector<char> done(nh, 0);
   std::vector<std::vector<int>> faces;
   dropped = 0;
   for(std::size_t h0 = 0; h0 < nh; ++h0)
   {
-    if(done[h0] || Q.border[h0] || Q.bad[h0]) continue;
+    if(done[h0] || Q.border[h0] || Q.bad[h0] || Q.removed[h0]) continue;
     std::vector<int> loop, vertices;
     bool ok = true;
     int h = int(h0);

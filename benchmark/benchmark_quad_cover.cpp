@@ -6,8 +6,11 @@
 //
 // Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube]
 //                             [--stiffening R] [--subdivide K] [--quad-stars] [--fields]
-//                             [--pipeline FIELD] [mesh.off ...]
+//                             [--pipeline FIELD] [--extract] [mesh.off ...]
 //   --quad-stars: run parameterize_with_quad_stars() instead (the extension, in place).
+//   --extract: with --quad-stars, solve with every cone on an integer point and time
+//   extract_quad_mesh() on the result: its seconds, its ratio to the solve's, the quad mesh's
+//   counts, and the peak memory before and after it.
 //   --fields: time the frame-field builders instead (curvature, smoothest, smoothest aligned
 //   with weight 100, geodesic polar field from the first vertex), each with its singularity
 //   count and the seconds of its stages (Frame_field_report::timings).
@@ -107,7 +110,7 @@ double laplacian_seconds(const Mesh& m)
 // The command line: what to run, on which meshes.
 struct Settings
 {
-  bool fields = false, quad_stars = false;
+  bool fields = false, quad_stars = false, extract = false;
   std::string pipeline; // the field of --pipeline
   std::vector<double> sizes = {1e4, 1e5, 1e6};
   std::string kind = "torus";
@@ -161,7 +164,7 @@ QC::Frame_field_report make_field(const std::string& kind, const Mesh& mesh, Fra
 
 // The extension: parameterize_with_quad_stars() in place (the Laplacian is timed first, on the
 // input triangles).
-void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh& mesh)
+void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh& mesh, bool extract)
 {
   auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
@@ -171,8 +174,10 @@ void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh
   const QC::Frame_field_report field = make_field(field_kind, mesh, frames);
   const double t_field = seconds_since(t);
   t = std::chrono::steady_clock::now();
-  const auto r = QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::symmetry_order(field.symmetry_order));
-  const double total = t_field + seconds_since(t);
+  const auto r = QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::combine(QC::parameters::symmetry_order(field.symmetry_order),
+                                                                                         QC::parameters::integer_singularities(extract)));
+  const double t_solve = seconds_since(t), total = t_field + t_solve;
+  const double rss_solve = peak_rss_mib();
   std::ostringstream line;
   line << "{\"benchmark\": \"quad_stars\", \"mesh\": \"" << name << "\", \"field\": \"" << field_kind
        << "\", \"faces\": " << faces << ", \"quad_stars\": " << r.stars.size() << ", \"quads\": " << r.check.quads
@@ -182,13 +187,24 @@ void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh
        << ", \"field_s\": " << t_field;
   for(const auto& st : r.parameterization.timings) line << ", \"" << st.first << "_s\": " << st.second;
   line << ", \"total_s\": " << total << ", \"laplacian_s\": " << lap << ", \"ratio_to_laplacian\": " << total / lap
-       << ", \"peak_rss_mib\": " << peak_rss_mib() << ", \"glibc_tunables\": \"" << tunables() << "\"}";
+       << ", \"peak_rss_mib\": " << rss_solve;
+  if(extract)
+  {
+    Mesh q;
+    t = std::chrono::steady_clock::now();
+    const QC::Quad_mesh_extraction_report e = QC::extract_quad_mesh(mesh, uv, q);
+    const double t_extract = seconds_since(t);
+    line << ", \"extract_s\": " << t_extract << ", \"extract_to_solve\": " << t_extract / t_solve << ", \"quad_mesh_faces\": " << e.faces
+         << ", \"quad_mesh_quads\": " << e.quads << ", \"quad_mesh_irregular_vertices\": " << e.irregular_vertices
+         << ", \"quad_mesh_complete\": " << (e.complete() ? "true" : "false") << ", \"peak_rss_after_extract_mib\": " << peak_rss_mib();
+  }
+  line << ", \"glibc_tunables\": \"" << tunables() << "\"}";
   std::cout << line.str() << std::endl;
 }
 
 void run(const Settings& settings, const std::string& name, const std::string& field_kind, Mesh& mesh)
 {
-  if(settings.quad_stars) return run_quad_stars(name, field_kind, mesh);
+  if(settings.quad_stars) return run_quad_stars(name, field_kind, mesh, settings.extract);
   std::ostringstream line;
   auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
@@ -323,6 +339,7 @@ Settings parse(int argc, char** argv)
     else if(!std::strcmp(argv[i], "--subdivide") && i + 1 < argc) s.subdivisions = std::atoi(argv[++i]);
     else if(!std::strcmp(argv[i], "--quad-stars")) s.quad_stars = true;
     else if(!std::strcmp(argv[i], "--fields")) s.fields = true;
+    else if(!std::strcmp(argv[i], "--extract")) s.extract = s.quad_stars = true;
     else if(!std::strcmp(argv[i], "--pipeline") && i + 1 < argc) s.pipeline = argv[++i];
     else s.files.push_back(argv[i]);
   }

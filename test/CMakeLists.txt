@@ -128,7 +128,19 @@ if(TARGET quad_cover)
   cli_test(no_arguments 0 "output folder: .*quad_cover_output" WORKDIR ${rep}/cli_no_arguments
            FILES quad_cover_output/sphere.obj quad_cover_output/sphere_tessellated.obj
                  quad_cover_output/sphere_tessellated.mtl quad_cover_output/sphere_tessellated_grid.png
-                 quad_cover_output/sphere.png quad_cover_output/sphere_texture.svg quad_cover_output/report.json)
+                 quad_cover_output/sphere.png quad_cover_output/sphere_texture.svg quad_cover_output/report.json
+                 quad_cover_output/sphere_quads.obj)
+  # The quad mesh: two pole fans on the sphere, a regular grid on the torus, refusals.
+  cli_test(quads_sphere 0 "quad mesh: [0-9]+ vertices, [0-9]+ faces \\([0-9]+ quads, 76 triangles, 76 of them about 2 pole\\(s\\), 0 other polygons\\), interior valences 4:[0-9]+ 38:2, Euler characteristic 2, 0 boundary loop"
+           ARGS --quads ${rep}/cli_quads.off --quads-png ${rep}/cli_quads.png --report ${rep}/cli_quads.json
+           FILES ${rep}/cli_quads.off ${rep}/cli_quads.png REPORT ${rep}/cli_quads.json
+           REPORT_REGEX "\"quad_mesh\": {\"vertices\": [0-9]+.*\"irregular_vertices\": 2,.*\"unextracted_faces\": 0,.*\"complete\": true")
+  cli_test(quads_torus 0 "quad mesh: [0-9]+ vertices, [0-9]+ faces \\([0-9]+ quads, 0 triangles.*interior valences 4:[0-9]+, Euler characteristic 0, 0 boundary"
+           ARGS --demo torus --quads ${rep}/cli_quads_torus.obj FILES ${rep}/cli_quads_torus.obj)
+  cli_test(quads_genus_three 0 "quad mesh: .* 0 other polygons\\).*Euler characteristic -4, 0 boundary loop"
+           ARGS ${data}/3holes.off --field smooth --quads ${rep}/cli_quads_3holes.obj)
+  cli_test(quads_bad_extension 2 "--quads writes OBJ or OFF" ARGS --quads ${rep}/cli_quads.ply)
+  cli_test(quads_without_rounding 2 "--quads and --quads-png need an integer-grid map" ARGS --quads ${rep}/cli_q.obj --rounding none)
   cli_test(png 0 "wrote .*cli_graph.png" ARGS --demo graph --png ${rep}/cli_graph.png --size 320x240 --view 0,-1,1 --marks
            FILES ${rep}/cli_graph.png)
   cli_test(png_axis_view 0 "wrote .*cli_torus.png" ARGS --demo torus --png ${rep}/cli_torus.png --size 200x100 --view -z --texture grid --edges

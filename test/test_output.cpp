@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The viewer outputs: tessellated OBJ (exact bilinear values), texture-domain SVG, PNG render.
+// The viewer outputs: tessellated OBJ (exact bilinear values), texture-domain SVG, PNG render;
+// and the quad mesh extracted from the integer-grid map.
 #define BOOST_TEST_MODULE quad_cover_output
 #include "test_util.h"
 
@@ -415,4 +416,277 @@ BOOST_AUTO_TEST_CASE(outputs_with_vertex_point_map)
   const QC::Tessellated_obj_report t = QC::write_tessellated_obj(out_path("sphere_small.obj"), S.m, S.uv,
     QC::parameters::combine(QC::parameters::tessellation_level(2), CGAL::parameters::vertex_point_map(scaled)));
   BOOST_CHECK_EQUAL(t.triangles, num_faces(S.m) - 10 + 10 * 8);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The quad mesh of the integer-grid map (extract_quad_mesh()).
+
+namespace {
+
+using Location = std::pair<face_descriptor, std::array<double, 3>>;
+
+struct Extracted
+{
+  Mesh q;
+  QC::Quad_mesh_extraction_report report;
+  Mesh::Property_map<vertex_descriptor, Location> location;
+  Mesh::Property_map<face_descriptor, std::vector<face_descriptor>> cover;
+};
+
+Extracted extract(const Mesh& m, const UV& uv)
+{
+  Extracted e;
+  e.location = e.q.add_property_map<vertex_descriptor, Location>("v:location").first;
+  e.cover = e.q.add_property_map<face_descriptor, std::vector<face_descriptor>>("f:cover").first;
+  e.report = QC::extract_quad_mesh(m, uv, e.q, QC::parameters::combine(QC::parameters::vertex_location_map(e.location), QC::parameters::face_cover_map(e.cover)));
+  return e;
+}
+
+// A map solved with every cone on an integer point (the extraction's input).
+UV solve_for_quads(Mesh& m, const Mesh::Property_map<face_descriptor, Frame>& frames, double density = 0)
+{
+  UV uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+  const auto np = QC::parameters::integer_singularities(true);
+  const auto r = density > 0 ? QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::combine(np, QC::parameters::density(density)))
+                             : QC::parameterize_with_quad_stars(m, frames, uv, np);
+  BOOST_REQUIRE_EQUAL(r.parameterization.flipped_faces, 0u);
+  BOOST_REQUIRE(r.check.ok());
+  return uv;
+}
+
+// What every extraction of a fold-free map must hold: complete, a valid polygon mesh of the
+// expected Euler characteristic; every vertex on the surface where its location says, and
+// every vertex that is neither on a border nor a pole at an integer point of the map; the
+// covers together are every face of the map.
+void check_extraction(const Mesh& m, const UV& uv, const Extracted& e, long chi, const std::string& name)
+{
+  BOOST_TEST_CONTEXT(name)
+  {
+    const QC::Quad_mesh_extraction_report& r = e.report;
+    BOOST_CHECK(r.complete());
+    BOOST_CHECK_EQUAL(r.unextracted_faces.size(), 0u);
+    BOOST_CHECK(CGAL::is_valid_polygon_mesh(e.q));
+    BOOST_CHECK_EQUAL(euler_characteristic(e.q), chi);
+    BOOST_CHECK_EQUAL(r.euler_characteristic, chi);
+    BOOST_CHECK_EQUAL(r.faces, num_faces(e.q));
+    BOOST_CHECK_EQUAL(r.quads + r.triangles + r.other_polygons, num_faces(e.q));
+    std::size_t off_grid = 0, off_surface = 0;
+    for(vertex_descriptor v : vertices(e.q))
+    {
+      const Location& L = e.location[v];
+      double sum = 0;
+      K::Vector_3 p(0, 0, 0);
+      std::vector<vertex_descriptor> corners;
+      const halfedge_descriptor h0 = halfedge(L.first, m);
+      if(m.degree(L.first) == 3) corners = {source(h0, m), target(h0, m), target(next(h0, m), m)};
+      else
+        for(halfedge_descriptor h : CGAL::halfedges_around_face(h0, m))
+          if(is_border(opposite(h, m), m)) corners = {target(h, m), target(next(h, m), m), target(next(next(h, m), m), m)};
+      for(int i = 0; i < 3; ++i)
+      {
+        BOOST_CHECK(L.second[std::size_t(i)] >= -1e-12 && L.second[std::size_t(i)] <= 1 + 1e-12);
+        sum += L.second[std::size_t(i)];
+        p = p + L.second[std::size_t(i)] * (m.point(corners[std::size_t(i)]) - CGAL::ORIGIN);
+      }
+      BOOST_CHECK_CLOSE_FRACTION(sum, 1.0, 1e-12);
+      off_surface += std::sqrt(CGAL::squared_distance(CGAL::ORIGIN + p, e.q.point(v))) > 1e-9;
+      if(is_border(v, e.q) || (m.degree(L.first) == 4 && L.second[0] > 1 - 1e-9)) continue; // border point, pole
+      const std::array<double, 2> x = QC::evaluate_uv(m, uv, L.first, L.second);
+      off_grid += std::abs(x[0] - std::round(x[0])) > 1e-6 || std::abs(x[1] - std::round(x[1])) > 1e-6;
+    }
+    BOOST_CHECK_EQUAL(off_surface, 0u);
+    BOOST_CHECK_EQUAL(off_grid, 0u);
+    std::set<face_descriptor> covered;
+    for(face_descriptor f : faces(e.q))
+    {
+      BOOST_CHECK(!e.cover[f].empty());
+      covered.insert(e.cover[f].begin(), e.cover[f].end());
+    }
+    BOOST_CHECK_EQUAL(covered.size(), num_faces(m));
+  }
+}
+
+} // namespace
+
+// Torus of revolution with the field along its circles: a regular grid, every vertex of valence
+// 4, as many quads as the area of the fundamental domain of the two integer periods (their
+// determinant) and as the map's parameter area.
+BOOST_AUTO_TEST_CASE(quad_mesh_of_the_torus_is_a_regular_grid)
+{
+  Mesh m;
+  QC::make_torus(m, 3, 1, 48, 16);
+  auto frames = frame_map(m);
+  QC::rotation_frame_field(m, QC::Axis::z, frames);
+  UV uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+  const auto r = QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::combine(QC::parameters::integer_singularities(true), QC::parameters::density(2.0)));
+  BOOST_REQUIRE_EQUAL(r.parameterization.cut_paths.size(), 2u);
+  const auto& g0 = r.parameterization.cut_paths[0].gap;
+  const auto& g1 = r.parameterization.cut_paths[1].gap;
+  const double periods = std::abs(g0[0] * g1[1] - g0[1] * g1[0]);
+  BOOST_REQUIRE_GT(periods, 100);
+  const Extracted e = extract(m, uv);
+  check_extraction(m, uv, e, 0, "torus");
+  BOOST_CHECK_EQUAL(double(e.report.quads), periods);
+  BOOST_CHECK_EQUAL(e.report.faces, e.report.quads);
+  BOOST_CHECK_EQUAL(e.report.irregular_vertices, 0u);
+  BOOST_CHECK_CLOSE_FRACTION(e.report.parameter_area, double(e.report.quads), 1e-9);
+  BOOST_CHECK_GT(e.report.min_quad_angle, 60.0);
+}
+
+// The sphere's height field, both poles resolved: two pole vertices, each with a fan of exactly
+// its star's period of triangles; every other vertex of valence 4; closed, manifold, χ = 2.
+BOOST_AUTO_TEST_CASE(quad_mesh_of_the_sphere_has_two_pole_fans)
+{
+  Mesh m;
+  QC::make_icosphere(m, 4);
+  auto frames = frame_map(m);
+  QC::height_frame_field(m, QC::Axis::z, frames);
+  UV uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+  const auto r = QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::integer_singularities(true));
+  BOOST_REQUIRE_EQUAL(r.stars.size(), 2u);
+  const Extracted e = extract(m, uv);
+  check_extraction(m, uv, e, 2, "sphere");
+  std::size_t fan = 0;
+  for(const QC::Quad_star& s : r.stars) fan += std::size_t(std::lround(std::abs(s.period[0]) + std::abs(s.period[1])));
+  BOOST_CHECK_EQUAL(e.report.pole_vertices, 2u);
+  BOOST_CHECK_EQUAL(e.report.pole_triangles, fan);
+  BOOST_CHECK_EQUAL(e.report.triangles, fan);
+  BOOST_CHECK_EQUAL(e.report.other_polygons, 0u);
+  BOOST_CHECK_EQUAL(e.report.irregular_vertices, 2u);
+  BOOST_CHECK_EQUAL(e.report.boundary_loops, 0u);
+  std::size_t poles = 0;
+  for(vertex_descriptor v : vertices(e.q))
+    if(degree(v, e.q) != 4)
+    {
+      ++poles;
+      BOOST_CHECK_EQUAL(2 * degree(v, e.q), fan);
+    }
+  BOOST_CHECK_EQUAL(poles, 2u);
+}
+
+// The icosphere with the cube-projection cross field: 8 vertices of valence 3 (the cones of
+// index +1/4), every other vertex of valence 4, all quads, as many as the parameter area.
+BOOST_AUTO_TEST_CASE(quad_mesh_of_the_cube_field_has_eight_valence_three_corners)
+{
+  Mesh m;
+  QC::make_icosphere(m, 4);
+  auto frames = frame_map(m);
+  QC::cube_projection_frame_field(m, frames);
+  const UV uv = solve_for_quads(m, frames);
+  const Extracted e = extract(m, uv);
+  check_extraction(m, uv, e, 2, "cube field");
+  BOOST_CHECK_EQUAL(e.report.interior_valences.size(), 2u);
+  BOOST_CHECK_EQUAL(e.report.interior_valences.at(3), 8u);
+  BOOST_CHECK_EQUAL(e.report.faces, e.report.quads);
+  BOOST_CHECK_CLOSE_FRACTION(e.report.parameter_area, double(e.report.quads), 1e-9);
+}
+
+// Real meshes: genus 3 with the smoothest field (cones of ±1/4 become vertices of valence 3
+// and 5), and an open mesh with stars, saddles and a border (sin x cos y with its height field).
+BOOST_AUTO_TEST_CASE(quad_mesh_of_genus_three_and_open_meshes)
+{
+  {
+    Mesh m = read_mesh("3holes.off");
+    auto frames = frame_map(m);
+    QC::smoothest_frame_field(m, frames);
+    const UV uv = solve_for_quads(m, frames);
+    const Extracted e = extract(m, uv);
+    check_extraction(m, uv, e, -4, "3holes smooth");
+    BOOST_CHECK_EQUAL(e.report.faces, e.report.quads);
+    BOOST_CHECK_GT(e.report.interior_valences.count(3) + e.report.interior_valences.count(5), 0u);
+    BOOST_CHECK_CLOSE_FRACTION(e.report.parameter_area, double(e.report.quads), 1e-9);
+  }
+  {
+    Mesh m;
+    QC::make_sin_cos_graph(m, 8);
+    const long chi = euler_characteristic(m);
+    auto frames = frame_map(m);
+    QC::height_frame_field(m, QC::Axis::z, frames);
+    const UV uv = solve_for_quads(m, frames);
+    const Extracted e = extract(m, uv);
+    check_extraction(m, uv, e, chi, "sin cos graph");
+    BOOST_CHECK_EQUAL(e.report.boundary_loops, 1u);
+    BOOST_CHECK_GT(e.report.pole_triangles, 0u);
+  }
+}
+
+// The same map with its vertices and faces in reverse order gives the same quad mesh, up to
+// renumbering.
+BOOST_AUTO_TEST_CASE(quad_mesh_is_independent_of_the_input_order)
+{
+  Mesh m;
+  QC::make_icosphere(m, 3);
+  auto frames = frame_map(m);
+  QC::cube_projection_frame_field(m, frames);
+  const UV uv = solve_for_quads(m, frames);
+  Mesh r;
+  UV ruv = r.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+  std::vector<vertex_descriptor> old(vertices(m).begin(), vertices(m).end()), now(num_vertices(m));
+  for(std::size_t i = old.size(); i-- > 0;) now[i] = r.add_vertex(m.point(old[i]));
+  std::vector<face_descriptor> fs(faces(m).begin(), faces(m).end());
+  for(std::size_t i = fs.size(); i-- > 0;)
+  {
+    std::vector<vertex_descriptor> c;
+    std::vector<K::Point_2> x;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(fs[i], m), m))
+    {
+      c.push_back(now[std::size_t(target(h, m))]);
+      x.push_back(uv[h]);
+    }
+    const face_descriptor f = r.add_face(c);
+    BOOST_REQUIRE(f != Mesh::null_face());
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, r), r))
+      for(std::size_t k = 0; k < c.size(); ++k)
+        if(target(h, r) == c[k]) ruv[h] = x[k];
+  }
+  const Extracted a = extract(m, uv), b = extract(r, ruv);
+  check_extraction(r, ruv, b, 2, "reversed");
+  BOOST_CHECK_EQUAL(a.report.vertices, b.report.vertices);
+  BOOST_CHECK_EQUAL(a.report.faces, b.report.faces);
+  BOOST_CHECK(a.report.interior_valences == b.report.interior_valences);
+  auto sorted_points = [](const Mesh& q) {
+    std::vector<std::array<double, 3>> p;
+    for(vertex_descriptor v : vertices(q)) p.push_back({{std::round(q.point(v).x() * 1e9), std::round(q.point(v).y() * 1e9), std::round(q.point(v).z() * 1e9)}});
+    std::sort(p.begin(), p.end());
+    return p;
+  };
+  BOOST_CHECK(sorted_points(a.q) == sorted_points(b.q));
+}
+
+// A map that is not an integer-grid map is refused, naming the edge or the cone; so is an output
+// mesh that is not empty. The caller's output is left as it was.
+BOOST_AUTO_TEST_CASE(quad_mesh_refuses_maps_that_are_not_integer_grid_maps)
+{
+  auto refused = [](const Mesh& m, const UV& uv, const std::string& expected) {
+    Mesh q;
+    try
+    {
+      QC::extract_quad_mesh(m, uv, q);
+      BOOST_ERROR("accepted a map that is not an integer-grid map (" << expected << ")");
+    }
+    catch(const QC::Invalid_input& e)
+    {
+      BOOST_CHECK_MESSAGE(std::string(e.what()).find(expected) != std::string::npos, e.what());
+    }
+    BOOST_CHECK_EQUAL(num_vertices(q), 0u);
+  };
+  Mesh m;
+  QC::make_icosphere(m, 3);
+  auto frames = frame_map(m);
+  QC::cube_projection_frame_field(m, frames);
+  UV uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+  QC::parameterize(m, frames, uv, QC::parameters::rounding(QC::Rounding::none));
+  refused(m, uv, "not an integer-grid map across the edge of vertices");
+  QC::parameterize(m, frames, uv); // gaps rounded, cones at half-integer points
+  refused(m, uv, "the cone at vertex");
+  QC::parameterize(m, frames, uv, QC::parameters::integer_singularities(true));
+  Mesh q;
+  BOOST_CHECK_NO_THROW(QC::extract_quad_mesh(m, uv, q));
+  const std::size_t n = num_faces(q);
+  BOOST_CHECK_THROW(QC::extract_quad_mesh(m, uv, q), QC::Invalid_input);
+  BOOST_CHECK_EQUAL(num_faces(q), n);
+  Mesh empty;
+  UV euv = empty.add_property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+  Mesh q2;
+  BOOST_CHECK_THROW(QC::extract_quad_mesh(empty, euv, q2), QC::Invalid_input);
 }

@@ -737,7 +737,7 @@ void write_quad_mesh_json(std::ostream& out, const Extraction& quads)
       << ", \"unextracted_face_list\": ";
   json_list(out, q.unextracted_faces, [&](std::size_t f) { out << f; }, " ");
   out << ", \"folded_faces\": " << q.folded_faces << ", \"dropped_polygons\": " << q.dropped_polygons << ", \"split_vertices\": " << q.split_vertices
-      << ", \"border_loops_without_iso_lines\": " << q.border_loops_without_iso_lines << ",\n    \"parameter_area\": " << number(q.parameter_area)
+      << ", \"border_loops_without_iso_lines\": " << q.border_loops_without_iso_lines << ", \"vertices_inside_faces\": " << q.vertices_inside_faces << ",\n    \"parameter_area\": " << number(q.parameter_area)
       << ", \"min_quad_angle\": " << number(q.min_quad_angle) << ", \"max_quad_angle\": " << number(q.max_quad_angle)
       << ", \"complete\": " << (q.complete() ? "true" : "false") << ", \"seconds\": " << number(q.seconds) << "}";
 }

@@ -60,6 +60,9 @@ struct Quad_mesh_extraction_report
   std::size_t folded_faces = 0;     ///< faces of the map whose texture polygon is not strictly convex and positive
   std::size_t dropped_polygons = 0; ///< cells not output: met an inconsistent iso-line, or not a simple polygon
   std::size_t split_vertices = 0;   ///< vertices duplicated to keep the output manifold (0 without `unextracted_faces`)
+  /// vertices of valence 1 (a cone of index +3/4, a pole of period 1: the grid is too coarse
+  /// there), which are left inside the face about them instead of being a vertex
+  std::size_t vertices_inside_faces = 0;
   /// border loops that no integer iso-line crosses (holes smaller than a cell): the face about
   /// such a hole is output without it
   std::size_t border_loops_without_iso_lines = 0;
@@ -506,6 +509,7 @@ Quad_mesh_extraction_report extract_quad_mesh(const PolygonMesh& pm, const UVMap
   for(int f = 0; f < M.nf; ++f) if(!M.folded[std::size_t(f)]) R.parameter_area += internal::uv_area(M, f);
   R.pole_vertices = M.pole_point.size();
   R.border_loops_without_iso_lines = Q.border_loops_without_points;
+  R.vertices_inside_faces = Q.vertices_inside_faces;
   R.seconds = clock.lap();
   return R;
 }

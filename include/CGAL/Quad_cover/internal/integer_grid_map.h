@@ -28,6 +28,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -123,19 +124,23 @@ inline Grid_transition edge_transition(const Integer_grid_map& M, const std::vec
 {
   const int o = M.opposite[h];
   const Uv af = raw[M.prev[h]], bf = raw[h], bg = raw[M.prev[o]], ag = raw[o];
-  const Uv ef{{bf[0] - af[0], bf[1] - af[1]}}, eg{{bg[0] - ag[0], bg[1] - ag[1]}};
-  const double angle = std::atan2(ef[0] * eg[1] - ef[1] * eg[0], ef[0] * eg[0] + ef[1] * eg[1]);
-  Grid_transition T;
-  T.r = int(std::lround(angle / (CGAL_PI / 2))) & 3;
-  const Uv ra = rotate_uv(T.r, af), rb = rotate_uv(T.r, bf);
-  double error = 0;
-  for(int c = 0; c < 2; ++c)
+  Grid_transition T; // the rotation whose integral translation fits both ends best
+  double error = std::numeric_limits<double>::infinity();
+  for(int r = 0; r < 4; ++r)
   {
-    const double d = ag[c] - ra[c];
-    T.d[c] = std::nearbyint(d);
-    error = (std::max)({error, std::abs(d - T.d[c]), std::abs(bg[c] - rb[c] - T.d[c])});
+    const Uv ra = rotate_uv(r, af), rb = rotate_uv(r, bf);
+    Grid_transition X;
+    X.r = r;
+    double e = 0;
+    for(int c = 0; c < 2; ++c)
+    {
+      const double d = ag[c] - ra[c];
+      X.d[c] = std::nearbyint(d);
+      e = (std::max)({e, std::abs(d - X.d[c]), std::abs(bg[c] - rb[c] - X.d[c])});
+    }
+    if(e < error) { error = e; T = X; }
   }
-  if(!(error <= tolerance) || std::hypot(ef[0], ef[1]) <= tolerance)
+  if(!(error <= tolerance))
     throw Invalid_input("extract_quad_mesh(): the map is not an integer-grid map across " + grid_edge_name(M, h) +
                         ": its two sides differ by no rotation by a multiple of 90 degrees and integral translation (off by " +
                         std::to_string(error) + "); extraction needs rounded gaps and, at cones, integer_singularities(true)");

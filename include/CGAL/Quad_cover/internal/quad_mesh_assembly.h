@@ -42,6 +42,7 @@ struct Quad_mesh_halfedges
   std::vector<int> pole_vertex;     // pole -> vertex
   std::vector<int> vertex_point;    // vertex -> a grid point (for a pole: one of its loop's)
   std::size_t border_loops_without_points = 0;
+  std::size_t vertices_inside_faces = 0; // of valence 1, their one edge removed
 
   int add(int v, bool is_border)
   {
@@ -141,8 +142,9 @@ inline std::vector<std::pair<int, std::vector<int>>> loop_points(const Integer_g
 // Where a star's inner loop crosses an iso-line twice, two lines that leave the pole end at the
 // same grid point and bound a face of two sides: the two are one edge of the quad mesh (the
 // face's halfedges are removed and their twins paired); or the line runs from the pole back to
-// it with no grid point between and bounds a face of one side (its edge is removed). Until no
-// such face is left.
+// it with no grid point between and bounds a face of one side (its edge is removed). A vertex
+// with one edge (a cone of index +3/4, a pole of period 1) is a slit into the face about it: the
+// edge is removed and the vertex lies inside that face. Until none of these is left.
 inline void collapse_two_sided_faces(Quad_mesh_halfedges& Q)
 {
   bool changed = true;
@@ -152,6 +154,23 @@ inline void collapse_two_sided_faces(Quad_mesh_halfedges& Q)
     for(std::size_t h = 0; h < Q.from.size(); ++h)
     {
       if(Q.removed[h] || Q.bad[h] || Q.border[h]) continue;
+      const int t0 = Q.twin[h];
+      if(Q.around[std::size_t(Q.from[h])].size() == 1 && !Q.bad[std::size_t(t0)] && !Q.border[std::size_t(t0)] && Q.next(t0) == int(h))
+      { // a vertex with one edge (a cone of index +3/4, a pole of period 1): it lies inside the face about it
+        const int keep = Q.next(int(h));
+        for(int x : {int(h), t0})
+        {
+          Q.removed[std::size_t(x)] = 1;
+          Q.merged_into[std::size_t(x)] = keep;
+          std::vector<int>& A = Q.around[std::size_t(Q.from[std::size_t(x)])];
+          A.erase(std::find(A.begin(), A.end(), x));
+          Q.set_positions(Q.from[std::size_t(x)]);
+          Q.position[std::size_t(x)] = -1;
+        }
+        ++Q.vertices_inside_faces;
+        changed = true;
+        continue;
+      }
       const int g = Q.next(int(h));
       if(g == int(h)) // a line from a pole back to it, no grid point between: a face of one side
       {

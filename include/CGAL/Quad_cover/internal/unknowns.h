@@ -167,14 +167,24 @@ inline std::vector<int> number_unknown_pairs(const Halfedge_arrays& M, const Sea
   for(int v = 0; v < nv; ++v)
     if(has_pair(v)) U.ref[v] = k++;
   std::vector<int> free_index(ns, -1);
-  for(int j = 0; j < ns; j += 2)
-    if(E.pivot_row[j] < 0)
-    {
-      free_index[j] = U.index(k, 0);
-      free_index[j + 1] = U.index(k, 1);
-      ++k;
-    }
-  U.n = 2 * count;
+  if(U.decoupled) // both scalars of every interface pair are free, or both eliminated
+  {
+    for(int j = 0; j < ns; j += 2)
+      if(E.pivot_row[j] < 0)
+      {
+        free_index[j] = U.index(k, 0);
+        free_index[j + 1] = U.index(k, 1);
+        ++k;
+      }
+    U.n = 2 * count;
+  }
+  else // u and v mix (index = 2k + c): a pair may keep one scalar only, so number them one by one
+  {
+    int next = 2 * k;
+    for(int j = 0; j < ns; ++j)
+      if(E.pivot_row[j] < 0) free_index[j] = next++;
+    U.n = next;
+  }
   for(int j = 0; j < ns; ++j)
     if(free_index[j] >= 0) U.fixed.push_back(free_index[j]);
   return free_index;

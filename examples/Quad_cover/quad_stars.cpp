@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Singularities of positive integral index (paper §5.2): the icosphere with the gradient field
 // of its height has an index +1 vertex at each pole. Classic QuadCover cannot follow it (v is
-// almost constant); with the poles rebuilt as degenerate quad stars, v becomes the longitude.
+// almost constant); with the poles rebuilt as degenerate quad stars, v becomes the longitude,
+// and the quad mesh of the map has a fan of triangles at each pole.
 // The manual's code blocks (\snippet) are taken from this file; ctest runs it.
 //
 // Usage: quad_stars [output.obj]   (default: sphere_stars.obj)
@@ -73,9 +74,19 @@ int main(int argc, char* argv[])
     }
   //! [evaluate]
 
+  //! [quads]
+  // The quad mesh of the map: a regular grid with a fan of triangles at each pole (the map has no
+  // cone, so it is an integer-grid map as it is; with cones, solve with integer_singularities(true)).
+  Mesh quads;
+  const QC::Quad_mesh_extraction_report q = QC::extract_quad_mesh(mesh, uv, quads);
+  std::cout << "quad mesh: " << q.quads << " quads, " << q.pole_triangles << " triangles about " << q.pole_vertices
+            << " poles, Euler characteristic " << q.euler_characteristic << (q.complete() ? "" : " (incomplete)") << "\n";
+  //! [quads]
+
   QC::write_obj(output, mesh, uv); // triangles and quads, with their texture coordinates
   std::cout << "wrote " << output << "\n";
   const bool ok = check.ok() && r.stars.size() == 2 && r.parameterization.flipped_faces == 0 &&
-                  r.parameterization.seam_max_error <= 1e-9 && r.parameterization.energy < c.parameterization.energy;
+                  r.parameterization.seam_max_error <= 1e-9 && r.parameterization.energy < c.parameterization.energy &&
+                  q.complete() && q.pole_vertices == 2 && q.euler_characteristic == 2 && q.other_polygons == 0;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

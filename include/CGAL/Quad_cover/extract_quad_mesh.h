@@ -42,7 +42,8 @@ namespace Quad_cover {
 /// What `extract_quad_mesh()` built.
 struct Quad_mesh_extraction_report
 {
-  std::size_t vertices = 0, faces = 0;
+  std::size_t vertices = 0;       ///< vertices of the quad mesh
+  std::size_t faces = 0;          ///< faces of the quad mesh
   std::size_t quads = 0;          ///< faces with four sides
   std::size_t triangles = 0;      ///< faces with three sides: the poles' fans, and clipped cells at a border
   std::size_t pole_triangles = 0; ///< the triangles with a pole as a corner
@@ -51,7 +52,7 @@ struct Quad_mesh_extraction_report
   /// interior vertices by valence (4 is regular: a cone of index ±1/4 gives 3 or 5, a pole its star's period)
   std::map<std::size_t, std::size_t> interior_valences;
   std::size_t irregular_vertices = 0; ///< interior vertices whose valence is not 4
-  std::size_t boundary_loops = 0;
+  std::size_t boundary_loops = 0;     ///< boundary loops of the quad mesh
   long euler_characteristic = 0;      ///< `V − E + F` of the quad mesh
   /// The faces of the parameterized mesh (their positions in its `faces()` range) that no face of
   /// the quad mesh covers: fold-overs of the map, where the iso-lines do not meet consistently,
@@ -67,8 +68,9 @@ struct Quad_mesh_extraction_report
   /// such a hole is output without it
   std::size_t border_loops_without_iso_lines = 0;
   double parameter_area = 0;        ///< the map's area in `(u, v)`: `Σ` over the faces that are not folded
-  double min_quad_angle = 0, max_quad_angle = 0; ///< the extreme corner angles of the quads on the surface, in degrees
-  double seconds = 0;
+  double min_quad_angle = 0;        ///< the smallest corner angle of a quad on the surface, in degrees
+  double max_quad_angle = 0;        ///< the largest corner angle of a quad on the surface, in degrees
+  double seconds = 0;               ///< the time of the extraction
   /// whether the whole map was extracted: no face left out, none dropped, no vertex split
   bool complete() const { return unextracted_faces.empty() && dropped_polygons == 0 && split_vertices == 0; }
 };
@@ -297,6 +299,145 @@ void summarize_quad_mesh(const QuadMesh& qm, const std::vector<char>& is_pole, Q
   }
 }
 
+// Every start of every grid point traced (iso_line_trace.h) and assembled (quad_mesh_assembly.h);
+// T receives the faces each halfedge meets and its pieces.
+inline Quad_mesh_halfedges trace_quad_mesh(const Integer_grid_map& M, const Grid_points& P, Traced_iso_lines& T)
+{
+  T.crossed.assign(std::size_t(M.nf), 0);
+  auto trace = [&](int i, int k, int h) {
+    const Grid_start& s = P.point[std::size_t(i)].starts[std::size_t(k)];
+    auto pass = [&](int f, int dir, const Uv& G) {
+      const int fa = fixed_axis(dir), ma = moving_axis(dir), sg = direction_sign(dir);
+      T.piece.emplace(Piece_key{f, fa, sg, G[std::size_t(fa)], sg > 0 ? G[std::size_t(ma)] - 1 : G[std::size_t(ma)]}, h);
+      T.met.emplace_back(h, f);
+      T.crossed[std::size_t(f)] = 1;
+    };
+    auto touch = [&](int f) { T.met.emplace_back(h, f); };
+    return trace_iso_line(M, P, s, pass, touch);
+  };
+  return assemble_quad_mesh(M, P, trace);
+}
+
+// (quad face, face of the map) for every face of the map a quad face covers, sorted; the faces
+// of the map that none covers go to R.unextracted_faces.
+inline std::vector<std::pair<int, int>> face_covers(const Integer_grid_map& M, const Traced_iso_lines& T, const Quad_mesh_halfedges& Q,
+                                                    const std::vector<std::vector<int>>& loops, Quad_mesh_extraction_report& R)
+{
+  std::vector<int> face_of_halfedge(Q.from.size(), -1);
+  for(std::size_t f = 0; f < loops.size(); ++f)
+    for(int h : loops[f]) face_of_halfedge[std::size_t(h)] = int(f);
+  for(std::size_t h = 0; h < Q.from.size(); ++h) // a collapsed face went to a neighbour
+  {
+    int g = int(h);
+    for(std::size_t n = 0; Q.removed[std::size_t(g)] && n < Q.from.size(); ++n) g = Q.merged_into[std::size_t(g)];
+    if(g != int(h)) face_of_halfedge[h] = face_of_halfedge[std::size_t(g)];
+  }
+  std::vector<std::pair<int, int>> cover;
+  for(const auto& m : T.met)
+    if(face_of_halfedge[std::size_t(m.first)] >= 0) cover.emplace_back(face_of_halfedge[std::size_t(m.first)], m.second);
+  const std::vector<int> enclosing = enclosing_faces(M, T, Q, face_of_halfedge);
+  for(int f = 0; f < M.nf; ++f)
+    if(enclosing[std::size_t(f)] >= 0) cover.emplace_back(enclosing[std::size_t(f)], f);
+  std::sort(cover.begin(), cover.end());
+  cover.erase(std::unique(cover.begin(), cover.end()), cover.end());
+  std::vector<char> covered(std::size_t(M.nf), 0);
+  for(const auto& c : cover) covered[std::size_t(c.second)] = 1;
+  for(int f = 0; f < M.nf; ++f)
+  {
+    if(!covered[std::size_t(f)]) R.unextracted_faces.push_back(std::size_t(f));
+    R.folded_faces += M.folded[std::size_t(f)] ? 1 : 0;
+  }
+  return cover;
+}
+
+// The quad mesh as a polygon soup over its used vertices, with each point's place on the
+// surface; made manifold (orient_polygon_soup() splits a vertex where faces are missing).
+template <class Point>
+struct Quad_mesh_soup
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  std::vector<Surface_location> where; // per point
+  std::vector<char> is_pole;           // per point
+};
+
+template <class Point>
+Quad_mesh_soup<Point> quad_mesh_soup(const Integer_grid_map& M, const Grid_points& P, const Quad_mesh_halfedges& Q,
+                                     std::vector<std::vector<int>>&& faces, Quad_mesh_extraction_report& R)
+{
+  Quad_mesh_soup<Point> S;
+  std::vector<int> used(Q.around.size(), -1);
+  for(const auto& face : faces)
+  {
+    S.polygons.emplace_back();
+    for(int v : face)
+    {
+      if(used[std::size_t(v)] < 0)
+      {
+        used[std::size_t(v)] = int(S.points.size());
+        const Grid_point& g = P.point[std::size_t(Q.vertex_point[std::size_t(v)])];
+        Surface_location L = locate_on_surface(M, g.face, g.x);
+        if(g.pole >= 0) L.point = M.pole_point[std::size_t(g.pole)];
+        else if(g.kind == 2) L.point = M.point[std::size_t(g.element)];
+        S.where.push_back(L);
+        S.is_pole.push_back(g.pole >= 0);
+        S.points.emplace_back(L.point[0], L.point[1], L.point[2]);
+      }
+      S.polygons.back().push_back(std::size_t(used[std::size_t(v)]));
+    }
+  }
+  if(CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(S.polygons)) return S;
+  struct Visitor : CGAL::Polygon_mesh_processing::Default_orientation_visitor
+  {
+    Quad_mesh_soup<Point>* soup = nullptr;
+    void duplicated_vertex(std::size_t from, std::size_t)
+    {
+      soup->where.push_back(soup->where[from]);
+      soup->is_pole.push_back(soup->is_pole[from]);
+    }
+  } visitor;
+  visitor.soup = &S;
+  const std::size_t before = S.points.size();
+  CGAL::Polygon_mesh_processing::orient_polygon_soup(S.points, S.polygons, CGAL::parameters::visitor(visitor));
+  R.split_vertices = S.points.size() - before;
+  return S;
+}
+
+// The named parameters' output maps: each vertex's face and barycentric coordinates, each face's covered faces.
+template <class PolygonMesh, class NP, class QuadMesh, class Point>
+void write_extraction_maps(const PolygonMesh& pm, const NP& np, const QuadMesh& quad_mesh, const Quad_mesh_soup<Point>& soup,
+                           const std::vector<std::pair<int, int>>& cover)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using pm_face = typename boost::graph_traits<PolygonMesh>::face_descriptor;
+  using q_vertex = typename boost::graph_traits<QuadMesh>::vertex_descriptor;
+  using q_face = typename boost::graph_traits<QuadMesh>::face_descriptor;
+  std::vector<pm_face> pm_faces(num_faces(pm), boost::graph_traits<PolygonMesh>::null_face());
+  const auto fim = CGAL::get_initialized_face_index_map(pm, np);
+  for(pm_face f : faces(pm)) pm_faces[get(fim, f)] = f;
+  auto vloc = choose_parameter(get_parameter(np, internal_np::vertex_location_map),
+                               CGAL::Constant_property_map<q_vertex, std::pair<pm_face, std::array<double, 3>>>());
+  auto fcov = choose_parameter(get_parameter(np, internal_np::face_cover_map), CGAL::Constant_property_map<q_face, std::vector<pm_face>>());
+  std::size_t i = 0; // the soup's points and polygons are the mesh's vertices and faces, in order
+  for(q_vertex v : vertices(quad_mesh))
+  {
+    const Surface_location& L = soup.where[i++];
+    put(vloc, v, std::make_pair(pm_faces[std::size_t(L.face)], L.b));
+  }
+  std::vector<std::size_t> first(soup.polygons.size() + 1, 0); // cover is sorted by quad face
+  for(const auto& c : cover) ++first[std::size_t(c.first) + 1];
+  for(std::size_t f = 0; f < soup.polygons.size(); ++f) first[f + 1] += first[f];
+  i = 0;
+  for(q_face f : faces(quad_mesh))
+  {
+    std::vector<pm_face> c;
+    for(std::size_t k = first[i]; k < first[i + 1]; ++k) c.push_back(pm_faces[std::size_t(cover[k].second)]);
+    put(fcov, f, c);
+    ++i;
+  }
+}
+
 } // namespace internal
 
 /// \ingroup PkgQuadCoverParameterization
@@ -373,139 +514,25 @@ template <class PolygonMesh, class UVMap, class QuadMesh, class NamedParameters 
 Quad_mesh_extraction_report extract_quad_mesh(const PolygonMesh& pm, const UVMap& uv, QuadMesh& quad_mesh,
                                               const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using pm_face = typename boost::graph_traits<PolygonMesh>::face_descriptor;
-  using q_vertex = typename boost::graph_traits<QuadMesh>::vertex_descriptor;
-  using q_face = typename boost::graph_traits<QuadMesh>::face_descriptor;
   using Point = typename boost::property_traits<typename boost::property_map<QuadMesh, CGAL::vertex_point_t>::type>::value_type;
   internal::Stage_clock clock;
   Quad_mesh_extraction_report R;
   if(num_faces(pm) == 0) throw Invalid_input("extract_quad_mesh(): the mesh has no face");
   if(num_vertices(quad_mesh) != 0 || num_faces(quad_mesh) != 0)
     throw Invalid_input("extract_quad_mesh(): the output quad mesh must be empty");
-  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, pm));
-  const internal::Integer_grid_map M = internal::make_integer_grid_map(pm, uv, vpm, np, 1e-6);
-  const internal::Grid_points P = internal::find_grid_points(M);
-
-  // 1. Trace every start of every grid point.
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, pm));
+  const internal::Integer_grid_map M = internal::make_integer_grid_map(pm, uv, vpm, np, 1e-6); // exact corners
+  const internal::Grid_points P = internal::find_grid_points(M);                              // the vertices
   internal::Traced_iso_lines T;
-  T.crossed.assign(std::size_t(M.nf), 0);
-  auto trace = [&](int i, int k, int h) {
-    const internal::Grid_start& s = P.point[std::size_t(i)].starts[std::size_t(k)];
-    auto pass = [&](int f, int dir, const internal::Uv& G) {
-      const int fa = internal::fixed_axis(dir), ma = internal::moving_axis(dir), sg = internal::direction_sign(dir);
-      T.piece.emplace(internal::Piece_key{f, fa, sg, G[std::size_t(fa)], sg > 0 ? G[std::size_t(ma)] - 1 : G[std::size_t(ma)]}, h);
-      T.met.emplace_back(h, f);
-      T.crossed[std::size_t(f)] = 1;
-    };
-    auto touch = [&](int f) { T.met.emplace_back(h, f); };
-    return internal::trace_iso_line(M, P, s, pass, touch);
-  };
-  const internal::Quad_mesh_halfedges Q = internal::assemble_quad_mesh(M, P, trace);
-
-  // 2. The faces, and what they cover.
+  const internal::Quad_mesh_halfedges Q = internal::trace_quad_mesh(M, P, T);                 // the edges
   std::vector<std::vector<int>> loops;
-  std::vector<std::vector<int>> polygons = internal::quad_mesh_faces(Q, R.dropped_polygons, &loops);
-  std::vector<int> face_of_halfedge(Q.from.size(), -1);
-  for(std::size_t f = 0; f < loops.size(); ++f)
-    for(int h : loops[f]) face_of_halfedge[std::size_t(h)] = int(f);
-  for(std::size_t h = 0; h < Q.from.size(); ++h) // a collapsed two-sided face went to a neighbour
-  {
-    int g = int(h);
-    for(std::size_t n = 0; Q.removed[std::size_t(g)] && n < Q.from.size(); ++n) g = Q.merged_into[std::size_t(g)];
-    if(g != int(h)) face_of_halfedge[h] = face_of_halfedge[std::size_t(g)];
-  }
-  std::vector<std::pair<int, int>> cover; // (quad face, face of the map)
-  for(const auto& m : T.met)
-    if(face_of_halfedge[std::size_t(m.first)] >= 0) cover.emplace_back(face_of_halfedge[std::size_t(m.first)], m.second);
-  const std::vector<int> enclosing = internal::enclosing_faces(M, T, Q, face_of_halfedge);
-  for(int f = 0; f < M.nf; ++f)
-    if(enclosing[std::size_t(f)] >= 0) cover.emplace_back(enclosing[std::size_t(f)], f);
-  std::sort(cover.begin(), cover.end());
-  cover.erase(std::unique(cover.begin(), cover.end()), cover.end());
-  std::vector<char> covered(std::size_t(M.nf), 0);
-  for(const auto& c : cover) covered[std::size_t(c.second)] = 1;
-  for(int f = 0; f < M.nf; ++f)
-  {
-    if(!covered[std::size_t(f)]) R.unextracted_faces.push_back(std::size_t(f));
-    R.folded_faces += M.folded[std::size_t(f)] ? 1 : 0;
-  }
-
-  // 3. The vertices on the surface, and the soup.
-  std::vector<int> used(Q.around.size(), -1);
-  std::vector<Point> points;
-  std::vector<internal::Surface_location> where;
-  std::vector<int> point_vertex; // soup point -> vertex of Q
-  for(auto& poly : polygons)
-    for(int& v : poly)
-    {
-      if(used[std::size_t(v)] < 0)
-      {
-        used[std::size_t(v)] = int(points.size());
-        point_vertex.push_back(v);
-        const internal::Grid_point& g = P.point[std::size_t(Q.vertex_point[std::size_t(v)])];
-        internal::Surface_location L = internal::locate_on_surface(M, g.face, g.x);
-        if(g.pole >= 0) L.point = M.pole_point[std::size_t(g.pole)];
-        else if(g.kind == 2) L.point = M.point[std::size_t(g.element)];
-        where.push_back(L);
-        points.emplace_back(L.point[0], L.point[1], L.point[2]);
-      }
-      v = used[std::size_t(v)];
-    }
-  std::vector<std::size_t> origin(points.size());
-  for(std::size_t i = 0; i < origin.size(); ++i) origin[i] = i;
-  std::vector<std::vector<std::size_t>> soup(polygons.size());
-  for(std::size_t f = 0; f < polygons.size(); ++f) soup[f].assign(polygons[f].begin(), polygons[f].end());
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(soup))
-  {
-    struct Visitor : CGAL::Polygon_mesh_processing::Default_orientation_visitor
-    {
-      std::vector<std::size_t>* origin;
-      void duplicated_vertex(std::size_t from, std::size_t to)
-      {
-        if(origin->size() <= to) origin->resize(to + 1);
-        (*origin)[to] = (*origin)[from];
-      }
-    } visitor;
-    visitor.origin = &origin;
-    const std::size_t before = points.size();
-    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, soup, CGAL::parameters::visitor(visitor));
-    R.split_vertices = points.size() - before;
-  }
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, soup, quad_mesh);
-
-  // 4. The output maps and the report.
-  const pm_face no_face = boost::graph_traits<PolygonMesh>::null_face();
-  std::vector<pm_face> pm_faces(std::size_t(M.nf), no_face);
-  {
-    const auto fim = CGAL::get_initialized_face_index_map(pm, np);
-    for(pm_face f : faces(pm)) pm_faces[get(fim, f)] = f;
-  }
-  auto vloc = choose_parameter(get_parameter(np, internal_np::vertex_location_map),
-                               CGAL::Constant_property_map<q_vertex, std::pair<pm_face, std::array<double, 3>>>());
-  auto fcov = choose_parameter(get_parameter(np, internal_np::face_cover_map), CGAL::Constant_property_map<q_face, std::vector<pm_face>>());
-  std::size_t i = 0;
-  for(q_vertex v : vertices(quad_mesh))
-  {
-    const internal::Surface_location& L = where[origin[i++]];
-    put(vloc, v, std::make_pair(pm_faces[std::size_t(L.face)], L.b));
-  }
-  std::vector<std::size_t> first(polygons.size() + 1, 0); // cover is sorted by quad face
-  for(const auto& c : cover) ++first[std::size_t(c.first) + 1];
-  for(std::size_t f = 0; f < polygons.size(); ++f) first[f + 1] += first[f];
-  i = 0;
-  for(q_face f : faces(quad_mesh))
-  {
-    std::vector<pm_face> c;
-    for(std::size_t k = first[i]; k < first[i + 1]; ++k) c.push_back(pm_faces[std::size_t(cover[k].second)]);
-    put(fcov, f, c);
-    ++i;
-  }
-  std::vector<char> is_pole(points.size(), 0);
-  for(std::size_t k = 0; k < points.size(); ++k)
-    is_pole[k] = P.point[std::size_t(Q.vertex_point[std::size_t(point_vertex[origin[k]])])].pole >= 0;
-  internal::summarize_quad_mesh(quad_mesh, is_pole, R);
+  std::vector<std::vector<int>> polygons = internal::quad_mesh_faces(Q, R.dropped_polygons, &loops); // the faces
+  const std::vector<std::pair<int, int>> cover = internal::face_covers(M, T, Q, loops, R);
+  internal::Quad_mesh_soup<Point> soup = internal::quad_mesh_soup<Point>(M, P, Q, std::move(polygons), R);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, quad_mesh);
+  internal::write_extraction_maps(pm, np, quad_mesh, soup, cover);
+  internal::summarize_quad_mesh(quad_mesh, soup.is_pole, R);
   for(int f = 0; f < M.nf; ++f) if(!M.folded[std::size_t(f)]) R.parameter_area += internal::uv_area(M, f);
   R.pole_vertices = M.pole_point.size();
   R.border_loops_without_iso_lines = Q.border_loops_without_points;

@@ -6,11 +6,12 @@
 //
 // Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube]
 //                             [--stiffening R] [--subdivide K] [--quad-stars] [--fields]
-//                             [--pipeline FIELD] [--extract] [mesh.off ...]
+//                             [--pipeline FIELD] [--extract] [--density S] [mesh.off ...]
 //   --quad-stars: run parameterize_with_quad_stars() instead (the extension, in place).
 //   --extract: with --quad-stars, solve with every cone on an integer point and time
 //   extract_quad_mesh() on the result: its seconds, its ratio to the solve's, the quad mesh's
-//   counts, and the peak memory before and after it.
+//   counts, and the peak memory before and after it; --density S sets the grid density of that
+//   solve (default: 50 cells along the bounding-box diagonal), for grids as fine as the mesh.
 //   --fields: time the frame-field builders instead (curvature, smoothest, smoothest aligned
 //   with weight 100, geodesic polar field from the first vertex), each with its singularity
 //   count and the seconds of its stages (Frame_field_report::timings).
@@ -111,6 +112,7 @@ double laplacian_seconds(const Mesh& m)
 struct Settings
 {
   bool fields = false, quad_stars = false, extract = false;
+  double density = 0; // of --extract's solve; 0: the default
   std::string pipeline; // the field of --pipeline
   std::vector<double> sizes = {1e4, 1e5, 1e6};
   std::string kind = "torus";
@@ -164,7 +166,7 @@ QC::Frame_field_report make_field(const std::string& kind, const Mesh& mesh, Fra
 
 // The extension: parameterize_with_quad_stars() in place (the Laplacian is timed first, on the
 // input triangles).
-void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh& mesh, bool extract)
+void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh& mesh, bool extract, double density)
 {
   auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
@@ -174,8 +176,10 @@ void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh
   const QC::Frame_field_report field = make_field(field_kind, mesh, frames);
   const double t_field = seconds_since(t);
   t = std::chrono::steady_clock::now();
-  const auto r = QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::combine(QC::parameters::symmetry_order(field.symmetry_order),
-                                                                                         QC::parameters::integer_singularities(extract)));
+  const auto options = QC::parameters::combine(QC::parameters::symmetry_order(field.symmetry_order),
+                                               QC::parameters::integer_singularities(extract));
+  const auto r = density > 0 ? QC::parameterize_with_quad_stars(mesh, frames, uv, QC::parameters::combine(options, QC::parameters::density(density)))
+                             : QC::parameterize_with_quad_stars(mesh, frames, uv, options);
   const double t_solve = seconds_since(t), total = t_field + t_solve;
   const double rss_solve = peak_rss_mib();
   std::ostringstream line;
@@ -204,7 +208,7 @@ void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh
 
 void run(const Settings& settings, const std::string& name, const std::string& field_kind, Mesh& mesh)
 {
-  if(settings.quad_stars) return run_quad_stars(name, field_kind, mesh, settings.extract);
+  if(settings.quad_stars) return run_quad_stars(name, field_kind, mesh, settings.extract, settings.density);
   std::ostringstream line;
   auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
   auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
@@ -340,6 +344,7 @@ Settings parse(int argc, char** argv)
     else if(!std::strcmp(argv[i], "--quad-stars")) s.quad_stars = true;
     else if(!std::strcmp(argv[i], "--fields")) s.fields = true;
     else if(!std::strcmp(argv[i], "--extract")) s.extract = s.quad_stars = true;
+    else if(!std::strcmp(argv[i], "--density") && i + 1 < argc) s.density = std::atof(argv[++i]);
     else if(!std::strcmp(argv[i], "--pipeline") && i + 1 < argc) s.pipeline = argv[++i];
     else s.files.push_back(argv[i]);
   }

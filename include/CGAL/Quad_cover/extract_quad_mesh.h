@@ -31,7 +31,6 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -139,31 +138,33 @@ inline Surface_location locate_on_surface(const Integer_grid_map& M, int f, cons
   return L;
 }
 
-// Where each piece of a traced iso-line runs: (face, fixed axis, line, direction sign, lower
-// end of its unit interval) -> halfedge, for the faces that no iso-line crosses.
-struct Piece_key
+// One piece of a traced iso-line: the face it runs through, its fixed axis, line and direction
+// sign, the lower end of its unit interval along the line, and its halfedge.
+struct Piece
 {
-  int face, axis, sign;
+  int face, axis, sign, halfedge;
   double line, low;
-  bool operator==(const Piece_key& o) const { return face == o.face && axis == o.axis && sign == o.sign && line == o.line && low == o.low; }
-};
-struct Piece_key_hash
-{
-  std::size_t operator()(const Piece_key& k) const
-  {
-    std::size_t h = std::hash<int>()(k.face * 8 + k.axis * 2 + (k.sign > 0));
-    h ^= std::hash<double>()(k.line) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    h ^= std::hash<double>()(k.low) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    return h;
-  }
 };
 
-// The traces, with what the face covers need: per halfedge the faces it meets, and the pieces.
+// The traces, with what the face covers need: the pieces (in trace order, then by face), the
+// faces only touched at a vertex on a line's left, and which faces a line crosses.
 struct Traced_iso_lines
 {
-  std::vector<std::pair<int, int>> met; // (halfedge, face of the map): the face is on the line's left, or under it
-  std::unordered_map<Piece_key, int, Piece_key_hash> piece;
-  std::vector<char> crossed; // per face of the map
+  std::vector<Piece> pieces;
+  std::vector<std::pair<int, int>> touched; // (halfedge, face of the map)
+  std::vector<char> crossed;                // per face of the map
+  std::vector<int> first;                   // pieces of face f: by_face[first[f] .. first[f + 1])
+  std::vector<int> by_face;
+
+  void index_by_face(int nf)
+  {
+    first.assign(std::size_t(nf) + 1, 0);
+    for(const Piece& p : pieces) ++first[std::size_t(p.face) + 1];
+    for(int f = 0; f < nf; ++f) first[std::size_t(f) + 1] += first[std::size_t(f)];
+    by_face.resize(pieces.size());
+    std::vector<int> at(first.begin(), first.end() - 1);
+    for(std::size_t i = 0; i < pieces.size(); ++i) by_face[std::size_t(at[std::size_t(pieces[i].face)]++)] = int(i);
+  }
 };
 
 // For the faces of the map no iso-line crosses: the quad-mesh face about them, through the
@@ -173,17 +174,17 @@ inline std::vector<int> enclosing_faces(const Integer_grid_map& M, const Traced_
 {
   std::vector<int> result(std::size_t(M.nf), -1);
   std::vector<char> seen(std::size_t(M.nf), 0);
-  auto lookup = [&](int g, const Uv& lo) {
-    const Piece_key sides[4] = {{g, 1, 1, lo[1], lo[0]}, {g, 0, 1, lo[0] + 1, lo[1]}, {g, 1, -1, lo[1] + 1, lo[0]}, {g, 0, -1, lo[0], lo[1]}};
-    for(const Piece_key& k : sides)
+  auto lookup = [&](int g, const Uv& lo) { // the four sides of the cell, each with the cell on its left
+    const double sides[4][4] = {{1, 1, lo[1], lo[0]}, {0, 1, lo[0] + 1, lo[1]}, {1, -1, lo[1] + 1, lo[0]}, {0, -1, lo[0], lo[1]}};
+    for(int k = T.first[std::size_t(g)]; k < T.first[std::size_t(g) + 1]; ++k)
     {
-      auto it = T.piece.find(k);
-      if(it != T.piece.end() && face_of_halfedge[std::size_t(it->second)] >= 0) return face_of_halfedge[std::size_t(it->second)];
-      Piece_key r = k;
-      r.sign = -k.sign;
-      it = T.piece.find(r);
-      if(it != T.piece.end() && Q.twin[std::size_t(it->second)] >= 0 && face_of_halfedge[std::size_t(Q.twin[std::size_t(it->second)])] >= 0)
-        return face_of_halfedge[std::size_t(Q.twin[std::size_t(it->second)])];
+      const Piece& p = T.pieces[std::size_t(T.by_face[std::size_t(k)])];
+      for(const auto& c : sides)
+      {
+        if(p.axis != int(c[0]) || p.line != c[2] || p.low != c[3]) continue;
+        const int h = p.sign == int(c[1]) ? p.halfedge : Q.twin[std::size_t(p.halfedge)]; // the reverse piece: its twin
+        if(h >= 0 && face_of_halfedge[std::size_t(h)] >= 0) return face_of_halfedge[std::size_t(h)];
+      }
     }
     return -1;
   };
@@ -308,14 +309,15 @@ inline Quad_mesh_halfedges trace_quad_mesh(const Integer_grid_map& M, const Grid
     const Grid_start& s = P.point[std::size_t(i)].starts[std::size_t(k)];
     auto pass = [&](int f, int dir, const Uv& G) {
       const int fa = fixed_axis(dir), ma = moving_axis(dir), sg = direction_sign(dir);
-      T.piece.emplace(Piece_key{f, fa, sg, G[std::size_t(fa)], sg > 0 ? G[std::size_t(ma)] - 1 : G[std::size_t(ma)]}, h);
-      T.met.emplace_back(h, f);
+      T.pieces.push_back(Piece{f, fa, sg, h, G[std::size_t(fa)], sg > 0 ? G[std::size_t(ma)] - 1 : G[std::size_t(ma)]});
       T.crossed[std::size_t(f)] = 1;
     };
-    auto touch = [&](int f) { T.met.emplace_back(h, f); };
+    auto touch = [&](int f) { T.touched.emplace_back(h, f); };
     return trace_iso_line(M, P, s, pass, touch);
   };
-  return assemble_quad_mesh(M, P, trace);
+  Quad_mesh_halfedges Q = assemble_quad_mesh(M, P, trace);
+  T.index_by_face(M.nf);
+  return Q;
 }
 
 // (quad face, face of the map) for every face of the map a quad face covers, sorted; the faces
@@ -333,7 +335,9 @@ inline std::vector<std::pair<int, int>> face_covers(const Integer_grid_map& M, c
     if(g != int(h)) face_of_halfedge[h] = face_of_halfedge[std::size_t(g)];
   }
   std::vector<std::pair<int, int>> cover;
-  for(const auto& m : T.met)
+  for(const Piece& p : T.pieces)
+    if(face_of_halfedge[std::size_t(p.halfedge)] >= 0) cover.emplace_back(face_of_halfedge[std::size_t(p.halfedge)], p.face);
+  for(const auto& m : T.touched)
     if(face_of_halfedge[std::size_t(m.first)] >= 0) cover.emplace_back(face_of_halfedge[std::size_t(m.first)], m.second);
   const std::vector<int> enclosing = enclosing_faces(M, T, Q, face_of_halfedge);
   for(int f = 0; f < M.nf; ++f)

@@ -307,6 +307,7 @@ inline void add_face_points(const Integer_grid_map& M, Grid_points& P)
 inline Grid_points find_grid_points(const Integer_grid_map& M)
 {
   Grid_points P;
+  P.index.reserve(std::size_t(M.nf));
   add_vertex_points(M, P);
   add_edge_points(M, P);
   add_face_points(M, P);

@@ -232,9 +232,22 @@ inline int ccw_corner(const Integer_grid_map& M, int h)
   return M.face[o] < 0 ? -1 : M.prev[o];
 }
 
+// The first corner of the fan of target(h0) counter-clockwise: the one after a border edge, or
+// h0 about an interior vertex (walking clockwise from h0).
+inline int fan_start(const Integer_grid_map& M, int h0)
+{
+  for(int h = h0;;)
+  {
+    const int g = M.opposite[M.next[h]];
+    if(M.is_border(g)) return h;
+    if(g == h0) return h0;
+    h = g;
+  }
+}
+
 // The exact corners: per vertex, the first corner of its fan rounded to the dyadic grid, the
-// others through the transitions; the fan must close (Poincaré–Hopf's local condition: a cone
-// lies on an integer point, any other vertex sees the identity).
+// others through the transitions; the fan must close: a cone (the transitions about it turn) on
+// an integer point, any other vertex seeing the identity.
 inline void make_corners_exact(Integer_grid_map& M, const std::vector<Uv>& raw, double tolerance)
 {
   double largest = 1;
@@ -250,14 +263,7 @@ inline void make_corners_exact(Integer_grid_map& M, const std::vector<Uv>& raw, 
   for(int h0 = 0; h0 < M.nh; ++h0)
   {
     if(M.is_border(h0) || done[h0]) continue;
-    int start = h0; // walk clockwise to the fan's first corner (after a border edge) or back to h0
-    for(int h = h0;;)
-    {
-      const int g = M.opposite[M.next[h]];
-      if(M.is_border(g)) { start = h; break; }
-      if(g == h0) break;
-      h = g;
-    }
+    const int start = fan_start(M, h0);
     M.uv[start] = quantize(raw[start]);
     done[start] = 1;
     int r_total = 0;
@@ -269,9 +275,10 @@ inline void make_corners_exact(Integer_grid_map& M, const std::vector<Uv>& raw, 
       const Uv x = transform_uv(T, M.uv[h]);
       if(g == start)
       {
-        if(x == M.uv[start]) break;
         const int v = M.target[h];
-        if((r_total & 3) != 0)
+        const bool cone = (r_total & 3) != 0;
+        if(x == M.uv[start] && (!cone || (is_integral(x[0]) && is_integral(x[1])))) break;
+        if(cone)
           throw Invalid_input("extract_quad_mesh(): the cone at " + grid_vertex_name(M, v) + " is not on an integer point (its (u, v) is (" +
                               std::to_string(M.uv[start][0]) + ", " + std::to_string(M.uv[start][1]) +
                               ")); solve with integer_singularities(true)");
@@ -284,28 +291,6 @@ inline void make_corners_exact(Integer_grid_map& M, const std::vector<Uv>& raw, 
       M.uv[g] = x;
       done[g] = 1;
     }
-  }
-}
-
-// Every corner of a cone must be integral (a cone on an integer point); other corners are free.
-inline void check_cones(const Integer_grid_map& M)
-{
-  std::vector<int> r(M.nv, 0);
-  std::vector<char> border(M.nv, 0);
-  for(int h = 0; h < M.nh; ++h)
-  {
-    if(M.is_border(h)) { border[M.target[h]] = 1; continue; }
-    const int g = ccw_corner(M, h);
-    if(g < 0) { border[M.target[h]] = 1; continue; }
-    r[M.target[h]] += M.transition[h].r;
-  }
-  for(int h = 0; h < M.nh; ++h)
-  {
-    const int v = M.target[h];
-    if(M.is_border(h) || border[v] || (r[v] & 3) == 0) continue;
-    if(!is_integral(M.uv[h][0]) || !is_integral(M.uv[h][1]))
-      throw Invalid_input("extract_quad_mesh(): the cone at " + grid_vertex_name(M, v) + " is not on an integer point (its (u, v) is (" +
-                          std::to_string(M.uv[h][0]) + ", " + std::to_string(M.uv[h][1]) + ")); solve with integer_singularities(true)");
   }
 }
 
@@ -341,7 +326,6 @@ Integer_grid_map make_integer_grid_map(const PolygonMesh& pm, const UVMap& uvm, 
     M.transition[o] = inverse(M.transition[h]);
   }
   make_corners_exact(M, raw, tolerance);
-  check_cones(M);
   find_folded_faces(M);
   return M;
 }

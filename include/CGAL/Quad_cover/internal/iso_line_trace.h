@@ -174,14 +174,7 @@ inline void add_vertex_points(const Integer_grid_map& M, Grid_points& P)
     const int v = M.target[h0];
     if(M.is_border(h0) || done[v]) continue;
     done[v] = 1;
-    int start = h0; // the fan's first corner, as in make_corners_exact()
-    for(int h = h0;;)
-    {
-      const int g = M.opposite[M.next[h]];
-      if(M.is_border(g)) { start = h; break; }
-      if(g == h0) break;
-      h = g;
-    }
+    const int start = fan_start(M, h0);
     const Uv& x = M.uv[start];
     const bool grid = is_integral(x[0]) && is_integral(x[1]);
     if(!grid && !(M.on_border[v] && (is_integral(x[0]) || is_integral(x[1])))) continue;
@@ -320,7 +313,7 @@ struct Trace_end
   int point = -1; // -1: the trace failed (a fold-over, or an inconsistent map)
   int face = -1;
   int dir = -1;
-  Uv at{{0, 0}}; // the end in that face's chart (exact for integer points)
+  Uv at{{0, 0}}; // the grid point reached, in that face's chart (at a border crossing: the next integer point, unused)
 };
 
 // The grid point at x of face f (a point of its closed polygon), by its owner's key.

@@ -54,7 +54,6 @@ struct Quad_mesh_halfedges
     merged_into.push_back(-1);
     return int(from.size()) - 1;
   }
-  int to(int h) const { return twin[h] < 0 ? -1 : from[twin[h]]; }
   // The next halfedge of h's face: the one before twin(h) about h's target.
   int next(int h) const
   {
@@ -67,6 +66,16 @@ struct Quad_mesh_halfedges
   {
     const std::vector<int>& A = around[std::size_t(v)];
     for(std::size_t k = 0; k < A.size(); ++k) position[std::size_t(A[k])] = int(k);
+  }
+  // Takes halfedge x out of its vertex's order; the face on its left went to keep's face.
+  void remove(int x, int keep)
+  {
+    removed[std::size_t(x)] = 1;
+    merged_into[std::size_t(x)] = keep;
+    std::vector<int>& A = around[std::size_t(from[std::size_t(x)])];
+    A.erase(std::find(A.begin(), A.end(), x));
+    set_positions(from[std::size_t(x)]);
+    position[std::size_t(x)] = -1;
   }
 };
 
@@ -147,63 +156,31 @@ inline std::vector<std::pair<int, std::vector<int>>> loop_points(const Integer_g
 // edge is removed and the vertex lies inside that face. Until none of these is left.
 inline void collapse_two_sided_faces(Quad_mesh_halfedges& Q)
 {
+  auto usable = [&](int x) { return !Q.removed[std::size_t(x)] && !Q.bad[std::size_t(x)] && !Q.border[std::size_t(x)]; };
   bool changed = true;
   while(changed)
   {
     changed = false;
     for(std::size_t h = 0; h < Q.from.size(); ++h)
     {
-      if(Q.removed[h] || Q.bad[h] || Q.border[h]) continue;
-      const int t0 = Q.twin[h];
-      if(Q.around[std::size_t(Q.from[h])].size() == 1 && !Q.bad[std::size_t(t0)] && !Q.border[std::size_t(t0)] && Q.next(t0) == int(h))
-      { // a vertex with one edge (a cone of index +3/4, a pole of period 1): it lies inside the face about it
-        const int keep = Q.next(int(h));
-        for(int x : {int(h), t0})
-        {
-          Q.removed[std::size_t(x)] = 1;
-          Q.merged_into[std::size_t(x)] = keep;
-          std::vector<int>& A = Q.around[std::size_t(Q.from[std::size_t(x)])];
-          A.erase(std::find(A.begin(), A.end(), x));
-          Q.set_positions(Q.from[std::size_t(x)]);
-          Q.position[std::size_t(x)] = -1;
-        }
-        ++Q.vertices_inside_faces;
-        changed = true;
-        continue;
+      if(!usable(int(h))) continue;
+      const int t = Q.twin[h], g = Q.next(int(h));
+      if((Q.around[std::size_t(Q.from[h])].size() == 1 || g == int(h)) && usable(t))
+      { // a vertex with one edge (a cone of index +3/4, a pole of period 1), or a line from a pole back to it
+        Q.vertices_inside_faces += Q.around[std::size_t(Q.from[h])].size() == 1 ? 1 : 0;
+        const int keep = g == int(h) ? Q.next(t) : g;
+        Q.remove(int(h), keep);
+        Q.remove(t, keep);
       }
-      const int g = Q.next(int(h));
-      if(g == int(h)) // a line from a pole back to it, no grid point between: a face of one side
+      else if(g != int(h) && usable(g) && Q.next(g) == int(h) && t != g) // two sides: the twins are paired
       {
-        const int t = Q.twin[h];
-        if(Q.bad[std::size_t(t)] || Q.border[std::size_t(t)]) continue;
-        const int keep = Q.next(t);
-        for(int x : {int(h), t})
-        {
-          Q.removed[std::size_t(x)] = 1;
-          Q.merged_into[std::size_t(x)] = keep;
-          std::vector<int>& A = Q.around[std::size_t(Q.from[std::size_t(x)])];
-          A.erase(std::find(A.begin(), A.end(), x));
-        }
-        Q.set_positions(Q.from[h]);
-        Q.position[h] = Q.position[std::size_t(t)] = -1;
-        changed = true;
-        continue;
+        const int b = Q.twin[std::size_t(g)];
+        Q.twin[std::size_t(t)] = b;
+        Q.twin[std::size_t(b)] = t;
+        Q.remove(int(h), b);
+        Q.remove(g, t);
       }
-      if(Q.removed[std::size_t(g)] || Q.bad[std::size_t(g)] || Q.border[std::size_t(g)] || Q.next(g) != int(h) || g == int(h)) continue;
-      const int a = Q.twin[h], b = Q.twin[std::size_t(g)];
-      if(a == g) continue; // an isolated edge: not a face
-      Q.twin[std::size_t(a)] = b;
-      Q.twin[std::size_t(b)] = a;
-      Q.merged_into[h] = b;
-      Q.merged_into[std::size_t(g)] = a;
-      for(int x : {int(h), g})
-      {
-        Q.removed[std::size_t(x)] = 1;
-        std::vector<int>& A = Q.around[std::size_t(Q.from[std::size_t(x)])];
-        A.erase(std::find(A.begin(), A.end(), x));
-        Q.set_positions(Q.from[std::size_t(x)]);
-        Q.position[std::size_t(x)] = -1;
-      }
+      else continue;
       changed = true;
     }
   }
@@ -299,7 +276,6 @@ inline std::vector<std::vector<int>> quad_mesh_faces(const Quad_mesh_halfedges& 
                                                      std::vector<std::vector<int>>* face_halfedges)
 {
   const std::size_t nh = Q.from.size();
-  auto next = [&](int h) { return Q.next(h); };
   std::vector<char> done(nh, 0);
   std::vector<std::vector<int>> faces;
   dropped = 0;
@@ -315,7 +291,7 @@ inline std::vector<std::vector<int>> quad_mesh_faces(const Quad_mesh_halfedges& 
       done[std::size_t(h)] = 1;
       loop.push_back(h);
       vertices.push_back(Q.from[std::size_t(h)]);
-      h = next(h);
+      h = Q.next(h);
     } while(h != int(h0));
     std::vector<int> sorted = vertices;
     std::sort(sorted.begin(), sorted.end());

@@ -71,8 +71,9 @@ else()
 endif()
 
 if(QUAD_COVER_SANITIZE)
-  # -O1: the numerical tests run several times faster than at -O0, and the checks stay exact
-  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1: the numerical tests run several times faster than at -O0, and the checks stay exact;
+  # -g1: line tables for the sanitizers' stack traces, a third less compile time than -g
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -6,12 +6,15 @@
 //
 // Usage: benchmark_quad_cover [--sizes 10000,100000,1000000] [--case torus|sphere|cube]
 //                             [--stiffening R] [--subdivide K] [--quad-stars] [--fields]
-//                             [--pipeline FIELD] [--extract] [--density S] [mesh.off ...]
+//                             [--pipeline FIELD] [--extract] [--density S] [--features] [mesh.off ...]
 //   --quad-stars: run parameterize_with_quad_stars() instead (the extension, in place).
 //   --extract: with --quad-stars, solve with every cone on an integer point and time
 //   extract_quad_mesh() on the result: its seconds, its ratio to the solve's, the quad mesh's
 //   counts, and the peak memory before and after it; --density S sets the grid density of that
 //   solve (default: 50 cells along the bounding-box diagonal), for grids as fine as the mesh.
+//   --features: detect the sharp features (35°), then the smoothest field and the solve with and
+//   without them: the seconds of each, the ratio with / without, the edges aligned and the flips
+//   (generated case: box, the cube of make_cube(), 12 n² faces).
 //   --fields: time the frame-field builders instead (curvature, smoothest, smoothest aligned
 //   with weight 100, geodesic polar field from the first vertex), each with its singularity
 //   count and the seconds of its stages (Frame_field_report::timings).
@@ -111,7 +114,7 @@ double laplacian_seconds(const Mesh& m)
 // The command line: what to run, on which meshes.
 struct Settings
 {
-  bool fields = false, quad_stars = false, extract = false;
+  bool fields = false, quad_stars = false, extract = false, features = false;
   double density = 0; // of --extract's solve; 0: the default
   std::string pipeline; // the field of --pipeline
   std::vector<double> sizes = {1e4, 1e5, 1e6};
@@ -206,8 +209,45 @@ void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh
   std::cout << line.str() << std::endl;
 }
 
+// Features: the field and the solve with the sharp features of the mesh, and without.
+void run_features(const std::string& name, Mesh& mesh)
+{
+  auto fe = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+  auto none = mesh.add_property_map<Mesh::Edge_index, bool>("e:none", false).first;
+  auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
+  auto uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  auto t = std::chrono::steady_clock::now();
+  const QC::Feature_report F = QC::detect_feature_edges(mesh, fe);
+  const double t_detect = seconds_since(t);
+  std::ostringstream line;
+  line << "{\"benchmark\": \"features\", \"mesh\": \"" << name << "\", \"faces\": " << num_faces(mesh)
+       << ", \"feature_edges\": " << F.feature_edges << ", \"curves\": " << F.curves << ", \"corners\": " << F.corners
+       << ", \"detect_s\": " << t_detect;
+  double field_s[2], solve_s[2];
+  for(int with = 1; with >= 0; --with)
+  {
+    const auto features = QC::parameters::feature_edge_map(with ? fe : none);
+    t = std::chrono::steady_clock::now();
+    QC::smoothest_frame_field(mesh, frames, features);
+    field_s[with] = seconds_since(t);
+    t = std::chrono::steady_clock::now();
+    const auto r = QC::parameterize(mesh, frames, uv, features);
+    solve_s[with] = seconds_since(t);
+    const char* tag = with ? "with" : "without";
+    line << ", \"" << tag << "_field_s\": " << field_s[with] << ", \"" << tag << "_solve_s\": " << solve_s[with] << ", \"" << tag
+         << "_flipped_faces\": " << r.flipped_faces << ", \"" << tag << "_singularities\": " << r.singularities.size();
+    if(with)
+      line << ", \"aligned_edges\": " << r.feature_edges << ", \"unaligned_edges\": " << r.unaligned_feature_edges
+           << ", \"feature_max_error\": " << r.feature_max_error;
+  }
+  line << ", \"solve_ratio\": " << solve_s[1] / solve_s[0] << ", \"field_ratio\": " << field_s[1] / field_s[0]
+       << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";
+  std::cout << line.str() << std::endl;
+}
+
 void run(const Settings& settings, const std::string& name, const std::string& field_kind, Mesh& mesh)
 {
+  if(settings.features) return run_features(name, mesh);
   if(settings.quad_stars) return run_quad_stars(name, field_kind, mesh, settings.extract, settings.density);
   std::ostringstream line;
   auto frames = mesh.add_property_map<Mesh::Face_index, QC::Frame<K::Vector_3>>("f:frame").first;
@@ -343,6 +383,7 @@ Settings parse(int argc, char** argv)
     else if(!std::strcmp(argv[i], "--subdivide") && i + 1 < argc) s.subdivisions = std::atoi(argv[++i]);
     else if(!std::strcmp(argv[i], "--quad-stars")) s.quad_stars = true;
     else if(!std::strcmp(argv[i], "--fields")) s.fields = true;
+    else if(!std::strcmp(argv[i], "--features")) s.features = true;
     else if(!std::strcmp(argv[i], "--extract")) s.extract = s.quad_stars = true;
     else if(!std::strcmp(argv[i], "--density") && i + 1 < argc) s.density = std::atof(argv[++i]);
     else if(!std::strcmp(argv[i], "--pipeline") && i + 1 < argc) s.pipeline = argv[++i];
@@ -388,6 +429,11 @@ void run_generated(const Settings& s, double n, const char* self)
     const std::size_t nv = std::size_t(std::round(std::sqrt(n / 4))), nu = 2 * nv; // 2·nu·nv faces
     QC::make_torus(m, 2.0, 0.7, nu, nv);
     run(s, "torus", "around", m);
+  }
+  else if(s.kind == "box" || s.features)
+  {
+    QC::make_cube(m, std::size_t(std::round(std::sqrt(n / 12))));
+    run(s, "box", "smooth", m);
   }
   else if(s.kind == "cubesphere")
   {

@@ -140,6 +140,11 @@ if(TARGET quad_cover)
   cli_test(quads_genus_three 0 "quad mesh: .* 0 other polygons\\).*Euler characteristic -4, 0 boundary loop"
            ARGS ${data}/3holes.off --field smooth --quads ${rep}/cli_quads_3holes.obj)
   cli_test(quads_bad_extension 2 "--quads writes OBJ or OFF" ARGS --quads ${rep}/cli_quads.ply)
+  # sharp features on integer iso-lines (bamboo_pen: a CAD-like part with creases)
+  cli_test(features_bamboo_pen 0 "features: [0-9]+ edges .*on iso-lines: [0-9]+ edges, [0-9]+ left off .*alignment error 0"
+           ARGS ${data}/bamboo_pen.off --field smooth --features 35 --report ${rep}/cli_features.json
+           FILES ${rep}/cli_features.json)
+  cli_test(features_bad_angle 2 "--features takes an angle in \\(0, 180\\] degrees or none" ARGS --features 200)
   cli_test(quads_without_rounding 2 "--quads and --quads-png need an integer-grid map" ARGS --quads ${rep}/cli_q.obj --rounding none)
   cli_test(png 0 "wrote .*cli_graph.png" ARGS --demo graph --png ${rep}/cli_graph.png --size 320x240 --view 0,-1,1 --marks
            FILES ${rep}/cli_graph.png)

@@ -520,3 +520,197 @@ BOOST_AUTO_TEST_CASE(bad_input_to_the_solve_is_an_error_and_leaves_the_map)
   BOOST_CHECK_THROW(p.solve(tuv, QC::parameters::density(0.0)), QC::Invalid_input);
   for(auto h : halfedges(t)) BOOST_CHECK(tuv[h] == K::Point_2(7, 7));
 }
+
+// ---- Sharp features and borders on grid lines ----
+
+namespace {
+
+using Feature_map = Mesh::Property_map<Mesh::Edge_index, bool>;
+
+Feature_map feature_map(Mesh& m) { return m.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first; }
+
+// Checked on the uv map alone: the number of feature edges of which no side has one coordinate
+// equal at both ends and (when `integral`) an integer, to `tol` relative to the parameter range.
+std::size_t edges_off_iso_lines(const Mesh& m, const UV& uv, const Feature_map& fe, bool integral, double tol)
+{
+  double range = 1;
+  for(auto h : halfedges(m))
+    if(!is_border(h, m)) range = (std::max)(range, (std::max)(std::abs(uv[h].x()), std::abs(uv[h].y())));
+  std::size_t off = 0;
+  for(auto e : edges(m))
+  {
+    if(!fe[e]) continue;
+    bool on = false;
+    for(int k = 0; k < 2; ++k)
+    {
+      const auto h = m.halfedge(e, k);
+      if(is_border(h, m)) continue;
+      const K::Point_2 a = uv[prev(h, m)], b = uv[h];
+      for(int c = 0; c < 2; ++c)
+      {
+        const double x = c ? a.y() : a.x(), y = c ? b.y() : b.x();
+        const double err = (std::max)(std::abs(x - y), integral ? std::abs(x - std::round(x)) : 0.0);
+        on = on || err <= tol * range;
+      }
+    }
+    off += on ? 0 : 1;
+  }
+  return off;
+}
+
+// The smoothest cross field along the features, then the map with them on iso-lines.
+Report solve_with_features(Mesh& m, const Feature_map& fe, const UV& uv, bool integer_singularities)
+{
+  auto frames = frame_map(m);
+  QC::smoothest_frame_field(m, frames, QC::parameters::feature_edge_map(fe));
+  return QC::parameterize(m, frames, uv, QC::parameters::combine(QC::parameters::feature_edge_map(fe),
+                                                                 QC::parameters::integer_singularities(integer_singularities)));
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(cube_edges_are_feature_curves_and_corners)
+{
+  Mesh m;
+  QC::make_cube(m, 3);
+  auto fe = feature_map(m);
+  const QC::Feature_report R = QC::detect_feature_edges(m, fe);
+  BOOST_CHECK_EQUAL(R.feature_edges, 36u); // 12 cube edges of 3 mesh edges
+  BOOST_CHECK_EQUAL(R.sharp_edges, 36u);
+  BOOST_CHECK_EQUAL(R.border_edges, 0u);
+  BOOST_CHECK_EQUAL(R.curves, 12u);
+  BOOST_CHECK_EQUAL(R.corners, 8u);
+  std::size_t marked = 0;
+  for(auto e : edges(m)) marked += fe[e] ? 1 : 0;
+  BOOST_CHECK_EQUAL(marked, 36u);
+
+  // Curves shorter than the minimum length (a fraction of the diagonal 2√3) are left out,
+  // unless the caller marked an edge of theirs.
+  auto short_fe = m.add_property_map<Mesh::Edge_index, bool>("e:short", false).first;
+  const QC::Feature_report S = QC::detect_feature_edges(m, short_fe, QC::parameters::feature_min_length(0.6));
+  BOOST_CHECK_EQUAL(S.feature_edges, 0u);
+  BOOST_CHECK_EQUAL(S.short_curve_edges, 36u);
+  const auto h = *std::find_if(halfedges(m).begin(), halfedges(m).end(), [&](auto g) { return fe[m.edge(g)]; });
+  short_fe[m.edge(h)] = true;
+  const QC::Feature_report G = QC::detect_feature_edges(m, short_fe, QC::parameters::feature_min_length(0.6));
+  BOOST_CHECK_EQUAL(G.given_edges, 1u);
+  BOOST_CHECK_EQUAL(G.feature_edges, 3u); // the whole cube edge of the given one
+
+  // Nonsense thresholds are refused, the map untouched.
+  auto untouched = m.add_property_map<Mesh::Edge_index, bool>("e:untouched", false).first;
+  BOOST_CHECK_THROW(QC::detect_feature_edges(m, untouched, QC::parameters::feature_angle(0)), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::detect_feature_edges(m, untouched, QC::parameters::feature_angle(200)), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::detect_feature_edges(m, untouched, QC::parameters::feature_angle(std::nan(""))), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::detect_feature_edges(m, untouched, QC::parameters::feature_min_length(-1)), QC::Invalid_input);
+  for(auto e : edges(m)) BOOST_CHECK(!untouched[e]);
+  Mesh empty;
+  auto none = feature_map(empty);
+  BOOST_CHECK_THROW(QC::detect_feature_edges(empty, none), QC::Invalid_input);
+}
+
+BOOST_AUTO_TEST_CASE(cube_features_give_six_grids_and_eight_valence_three_corners)
+{
+  for(std::size_t n : {2, 4})
+  {
+    Mesh m;
+    QC::make_cube(m, n);
+    auto fe = feature_map(m);
+    QC::detect_feature_edges(m, fe);
+    const UV uv = uv_map(m);
+    const Report r = solve_with_features(m, fe, uv, false);
+    BOOST_CHECK_EQUAL(r.feature_edges, 12 * n);
+    BOOST_CHECK_EQUAL(r.unaligned_feature_edges, 0u);
+    BOOST_CHECK_SMALL(r.feature_max_error, 1e-9);
+    BOOST_CHECK_EQUAL(edges_off_iso_lines(m, uv, fe, true, 1e-9), 0u);
+    BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
+    BOOST_CHECK_SMALL(independent_seam_error(m, uv, r), 1e-9);
+    BOOST_REQUIRE_EQUAL(r.singularities.size(), 8u); // at the cube's corners, +1/4 each
+    for(const auto& s : r.singularities)
+    {
+      BOOST_CHECK_EQUAL(s.quarter_index, 1);
+      const auto p = m.point(s.vertex);
+      BOOST_CHECK(std::abs(p.x()) == 1 && std::abs(p.y()) == 1 && std::abs(p.z()) == 1);
+      check_on_integer_point(m, uv, s.vertex); // a cone on a feature is an integer point
+    }
+    for(const auto& c : r.index_sums) BOOST_CHECK(c.holds());
+
+    Mesh q;
+    const QC::Quad_mesh_extraction_report X = QC::extract_quad_mesh(m, uv, q);
+    BOOST_CHECK(X.complete());
+    BOOST_CHECK_EQUAL(X.triangles + X.other_polygons, 0u);
+    BOOST_CHECK_EQUAL(X.irregular_vertices, 8u);
+    BOOST_CHECK_EQUAL(X.interior_valences.at(3), 8u);
+    BOOST_CHECK_EQUAL(X.interior_valences.size(), 2u); // valences 3 and 4 only
+    // six regular grids, a × b, b × c and c × a cells, twice (a, b, c the cells along the cube's
+    // edges in each direction, within one of each other)
+    const long k = std::lround(std::sqrt(double(X.quads) / 6));
+    bool box = false;
+    for(long a = k - 2; a <= k + 2; ++a)
+      for(long b = a; b <= a + 1; ++b)
+        for(long c = b; c <= a + 1; ++c) box = box || 2 * (a * b + b * c + c * a) == long(X.quads);
+    BOOST_CHECK_MESSAGE(box, X.quads << " quads are not six regular grids of a box");
+    BOOST_CHECK_EQUAL(X.euler_characteristic, 2);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(open_cylinder_borders_lie_on_iso_lines)
+{
+  Mesh m;
+  QC::make_open_cylinder(m, 2.5, 24, 9);
+  auto fe = feature_map(m);
+  const QC::Feature_report F = QC::detect_feature_edges(m, fe);
+  BOOST_CHECK_EQUAL(F.border_edges, 48u);
+  BOOST_CHECK_EQUAL(F.curves, 2u);
+  BOOST_CHECK_EQUAL(F.corners, 0u);
+  const UV uv = uv_map(m);
+  const Report r = solve_with_features(m, fe, uv, false);
+  BOOST_CHECK_EQUAL(r.feature_edges, 48u);
+  BOOST_CHECK_SMALL(r.feature_max_error, 1e-9);
+  BOOST_CHECK_EQUAL(edges_off_iso_lines(m, uv, fe, true, 1e-9), 0u);
+  BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
+  BOOST_CHECK_SMALL(independent_seam_error(m, uv, r), 1e-9);
+  Mesh q;
+  const QC::Quad_mesh_extraction_report X = QC::extract_quad_mesh(m, uv, q);
+  BOOST_CHECK(X.complete());
+  BOOST_CHECK_EQUAL(X.triangles + X.other_polygons, 0u); // no cell clipped by a border
+  BOOST_CHECK_EQUAL(X.boundary_loops, 2u);
+  BOOST_CHECK_EQUAL(X.irregular_vertices, 0u);
+
+  // Without the features the same field leaves the borders between grid lines.
+  const UV plain = m.add_property_map<halfedge_descriptor, K::Point_2>("h:plain", K::Point_2(0, 0)).first;
+  auto frames = frame_map(m);
+  QC::smoothest_frame_field(m, frames, QC::parameters::boundary_alignment(true));
+  const Report p = QC::parameterize(m, frames, plain);
+  BOOST_CHECK_EQUAL(p.feature_edges, 0u);
+  BOOST_CHECK_GT(edges_off_iso_lines(m, plain, fe, true, 1e-9), 0u);
+}
+
+BOOST_AUTO_TEST_CASE(fandisk_feature_edges_lie_on_integer_iso_lines)
+{
+  Mesh m = read_mesh("fandisk.off");
+  auto fe = feature_map(m);
+  const QC::Feature_report F = QC::detect_feature_edges(m, fe);
+  BOOST_CHECK_GT(F.feature_edges, 600u);
+  BOOST_CHECK_GT(F.corners, 10u);
+  const UV uv = uv_map(m);
+  const Report r = solve_with_features(m, fe, uv, false);
+  // Every edge is aligned but the less aligned of two feature edges in one face.
+  BOOST_CHECK_EQUAL(r.feature_edges + r.unaligned_feature_edges, F.feature_edges);
+  BOOST_CHECK_LE(r.unaligned_feature_edges, F.feature_edges / 20);
+  BOOST_CHECK_SMALL(r.feature_max_error, 1e-9);
+  BOOST_CHECK_LE(edges_off_iso_lines(m, uv, fe, true, 1e-9), r.unaligned_feature_edges);
+  BOOST_CHECK_SMALL(independent_seam_error(m, uv, r), 1e-9);
+  for(const auto& c : r.index_sums) BOOST_CHECK(c.holds());
+  BOOST_TEST_MESSAGE("fandisk with features: " << r.flipped_faces << " flipped faces, " << r.unaligned_feature_edges
+                     << " of " << F.feature_edges << " feature edges unaligned");
+
+  // The caller's map (an all-false one) changes nothing.
+  auto none = m.add_property_map<Mesh::Edge_index, bool>("e:none", false).first;
+  auto frames = frame_map(m);
+  QC::smoothest_frame_field(m, frames);
+  const UV a = uv_map(m), b = m.add_property_map<halfedge_descriptor, K::Point_2>("h:b", K::Point_2(0, 0)).first;
+  const Report ra = QC::parameterize(m, frames, a), rb = QC::parameterize(m, frames, b, QC::parameters::feature_edge_map(none));
+  BOOST_CHECK_EQUAL(ra.energy, rb.energy);
+  for(auto h : halfedges(m))
+    if(!is_border(h, m)) BOOST_CHECK(a[h] == b[h]);
+}

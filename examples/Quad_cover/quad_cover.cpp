@@ -44,7 +44,7 @@ const char* const usage =
   "                  [--integer-singularities] [--stiffening ROUNDS] [--no-untangle] [--classic]\n"
   "                  [--tessellated FILE.obj] [--tessellation K] [--svg FILE.svg]\n"
   "                  [--png FILE.png] [--view VIEW] [--size WxH] [--texture PATTERN] [--marks] [--edges]\n"
-  "                  [--quads FILE.obj|FILE.off] [--quads-png FILE.png]\n"
+  "                  [--quads FILE.obj|FILE.off] [--quads-png FILE.png] [--features ANGLE|none]\n"
   "  (no arguments: the built-in sphere's OBJ, tessellated OBJ, PNG, SVG, quad mesh and report into the\n"
   "  folder quad_cover_output)\n"
   "  MESH             OFF, OBJ, PLY or STL triangle mesh; without it the built-in sphere (--demo) is used\n"
@@ -93,6 +93,10 @@ const char* const usage =
   "                   it as OBJ or OFF; turns --integer-singularities on\n"
   "  --quads-png FILE render the quad mesh with its edges (--view and --size apply); turns\n"
   "                   --integer-singularities on\n"
+  "  --features A     sharp edges (dihedral angle above A degrees, in curves of at least 5 % of the\n"
+  "                   bounding box diagonal) and the border as features: the smooth field follows\n"
+  "                   them, and the map puts them on integer iso-lines (cones on them on integer\n"
+  "                   points); none (default) for no features\n"
   "  --help           this text\n"
   "  exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure, 5 result written but\n"
   "  failing a check (flipped triangles, quad star checks, seams, parts of the map left out of the quad\n"
@@ -117,6 +121,7 @@ struct Options
   QC::Rounding rounding = QC::Rounding::direct;
   bool integer_singularities = false, classic = false, untangle = true, repair = false;
   int stiffening = 0;
+  double features = 0; // --features: the dihedral angle of sharp edges, 0 for none
 };
 
 void check_distinct_outputs(const Options& o);
@@ -227,6 +232,16 @@ QC::Rounding parse_rounding(const std::string& v)
   throw Usage_error("--rounding takes none, direct or greedy, not '" + v + "'");
 }
 
+double parse_features(const std::string& v)
+{
+  if(v == "none") return 0;
+  double x = 0;
+  std::size_t used = 0;
+  try { x = std::stod(v, &used); } catch(const std::exception&) { used = 0; }
+  if(used != v.size() || !(x > 0 && x <= 180)) throw Usage_error("--features takes an angle in (0, 180] degrees or none, not '" + v + "'");
+  return x;
+}
+
 int parse_symmetry(const std::string& v)
 {
   if(v != "1" && v != "2" && v != "4") throw Usage_error("--symmetry takes 1, 2 or 4, not '" + v + "'");
@@ -255,6 +270,7 @@ const Option_rule option_rules[] = {
   {"--demo", true, [](Options& o, const std::string& v) { o.demo = v; o.demo_given = true; }},
   {"--field", true, [](Options& o, const std::string& v) { o.field = v; }},
   {"--symmetry", true, [](Options& o, const std::string& v) { o.symmetry = parse_symmetry(v); }},
+  {"--features", true, [](Options& o, const std::string& v) { o.features = parse_features(v); }},
   // the solve
   {"--density", true, [](Options& o, const std::string& v) { o.density = parse_positive("--density", v); }},
   {"--edge-length", true, [](Options& o, const std::string& v) { o.edge_length = parse_positive("--edge-length", v); }},
@@ -488,6 +504,8 @@ struct Field
   Frame_map frames;
   QC::Frame_field_report report;
   int symmetry;
+  Mesh::Property_map<Mesh::Edge_index, bool> features; // --features (all false without)
+  std::optional<QC::Feature_report> feature_report;
 };
 
 // The input's sizes, before the quad stars change the mesh.
@@ -587,7 +605,9 @@ std::vector<std::string> failed_checks(const Result& result, const Extraction& q
   if(!(P.seam_max_error <= 1e-9))
     failed.push_back("seam error " + number(P.seam_max_error) + (o.rounding == QC::Rounding::none ? "" : " (gaps not integral)"));
   if(!(P.cone_max_error <= 1e-9))
-    failed.push_back("a cone is off the integer grid by " + number(P.cone_max_error) + " (relative), though --integer-singularities asks for it");
+    failed.push_back("a cone is off the integer grid by " + number(P.cone_max_error) + " (relative), though --integer-singularities or --features asks for it");
+  if(!(P.feature_max_error <= 1e-9))
+    failed.push_back("a feature edge is off its iso-line by " + number(P.feature_max_error) + " (relative)");
   if(!std::isfinite(P.energy)) failed.push_back("the energy is not finite (the map's values overflow)");
   if(quads && !quads->complete())
   {
@@ -651,6 +671,14 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
     out << " (" << solved.flipped_faces_before_stiffening << " before " << solved.stiffening_rounds << " stiffening rounds"
         << (solved.stiffening_stopped ? ", stopped: the next round's weights could not be factorized" : "") << ")";
   out << ", seam error " << solved.seam_max_error << "\n";
+  if(F.feature_report)
+  {
+    const QC::Feature_report& R = *F.feature_report;
+    out << "features: " << R.feature_edges << " edges (" << R.sharp_edges << " sharp, " << R.border_edges << " border, "
+        << R.short_curve_edges << " sharp ones in short curves left out), " << R.curves << " curves, " << R.corners
+        << " corners; on iso-lines: " << solved.feature_edges << " edges, " << solved.unaligned_feature_edges
+        << " left off (the less aligned of two in one face), alignment error " << solved.feature_max_error << "\n";
+  }
 }
 
 void print_quad_mesh_summary(std::ostream& out, const QC::Quad_mesh_extraction_report& q)
@@ -785,7 +813,17 @@ void write_report(const Options& o, const std::string& source, const Field& F, c
       << ",\n  \"stiffening_stopped\": " << (solved.stiffening_stopped ? "true" : "false") << ",\n  \"untangle\": ";
   write_untangle_json(out, solved.untangle);
   out << ",\n  \"seam_max_error\": " << number(solved.seam_max_error)
-      << ",\n  \"cone_max_error\": " << number(solved.cone_max_error) << ",\n  \"gaps\": ";
+      << ",\n  \"cone_max_error\": " << number(solved.cone_max_error) << ",\n  \"features\": ";
+  if(!F.feature_report) out << "null";
+  else
+  {
+    const QC::Feature_report& R = *F.feature_report;
+    out << "{\"angle\": " << number(o.features) << ", \"edges\": " << R.feature_edges << ", \"sharp_edges\": " << R.sharp_edges
+        << ", \"border_edges\": " << R.border_edges << ", \"short_curve_edges\": " << R.short_curve_edges << ", \"curves\": " << R.curves
+        << ", \"corners\": " << R.corners << ", \"aligned_edges\": " << solved.feature_edges << ", \"unaligned_edges\": "
+        << solved.unaligned_feature_edges << ", \"max_error\": " << number(solved.feature_max_error) << "}";
+  }
+  out << ",\n  \"gaps\": ";
   json_list(out, solved.cut_paths, [&](const auto& P) {
     out << "{\"edges\": " << P.halfedges.size() << ", \"matching\": " << P.matching << ", \"first_pass\": [" << number(P.gap_first_pass[0])
         << ", " << number(P.gap_first_pass[1]) << "], \"rounded\": [" << number(P.gap[0]) << ", " << number(P.gap[1]) << "]}";
@@ -870,6 +908,9 @@ QC::Frame_field_report field_from_file(const std::string& path, const Mesh& mesh
 Field build_field(const Options& o, Mesh& mesh)
 {
   Frame_map frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
+  const auto features = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
+  std::optional<QC::Feature_report> feature_report;
+  if(o.features > 0) feature_report = QC::detect_feature_edges(mesh, features, QC::parameters::feature_angle(o.features));
   QC::Frame_field_report field;
   const std::string kind = o.field.substr(0, o.field.find(':'));
   const int cross_symmetry = o.symmetry != 0 ? o.symmetry : 4; // of the curvature, smooth and file fields
@@ -883,11 +924,11 @@ Field build_field(const Options& o, Mesh& mesh)
     const double w = o.field.size() > 7 ? std::stod(o.field.substr(7)) : 0.0;
     field = QC::smoothest_frame_field(mesh, frames, QC::parameters::combine(
       QC::parameters::symmetry_order(cross_symmetry), QC::parameters::alignment_weight(w),
-      QC::parameters::boundary_alignment(true)));
+      QC::parameters::boundary_alignment(true), QC::parameters::feature_edge_map(features)));
   }
   else field = field_from_file(o.field.substr(5), mesh, frames, cross_symmetry);
   const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
-  return Field{frames, field, symmetry};
+  return Field{frames, field, symmetry, features, feature_report};
 }
 
 Input_counts count_input(const Mesh& mesh)
@@ -910,7 +951,8 @@ Result parameterize(const Options& o, const Field& field, Mesh& mesh, Uv_map uv,
                                                QC::parameters::rounding(o.rounding),
                                                QC::parameters::stiffening_rounds(o.stiffening),
                                                QC::parameters::untangle(o.untangle),
-                                               QC::parameters::positive_index_stars(!o.classic));
+                                               QC::parameters::positive_index_stars(!o.classic),
+                                               QC::parameters::feature_edge_map(field.features));
   progress.begin("parameterizing " + std::to_string(num_faces(mesh)) + " faces");
   Result result = density > 0 ? QC::parameterize_with_quad_stars(mesh, field.frames, uv, QC::parameters::combine(options, QC::parameters::density(density)))
                               : QC::parameterize_with_quad_stars(mesh, field.frames, uv, options);

@@ -17,6 +17,7 @@
 
 #include <CGAL/Quad_cover/errors.h>
 #include <CGAL/Quad_cover/parameters.h>
+#include <CGAL/Quad_cover/features.h>
 #include <CGAL/Quad_cover/frame_field.h>
 #include <CGAL/Quad_cover/gradient_frame_field.h>
 #include <CGAL/Quad_cover/curvature_frame_field.h>

@@ -15,6 +15,7 @@
 /// the frame field best, with grid-automorphism transitions across the cut and integer gaps.
 
 #include <CGAL/Quad_cover/cut_graph.h>
+#include <CGAL/Quad_cover/features.h>
 #include <CGAL/Quad_cover/frame_field.h>
 #include <CGAL/Quad_cover/internal/fixed_corners.h>
 #include <CGAL/Quad_cover/internal/poincare_hopf.h>
@@ -113,10 +114,21 @@ struct Parameterization_report
   /// there and the map with the fewest flips so far is returned
   bool stiffening_stopped = false;
   double seam_max_error = 0;     ///< largest seam violation (and, when rounded, distance of a gap to an integer), divided by max(1, parameter range)
-  /// with `parameters::integer_singularities()` and rounding: the largest distance of a cone's
-  /// texture coordinates (at every corner of the cone) to the nearest integer point, divided
-  /// by max(1, parameter range); 0 otherwise. Checked on the result, as the seams are.
+  /// with rounding, and `parameters::integer_singularities()` or cones on feature edges: the
+  /// largest distance of such a cone's texture coordinates (at every corner of the cone) to the
+  /// nearest integer point, divided by max(1, parameter range); 0 otherwise. Checked on the
+  /// result, as the seams are.
   double cone_max_error = 0;
+  /// with `parameters::feature_edge_map()`: the feature edges put on iso-lines (one coordinate
+  /// equal at both ends, in one face's chart)
+  std::size_t feature_edges = 0;
+  /// feature edges left off their iso-line: where a closed chain of feature edges would have its
+  /// coordinate change sign around it (it cannot then lie on one integer line)
+  std::size_t unaligned_feature_edges = 0;
+  /// the largest difference of the constant coordinate between the ends of an aligned feature edge
+  /// (and, when rounded, its distance to an integer), divided by max(1, parameter range); checked
+  /// on the result, as the seams are
+  double feature_max_error = 0;
   std::size_t factorizations = 0; ///< sparse factorizations done by the parameterizer so far
   Untangle_report untangle;       ///< the fold-over removal stage
   /// Poincaré–Hopf per connected component of the input (checked: a solve whose singularities
@@ -159,21 +171,6 @@ struct Untangle_extension
 } // namespace internal
 
 namespace internal {
-
-/// The diagonal of the bounding box of a mesh's points.
-template <class TM, class VPM>
-double bounding_box_diagonal(const TM& tm, const VPM& vpm)
-{
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for(auto v : vertices(tm))
-  {
-    if(is_isolated(v, tm)) continue;
-    const Vec3 p = to_vec3(get(vpm, v));
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return lo.x() > hi.x() ? 0 : (hi - lo).norm();
-}
 
 template <class TM>
 double bounding_box_diagonal(const TM& tm) { return bounding_box_diagonal(tm, get(CGAL::vertex_point, tm)); }
@@ -355,6 +352,16 @@ public:
   ///     \cgalParamDefault{the Euclidean edge length}
   ///     \cgalParamExtra{a negative or non-finite value is refused (`Invalid_input` naming the edge)}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::feature_edge_map}
+  ///     \cgalParamDescription{the feature edges (`detect_feature_edges()`), put on iso-lines of the map:
+  ///                           one coordinate constant along each, an integer after rounding, and the
+  ///                           cones on them on integer points (see the manual's section on features)}
+  ///     \cgalParamType{a model of `ReadablePropertyMap` with `edge_descriptor` as key and `bool` as
+  ///                    value type}
+  ///     \cgalParamDefault{no feature edge}
+  ///     \cgalParamExtra{the less aligned of two feature edges of one face is left off its iso-line
+  ///                     (`Parameterization_report::unaligned_feature_edges`)}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{Quad_cover::parameters::integer_singularities}
   ///     \cgalParamDescription{whether each cone (fractional singularity) is also placed on an integer
   ///                           point by the rounding of `solve()`, which makes the map an integer-grid
@@ -435,12 +442,15 @@ public:
       singular_index_.push_back(int(get(vim, s.vertex)));
     }
     solver_cholmod_ = internal::use_cholmod(choose_parameter(get_parameter(np, internal_np::linear_solver), Linear_solver::automatic));
-    L_ = internal::build_seamless_layout(*M_, seam, jump, type, singular, integer_singularities_);
-    E_ = internal::eliminate_relations(L_.relations);
-    number_unknowns();
+    const std::vector<char> feature = internal::feature_halfedges(tm, him, np);
+    std::vector<char> integer_position(std::size_t(M_->nv), integer_singularities_ ? 1 : 0);
+    for(std::size_t h = 0; h < feature.size(); ++h) // a cone on a feature: on an integer point
+      if(feature[h]) integer_position[std::size_t(M_->target[h])] = 1;
+    L_ = internal::build_seamless_layout(*M_, seam, jump, type, singular, integer_position);
+    prepare_faces(frames, rotation, fim);
+    number_unknowns(feature);
     timings_.emplace_back("layout", clock.lap());
 
-    prepare_faces(frames, rotation, fim);
     base_weight_ = internal::face_weights(tm, fim, np);
     {
       std::vector<int> quarter(num_vertices(tm), 0);
@@ -590,7 +600,8 @@ public:
         for(int c = 0; c < 2; ++c)
         {
           if(!std::isfinite(x[c])) throw Invalid_input("the map to untangle has a value that is not finite");
-          y[ref_index(ref_[v], c)] = x[c];
+          const int j = scalar_[2 * std::size_t(v) + std::size_t(c)]; // a scalar on a feature follows its iso-line
+          if(j >= 0 && vertex_of_unknown_[std::size_t(j)] == v) y[j] = x[c];
         }
       }
     r.untangle.enabled = true;
@@ -630,8 +641,6 @@ public:
   std::size_t number_of_unknowns() const { return std::size_t(n_); }
 
 private:
-  int ref_index(int k, int c) const { return decoupled_ ? k + c * half_ : 2 * k + c; }
-
   // The transitions, checks and corner values of the map y (y0: the first pass, for the gaps
   // before rounding), into the report and `uv`.
   template <class UVMap>
@@ -651,7 +660,10 @@ private:
       r.cut_paths.push_back(t);
     }
     r.seam_max_error = seam_error(w, integral);
-    r.cone_max_error = integral && integer_singularities_ ? cone_error(w) : 0.0;
+    r.cone_max_error = integral ? cone_error(w) : 0.0; // the cones with an integer position
+    r.feature_edges = features_.size();
+    r.unaligned_feature_edges = unaligned_features_;
+    r.feature_max_error = feature_error(w, integral);
     r.flipped_face_indices = flipped_face_list(w);
     r.flipped_faces = r.flipped_face_indices.size();
     r.singularities_near_flips = singularities_near(r.flipped_face_indices);
@@ -831,10 +843,18 @@ private:
     if(X.norm() == 0 && (B - C).norm() <= 1e-12 * B.norm()) block_ = half_;
   }
 
-  // The numbering of the unknowns and the linear forms of every wedge (internal/unknowns.h).
-  void number_unknowns()
+  // The feature edges on iso-lines (internal/feature_alignment.h), the elimination of the loop
+  // relations, the numbering of the unknowns and the linear forms of every wedge (internal/unknowns.h).
+  void number_unknowns(const std::vector<char>& feature)
   {
-    internal::Unknowns U = internal::number_unknowns(*M_, L_, E_, singular_index_);
+    const std::vector<char> has_pair = internal::vertices_with_scalars(*M_, L_, internal::pinned_vertices(*M_, L_, singular_index_, feature));
+    internal::Feature_alignment A =
+      internal::align_features(*M_, L_, has_pair, feature, [this](int h) { return constant_coordinate(h); }, [this](int h) { return alignment_of(h); });
+    E_ = internal::eliminate_relations(L_.relations);
+    internal::Unknowns U = internal::number_unknowns(*M_, L_, E_, has_pair, A);
+    features_ = A.constraints;
+    unaligned_features_ = A.unaligned;
+    scalar_ = std::move(U.scalar);
     ref_ = std::move(U.ref);
     fixed_ = std::move(U.fixed);
     ref_corner_ = std::move(U.ref_corner);
@@ -844,6 +864,45 @@ private:
     n_ = U.n;
     interface_forms_ = std::move(U.interface_forms);
     forms_ = std::move(U.forms);
+  }
+
+  // The coordinate (0: u, 1: v) constant along halfedge h in its face's chart: ∇u ≈ s K_0, so u
+  // is constant along the edge that is more across K_0 than across K_1.
+  int constant_coordinate(int h) const
+  {
+    const Face_data& F = face_[std::size_t(M_->face[h])];
+    const internal::Face_basis B = M_->basis(M_->face[h]);
+    const internal::Vec3 d3 = M_->point[M_->target[h]] - M_->point[M_->source(h)];
+    const Eigen::Vector2d d(d3.dot(B.e), d3.dot(B.b));
+    return std::abs(d.dot(F.k[0])) * F.k[1].norm() <= std::abs(d.dot(F.k[1])) * F.k[0].norm() ? 0 : 1;
+  }
+
+  // How well halfedge h follows its face's frame: 1 along an axis, 0 at 45°.
+  double alignment_of(int h) const
+  {
+    const Face_data& F = face_[std::size_t(M_->face[h])];
+    const internal::Face_basis B = M_->basis(M_->face[h]);
+    const internal::Vec3 d3 = M_->point[M_->target[h]] - M_->point[M_->source(h)];
+    const Eigen::Vector2d d = Eigen::Vector2d(d3.dot(B.e), d3.dot(B.b)).normalized();
+    const double a = std::abs(d.dot(F.k[0].normalized())), b = std::abs(d.dot(F.k[1].normalized()));
+    return std::abs(a - b) / (std::max)(a + b, 1e-300);
+  }
+
+  // The largest difference of the constant coordinate along an aligned feature edge (and, when
+  // integral, its distance to an integer), relative as seam_error().
+  double feature_error(const std::vector<Eigen::Vector2d>& w, bool integral) const
+  {
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::max()), hi = -lo;
+    for(const auto& x : w) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+    const double range = w.empty() ? 1 : (std::max)(1.0, (hi - lo).maxCoeff());
+    double err = 0;
+    for(const internal::Feature_constraint& e : features_)
+    {
+      const double a = w[std::size_t(e.wedge_a)][e.c], b = w[std::size_t(e.wedge_b)][e.c];
+      err = (std::max)(err, std::abs(a - b));
+      if(integral) err = (std::max)(err, (std::max)(std::abs(a - std::round(a)), std::abs(b - std::round(b))));
+    }
+    return err / range;
   }
 
   // Per face: area, the gradient operator D (2×3, in the face basis, corners in the order of
@@ -1178,6 +1237,9 @@ private:
   internal::Seamless_layout L_;
   internal::Eliminated_relations E_;
   std::vector<int> ref_, fixed_;
+  std::vector<int> scalar_;             // per vertex scalar 2v + c: its unknown, or -1 (none, or eliminated by a feature)
+  std::vector<internal::Feature_constraint> features_; // the aligned feature edges
+  std::size_t unaligned_features_ = 0;
   std::vector<int> ref_corner_;         // per vertex: a halfedge whose corner is its reference wedge
   std::vector<int> vertex_of_unknown_;  // per unknown: its vertex, or -1 (interface unknowns)
   std::vector<int> singular_index_;     // per singularity: its vertex index
@@ -1297,6 +1359,16 @@ private:
 ///                    value type}
 ///     \cgalParamDefault{the Euclidean edge length}
 ///     \cgalParamExtra{a negative or non-finite value is refused (`Invalid_input` naming the edge)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::feature_edge_map}
+///     \cgalParamDescription{the feature edges (`detect_feature_edges()`), put on iso-lines of the map:
+///                           one coordinate constant along each, an integer after rounding, and the
+///                           cones on them on integer points (see the manual's section on features)}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `edge_descriptor` as key and `bool` as
+///                    value type}
+///     \cgalParamDefault{no feature edge}
+///     \cgalParamExtra{the less aligned of two feature edges of one face is left off its iso-line
+///                     (`Parameterization_report::unaligned_feature_edges`)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::integer_singularities}
 ///     \cgalParamDescription{whether each cone (fractional singularity) is also placed on an integer

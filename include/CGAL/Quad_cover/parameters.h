@@ -42,6 +42,9 @@ enum alignment_weight_t { alignment_weight };
 enum smoothing_time_t { smoothing_time };
 enum boundary_alignment_t { boundary_alignment };
 enum face_constraint_map_t { face_constraint_map };
+enum feature_edge_map_t { feature_edge_map };
+enum feature_angle_t { feature_angle };
+enum feature_min_length_t { feature_min_length };
 enum curvature_coupling_t { curvature_coupling };
 enum tessellation_level_t { tessellation_level };
 enum image_size_t { image_size };
@@ -265,6 +268,30 @@ inline Option<bool, internal_np::boundary_alignment_t> boundary_alignment(bool b
 template <class PMap>
 Option<PMap, internal_np::face_constraint_map_t> face_constraint_map(const PMap& m)
 { return Option<PMap, internal_np::face_constraint_map_t>(m); }
+
+/// \ingroup PkgQuadCoverNamedParameters
+/// A readable edge property map (value `bool`) of feature edges, as `detect_feature_edges()`
+/// writes it: `smoothest_frame_field()` fixes `K0` along a feature edge on every face next to
+/// one (along the longest, on a face with two), and `parameterize()` puts every feature edge on
+/// an iso-line of the map, an integer one after rounding (`Parameterization_report::feature_max_error`).
+template <class PMap>
+Option<PMap, internal_np::feature_edge_map_t> feature_edge_map(const PMap& m)
+{ return Option<PMap, internal_np::feature_edge_map_t>(m); }
+
+/// \ingroup PkgQuadCoverNamedParameters
+/// The threshold of `detect_feature_edges()`, in degrees (default 35): an interior edge is sharp
+/// when the normals of its faces make a larger angle, and a feature curve has a corner where it
+/// turns by more.
+inline Option<double, internal_np::feature_angle_t> feature_angle(double degrees)
+{ return Option<double, internal_np::feature_angle_t>(degrees); }
+
+/// \ingroup PkgQuadCoverNamedParameters
+/// The shortest curve of sharp edges that `detect_feature_edges()` keeps, as a fraction of the
+/// mesh's bounding box diagonal (default 0.05, in [0, 1]): on scanned and organic surfaces the
+/// dihedral threshold also finds short chains of noisy edges, which no grid could follow. Curves
+/// with an edge the caller marked, and borders, are always kept.
+inline Option<double, internal_np::feature_min_length_t> feature_min_length(double fraction)
+{ return Option<double, internal_np::feature_min_length_t>(fraction); }
 
 /// \ingroup PkgQuadCoverNamedParameters
 /// The parameter `s` ∈ [−1, 1] of Knöppel et al.'s energy family for `smoothest_frame_field()`

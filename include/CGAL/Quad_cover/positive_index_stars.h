@@ -195,6 +195,16 @@ std::vector<std::pair<std::size_t, Eigen::Vector2d>> working_corners(const S& so
 ///     \cgalParamType{`Rounding`}
 ///     \cgalParamDefault{`Rounding::direct`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::feature_edge_map}
+///     \cgalParamDescription{the feature edges (`detect_feature_edges()`), put on iso-lines of the map:
+///                           one coordinate constant along each, an integer after rounding, and the
+///                           cones on them on integer points (see the manual's section on features)}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `edge_descriptor` as key and `bool` as
+///                    value type}
+///     \cgalParamDefault{no feature edge}
+///     \cgalParamExtra{the less aligned of two feature edges of one face is left off its iso-line
+///                     (`Parameterization_report::unaligned_feature_edges`)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::integer_singularities}
 ///     \cgalParamDescription{whether each cone (fractional singularity) is also placed on an integer
 ///                           point, which makes the map an integer-grid map}

@@ -130,6 +130,76 @@ void make_torus(PolygonMesh& pm, double R, double r, std::size_t nu, std::size_t
 }
 
 /// \ingroup PkgQuadCoverReferenceSurfaces
+/// Appends to `pm` the cube [−1, 1]³, each side an `n` × `n` grid of squares split along
+/// alternating diagonals: `12 n²` faces, 8 corners of valence 3 or 6, 12 sharp edges (90°).
+/// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point map
+/// \param pm receives the cube
+/// \param n the number of squares along each edge of the cube, `≥ 1`
+template <class PolygonMesh>
+void make_cube(PolygonMesh& pm, std::size_t n)
+{
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<std::size_t, 3>> t;
+  std::map<std::array<long, 3>, std::size_t> id; // shared grid points, in units of 1 / n (squares of side 2)
+  auto vertex = [&](const std::array<long, 3>& g) {
+    const auto it = id.find(g);
+    if(it != id.end()) return it->second;
+    v.push_back({double(g[0]) / double(n), double(g[1]) / double(n), double(g[2]) / double(n)});
+    return id[g] = v.size() - 1;
+  };
+  const long m = long(n);
+  for(int axis = 0; axis < 3; ++axis)
+    for(long side = -1; side <= 1; side += 2)
+    {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3; // (a, b, axis) right-handed
+      auto at = [&](long i, long j) {
+        std::array<long, 3> g{};
+        g[std::size_t(axis)] = side * m;
+        g[std::size_t(a)] = side > 0 ? i : j;
+        g[std::size_t(b)] = side > 0 ? j : i; // swapped on the negative side: the normal points out
+        return vertex(g);
+      };
+      for(long i = -m; i < m; i += 2)
+        for(long j = -m; j < m; j += 2)
+        {
+          const std::size_t p00 = at(i, j), p10 = at(i + 2, j), p11 = at(i + 2, j + 2), p01 = at(i, j + 2);
+          if(((i + j) / 2) % 2 == 0) { t.push_back({p00, p10, p11}); t.push_back({p00, p11, p01}); }
+          else { t.push_back({p00, p10, p01}); t.push_back({p10, p11, p01}); }
+        }
+    }
+  internal::soup_to_mesh(v, t, pm);
+}
+
+/// \ingroup PkgQuadCoverReferenceSurfaces
+/// Appends to `pm` the open cylinder of radius 1 about the z axis, z in [0, `height`], with
+/// `nu` squares around and `nz` along, each split along a diagonal: two border circles.
+/// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point map
+/// \param pm receives the cylinder
+/// \param height its height, `> 0`
+/// \param nu the number of squares around, `≥ 3`
+/// \param nz the number of squares along z, `≥ 1`
+template <class PolygonMesh>
+void make_open_cylinder(PolygonMesh& pm, double height, std::size_t nu, std::size_t nz)
+{
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<std::size_t, 3>> t;
+  for(std::size_t k = 0; k <= nz; ++k)
+    for(std::size_t i = 0; i < nu; ++i)
+    {
+      const double a = 2 * CGAL_PI * double(i) / double(nu);
+      v.push_back({std::cos(a), std::sin(a), height * double(k) / double(nz)});
+    }
+  auto id = [&](std::size_t i, std::size_t k) { return k * nu + i % nu; };
+  for(std::size_t k = 0; k < nz; ++k)
+    for(std::size_t i = 0; i < nu; ++i)
+    {
+      t.push_back({id(i, k), id(i + 1, k), id(i + 1, k + 1)});
+      t.push_back({id(i, k), id(i + 1, k + 1), id(i, k + 1)});
+    }
+  internal::soup_to_mesh(v, t, pm);
+}
+
+/// \ingroup PkgQuadCoverReferenceSurfaces
 /// Appends to `pm` the graph of z = sin x · cos y over [0, 2π] × [−π, π], a grid with
 /// `cells_per_pi` cells per length π in each direction (at least 2, even), each cell split
 /// along alternating diagonals. Its interior extrema (π/2, 0) and (3π/2, 0) and saddles

@@ -17,6 +17,7 @@
 /// smoothness energy of any frame field.
 
 #include <CGAL/Quad_cover/curvature_frame_field.h>
+#include <CGAL/Quad_cover/features.h>
 #include <CGAL/Quad_cover/frame_field.h>
 #include <CGAL/Quad_cover/gradient_frame_field.h>
 #include <CGAL/Quad_cover/internal/face_connection.h>
@@ -85,9 +86,10 @@ struct Face_constraints
   std::vector<char> constrained; ///< given by `parameters::face_constraint_map()`
 };
 
-/// Each face with a border edge fixed along its longest border edge.
-template <class TM, class NP>
-void fix_border_faces(const TM& tm, const Mesh_setup<TM, NP>& S, int N, Face_constraints& C)
+/// Each face with an edge for which `along(h)` holds (`h` its halfedge in the face) fixed along
+/// the longest such edge; `given`: the faces are marked constrained (solved on the faces).
+template <class TM, class NP, class Along>
+void fix_faces_along(const TM& tm, const Mesh_setup<TM, NP>& S, int N, const Along& along, bool given, Face_constraints& C)
 {
   for(auto f : faces(tm))
   {
@@ -95,12 +97,13 @@ void fix_border_faces(const TM& tm, const Mesh_setup<TM, NP>& S, int N, Face_con
     double longest = 0;
     for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm))
     {
-      if(!is_border(opposite(h, tm), tm)) continue;
+      if(!along(h)) continue;
       const Vec3 d = to_vec3(get(S.vpm, target(h, tm))) - to_vec3(get(S.vpm, source(h, tm)));
       if(d.norm() <= longest) continue;
       longest = d.norm();
       C.z[i] = power_of(S.basis[i], d, N);
       C.fixed[i] = 1;
+      C.constrained[i] = given ? 1 : C.constrained[i];
     }
   }
 }
@@ -127,14 +130,16 @@ void fix_given_faces(const TM& tm, const Mesh_setup<TM, NP>& S, const FaceConstr
   }
 }
 
-/// The hard constraints of `np`: the border faces with `boundary`, then the faces of
-/// `parameters::face_constraint_map()`.
+/// The hard constraints of `np`: the border faces with `boundary`, the faces along
+/// `parameters::feature_edge_map()`, then the faces of `parameters::face_constraint_map()`.
 template <class TM, class NP>
 Face_constraints hard_constraints(const TM& tm, const Mesh_setup<TM, NP>& S, const NP& np, int N, bool boundary)
 {
   const std::size_t nf = num_faces(tm);
   Face_constraints C{std::vector<Complex>(nf, 0.0), std::vector<char>(nf, 0), std::vector<char>(nf, 0)};
-  if(boundary) fix_border_faces(tm, S, N, C);
+  if(boundary) fix_faces_along(tm, S, N, [&](auto h) { return is_border(opposite(h, tm), tm); }, false, C);
+  const std::vector<char> feature = feature_halfedges(tm, S.him, np);
+  if(!feature.empty()) fix_faces_along(tm, S, N, [&](auto h) { return feature[get(S.him, h)] != 0; }, true, C);
   if constexpr(!CGAL::parameters::is_default_parameter<NP, internal_np::face_constraint_map_t>::value)
     fix_given_faces(tm, S, CGAL::parameters::get_parameter(np, internal_np::face_constraint_map), N, C);
   return C;
@@ -299,6 +304,16 @@ inline Vertex_field_problem vertex_field_problem(const Dual_components& K, const
 ///     \cgalParamExtra{it overrides `Quad_cover::parameters::boundary_alignment` on the faces it
 ///                     constrains; a vector that is not finite or normal to its face is refused
 ///                     (`Invalid_input` naming the face)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::feature_edge_map}
+///     \cgalParamDescription{the feature edges (`detect_feature_edges()`): every face with a feature
+///                           edge keeps `K0` along it exactly (along the longest, on a face with two),
+///                           and its component is solved on the faces}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `edge_descriptor` as key and `bool` as
+///                    value type}
+///     \cgalParamDefault{no feature edge}
+///     \cgalParamExtra{`Quad_cover::parameters::face_constraint_map` overrides it on the faces it
+///                     constrains}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::curvature_coupling}
 ///     \cgalParamDescription{the parameter `s` of Knöppel et al.'s energy family (see

@@ -16,6 +16,8 @@
 //  - two fixed corners around one vertex on the same point (as seen from that vertex, through
 //    its charts), e.g. two neighbouring cones rounded onto one grid point;
 //  - a face whose three corners are fixed and turn clockwise;
+//  - a face whose three corners have one coordinate fixed at the same value, e.g. a cone next to
+//    a feature edge rounded onto the feature's iso-line;
 //  - a fixed vertex whose fixed neighbours lie at angles its fan cannot sweep: the triangles
 //    between two of them open less than π each, and the whole fan of a cone of index k/4 opens
 //    (4 − k)·π/2 (e.g. a +1/4 cone whose two fixed neighbours are 270° apart the wrong way round).
@@ -122,22 +124,23 @@ public:
   }
 
 private:
-  enum class Kind { distinct, left_turn, closed_fan, open_fan };
+  enum class Kind { distinct, left_turn, spread, closed_fan, open_fan };
   struct Check
   {
     Kind kind;
-    std::vector<Point> p;    // distinct: 2 points; left_turn: 3; fans: the fixed neighbours in order
+    std::vector<Point> p;    // distinct: 2 points; left_turn, spread: 3; fans: the fixed neighbours in order
     std::vector<int> faces;  // fans: triangles from neighbour i to the next
-    double angle = 0;        // closed fan: the angle the whole fan opens
+    double angle = 0;        // closed fan: the angle the whole fan opens; spread: the coordinate
   };
 
-  bool is_fixed(int wedge) const
+  bool is_fixed(int wedge, int k) const
   {
-    for(int k = 0; k < 2; ++k)
-      for(const auto& t : forms_[2 * std::size_t(wedge) + std::size_t(k)])
-        if(vertex_of_unknown_[std::size_t(t.first)] >= 0) return false;
+    for(const auto& t : forms_[2 * std::size_t(wedge) + std::size_t(k)])
+      if(vertex_of_unknown_[std::size_t(t.first)] >= 0) return false;
     return true;
   }
+
+  bool is_fixed(int wedge) const { return is_fixed(wedge, 0) && is_fixed(wedge, 1); }
 
   // M times the value of a wedge without its vertex unknowns.
   Point point(int wedge, const Eigen::Matrix2d& M) const
@@ -229,7 +232,8 @@ private:
     checks_.push_back(std::move(C));
   }
 
-  // The faces whose three corners are fixed, each once (from its first corner in point order).
+  // The faces whose three corners are fixed, or have one coordinate fixed, each once (from its
+  // first corner in point order).
   void add_face_checks(int v, const std::vector<int>& rank)
   {
     if(M_.vertex_halfedge[v] < 0) return;
@@ -241,11 +245,13 @@ private:
         const int h1 = M_.next[h], h2 = M_.next[h1];
         const int w[3] = {L_.wedge_of[std::size_t(h)], L_.wedge_of[std::size_t(h1)], L_.wedge_of[std::size_t(h2)]};
         const bool first = rank[std::size_t(v)] < rank[std::size_t(M_.target[h1])] && rank[std::size_t(v)] < rank[std::size_t(M_.target[h2])];
+        const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
         if(first && is_fixed(w[0]) && is_fixed(w[1]) && is_fixed(w[2]))
-        {
-          const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
           checks_.push_back({Kind::left_turn, {point(w[0], I), point(w[1], I), point(w[2], I)}, {}, 0});
-        }
+        else if(first)
+          for(int k = 0; k < 2; ++k)
+            if(is_fixed(w[0], k) && is_fixed(w[1], k) && is_fixed(w[2], k))
+              checks_.push_back({Kind::spread, {point(w[0], I), point(w[1], I), point(w[2], I)}, {}, double(k)});
       }
       h = M_.opposite[M_.next[h]];
     } while(h != start);
@@ -255,6 +261,11 @@ private:
   {
     using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
     if(C.kind == Kind::distinct) return at(C.p[0], x) == at(C.p[1], x);
+    if(C.kind == Kind::spread)
+    {
+      const int k = int(C.angle);
+      return at(C.p[0], x)[k] == at(C.p[1], x)[k] && at(C.p[1], x)[k] == at(C.p[2], x)[k];
+    }
     if(C.kind == Kind::left_turn)
     {
       const Eigen::Vector2d a = at(C.p[0], x), b = at(C.p[1], x), d = at(C.p[2], x);

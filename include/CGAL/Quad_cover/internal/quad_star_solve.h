@@ -407,6 +407,9 @@ void report_on_input(S& sol, const Report& C, const Solver& solver)
   R.stiffening_stopped = C.stiffening_stopped;
   R.seam_max_error = C.seam_max_error;
   R.cone_max_error = C.cone_max_error;
+  R.feature_edges = C.feature_edges;
+  R.unaligned_feature_edges = C.unaligned_feature_edges;
+  R.feature_max_error = C.feature_max_error;
   R.factorizations = C.factorizations;
   R.untangle = C.untangle;
   for(const auto& t : C.timings) R.timings.push_back(t);
@@ -431,7 +434,8 @@ std::vector<int> working_period_jumps(const S& sol, const FrameMap& frames)
 // 4. The QuadCover solve of the cut-open mesh, with the input's field and matchings and the
 // fold-over removal over its triangles and the quads' corners. Fills sol.uv and the report.
 template <class S, class FrameMap, class NP>
-void solve_cut_open(S& sol, const FrameMap& frames, const std::vector<double>& user_weight, const NP& np, double diagonal)
+void solve_cut_open(S& sol, const FrameMap& frames, const std::vector<double>& user_weight, const std::vector<char>& feature,
+                    const NP& np, double diagonal)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -445,9 +449,20 @@ void solve_cut_open(S& sol, const FrameMap& frames, const std::vector<double>& u
   std::vector<int> jump = working_period_jumps(sol, frames);
   const auto fim = get(CGAL::face_index, W);
   const auto him = get(CGAL::halfedge_index, W);
+  // The input's feature edges, and their pieces where a star's refinement split them; not the
+  // spokes of a cut-open star (its centre is rebuilt as quads)
+  auto input = W.template property_map<typename Mesh::Halfedge_index, std::size_t>("h:input").first;
+  std::vector<char> W_feature(num_edges(W), 0);
+  for(auto e : edges(W))
+  {
+    const auto h = halfedge(e, W);
+    W_feature[std::size_t(e)] = !feature.empty() && get(input, h) != no_id && feature[get(input, h)] &&
+                                sol.wid[std::size_t(source(h, W))] != no_id && sol.wid[std::size_t(target(h, W))] != no_id;
+  }
   Seamless_parameterizer<Mesh> solver(
     W, W_frames,
-    parameters::combine(parameters::period_jump_map(boost::make_iterator_property_map(jump.begin(), get(CGAL::halfedge_index, W))),
+    parameters::combine(parameters::feature_edge_map(boost::make_iterator_property_map(W_feature.begin(), get(CGAL::edge_index, W))),
+                        parameters::period_jump_map(boost::make_iterator_property_map(jump.begin(), get(CGAL::halfedge_index, W))),
                         parameters::face_weight_map(boost::make_iterator_property_map(weight.begin(), fim)),
                         parameters::integer_singularities(choose_parameter(get_parameter(np, internal_np::integer_singularities), false)),
                         parameters::linear_solver(choose_parameter(get_parameter(np, internal_np::linear_solver), Linear_solver::automatic))));
@@ -480,6 +495,7 @@ struct Input_analysis
   std::vector<int> jump; // the period jumps, by halfedge index
   std::vector<Singularity<typename boost::graph_traits<TM>::vertex_descriptor>> singularities;
   std::vector<double> user_weight; // parameters::face_weight_map(), by face index
+  std::vector<char> feature;       // parameters::feature_edge_map(), by halfedge index (empty: none)
 };
 
 template <class S, class TM, class FrameMap, class NP>
@@ -497,6 +513,7 @@ Input_analysis<TM> analyze_input(S& sol, const TM& tm, const FrameMap& frames, c
   const auto checked = parameters::combine(np, CGAL::Named_function_parameters<bool, internal_np::mesh_checked_t>(true));
   A.singularities = compute_singularities(tm, jump_map, checked);
   A.user_weight = face_weights(tm, fim, np);
+  A.feature = feature_halfedges(tm, him, np);
   const auto normalized = normalized_point_map(tm, vpm); // see normalized_points.h
   sol.centre = normalized.centre;
   sol.length_exponent = normalized.exponent;
@@ -580,7 +597,7 @@ auto solve_with_quad_stars(const TM& tm, const FrameMap& frames, const NP& np)
   find_refine_and_cut_stars(sol, A.singularities, CGAL::get_initialized_vertex_index_map(tm, np), np);
   const double refinement_time = clock.lap();
   // 3. the solve of the cut-open mesh (line 8) and the quads' texture coordinates (lines 9-12)
-  solve_cut_open(sol, frames, A.user_weight, np, bounding_box_diagonal(sol.W));
+  solve_cut_open(sol, frames, A.user_weight, A.feature, np, bounding_box_diagonal(sol.W));
   auto& R = sol.report.parameterization;
   R.timings.insert(R.timings.begin(), {{"input_analysis", analysis_time}, {"refinement_and_cut", refinement_time}});
   R.timings.emplace_back("quad_stars", clock.lap());

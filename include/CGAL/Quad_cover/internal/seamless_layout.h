@@ -201,8 +201,9 @@ inline void find_cut_paths(Layout_walk& W, Seamless_layout& L)
       }
 }
 
-/// Step 2: the vector unknowns, one per path, one per cone with integer singular positions.
-inline void number_vector_unknowns(const Layout_walk& W, bool integer_singularities, Seamless_layout& L)
+/// Step 2: the vector unknowns, one per path, one per cone with an integer position
+/// (`integer_position[v]`).
+inline void number_vector_unknowns(const Layout_walk& W, const std::vector<char>& integer_position, Seamless_layout& L)
 {
   L.vector_vars = int(L.paths.size());
   L.cone_var.assign(W.M.nv, -1);
@@ -210,7 +211,7 @@ inline void number_vector_unknowns(const Layout_walk& W, bool integer_singularit
   for(int v : W.order)
     if(W.type[v] != 0)
     {
-      if(integer_singularities) L.cone_var[v] = L.vector_vars++;
+      if(integer_position[v]) L.cone_var[v] = L.vector_vars++;
       L.has_ref[v] = 0;
     }
 }
@@ -318,15 +319,16 @@ inline void walk_around_vertex(const Layout_walk& W, int v, int ns, Seamless_lay
 
 /// Builds wedges, paths and loop relations. `cut[h]` is true on both halfedges of cut edges;
 /// `jump[h]` the combed period jumps; `type[v]` the vertex types (0 on boundary vertices);
-/// `singular[v]` non-zero index.
+/// `singular[v]` non-zero index; `integer_position[v]`: the cone at v gets an integer position
+/// unknown (integer singularities, or a cone on a feature).
 inline Seamless_layout build_seamless_layout(const Halfedge_arrays& M, const std::vector<char>& cut,
                                              const std::vector<int>& jump, const std::vector<int>& type,
-                                             const std::vector<char>& singular, bool integer_singularities)
+                                             const std::vector<char>& singular, const std::vector<char>& integer_position)
 {
   Seamless_layout L;
   Layout_walk W(M, cut, jump, type, singular);
   find_cut_paths(W, L);                               // 1. cut paths
-  number_vector_unknowns(W, integer_singularities, L); // 2. vector unknowns
+  number_vector_unknowns(W, integer_position, L);      // 2. vector unknowns
   // 3. Wedges by walking around each vertex; loop relations at nodes.
   L.wedge_of.assign(M.nh, -1);
   L.first_corner.assign(M.nv, -1);

@@ -11,11 +11,13 @@
 #define CGAL_QUAD_COVER_INTERNAL_UNKNOWNS_H
 
 // The scalar unknowns of the QuadCover system (DESIGN §3.1) and the linear forms over them:
-// two unknowns per vertex reference wedge (one pinned vertex per component is left out), then
-// the free scalar interface unknowns left by the elimination of the loop relations (the
-// integer unknowns). Every wedge's u and v are forms over these unknowns.
+// two unknowns per vertex reference wedge (one pinned vertex per component is left out; a
+// scalar on a feature curve is eliminated in favour of its curve's integer unknown,
+// feature_alignment.h), then the free scalar interface unknowns left by the elimination of the
+// loop relations (the integer unknowns). Every wedge's u and v are forms over these unknowns.
 
 #include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/internal/feature_alignment.h>
 #include <CGAL/Quad_cover/internal/halfedge_arrays.h>
 #include <CGAL/Quad_cover/internal/seamless_layout.h>
 
@@ -49,7 +51,9 @@ inline void add_scaled(Form& out, const Form& f, double c)
 struct Unknowns
 {
   std::vector<int> ref;               // per vertex: its unknown pair k, or -1 (pinned, no reference wedge, isolated)
-  std::vector<int> fixed;             // the integer unknowns: the free scalar interface unknowns
+  std::vector<int> scalar;            // per vertex scalar 2v + c: its unknown, or -1 (none, or eliminated by a feature)
+  std::vector<Form> scalar_forms;     // per vertex scalar: its form over the unknowns (empty: 0)
+  std::vector<int> fixed;             // the integer unknowns: the free scalar interface unknowns and the feature iso-lines
   std::vector<int> ref_corner;        // per vertex: a halfedge whose corner is its reference wedge
   std::vector<int> vertex_of_unknown; // per unknown: its vertex, or -1 (interface unknowns)
   bool decoupled = false;             // u and v do not mix: u unknowns first, then v in the same order
@@ -119,11 +123,15 @@ inline int pinned_vertex_of_component(const Halfedge_arrays& M, const Seamless_l
   return best;
 }
 
-/// Per vertex: whether it is the pinned vertex of its connected component.
+/// Per vertex: whether it is the pinned vertex of its connected component, away from the
+/// singularities and from the feature edges (`feature` per halfedge, or empty) where it can be.
 inline std::vector<char> pinned_vertices(const Halfedge_arrays& M, const Seamless_layout& L,
-                                         const std::vector<int>& singular_index)
+                                         const std::vector<int>& singular_index, const std::vector<char>& feature = {})
 {
-  const std::vector<char> near_singular = near_singular_vertices(M, singular_index);
+  std::vector<char> near_singular = near_singular_vertices(M, singular_index);
+  for(int h = 0; h < int(feature.size()); ++h) // the faces along a feature edge
+    if(feature[std::size_t(h)] && !M.is_border(h))
+      for(int g = h, k = 0; k < 3; ++k, g = M.next[g]) near_singular[std::size_t(M.target[g])] = 1;
   std::vector<int> comp(M.nv, -1);
   std::vector<int> pinned;
   for(int v0 = 0; v0 < M.nv; ++v0)
@@ -139,36 +147,50 @@ inline std::vector<char> pinned_vertices(const Halfedge_arrays& M, const Seamles
 /// With only even matchings and types (always for symmetry orders 1 and 2), u and v do not
 /// mix: the system is two copies of one matrix, u unknowns first, then v unknowns in the same
 /// order, and only one copy is factorized.
-inline bool is_decoupled(const Seamless_layout& L, const Eliminated_relations& E)
+inline bool is_decoupled(const Seamless_layout& L, const Eliminated_relations& E, const Feature_alignment& A)
 {
   const int ns = 2 * L.vector_vars;
-  bool decoupled = true;
+  bool decoupled = !A.any(); // a feature fixes u at some vertices, v at others
   for(const auto& P : L.paths) decoupled = decoupled && P.matching % 2 == 0;
   for(const auto& w : L.wedges) decoupled = decoupled && w.rho % 2 == 0;
   for(int j = 0; j < ns; j += 2) decoupled = decoupled && (E.pivot_row[j] < 0) == (E.pivot_row[j + 1] < 0);
   return decoupled;
 }
 
-/// Numbers the unknown pairs, the vertices' first, into `U.ref`, `U.half`, `U.n` and `U.fixed`
-/// (`U.decoupled` is set); returns, per scalar interface unknown, its index if it stays free,
-/// else -1.
-inline std::vector<int> number_unknown_pairs(const Halfedge_arrays& M, const Seamless_layout& L, const Eliminated_relations& E,
-                                             const std::vector<char>& is_pinned, Unknowns& U)
+/// Per vertex: whether its reference wedge is a pair of unknowns (not pinned, not a cone, not
+/// isolated).
+inline std::vector<char> vertices_with_scalars(const Halfedge_arrays& M, const Seamless_layout& L,
+                                               const std::vector<char>& is_pinned)
 {
-  const int nv = M.nv, ns = 2 * L.vector_vars;
-  auto has_pair = [&](int v) { return L.has_ref[v] && !is_pinned[v] && M.vertex_halfedge[v] >= 0; };
+  std::vector<char> has(M.nv, 0);
+  for(int v = 0; v < M.nv; ++v) has[v] = L.has_ref[v] && !is_pinned[v] && M.vertex_halfedge[v] >= 0;
+  return has;
+}
+
+/// Numbers the unknowns, the vertices' scalars first, into `U.ref`, `U.scalar`, `U.half`,
+/// `U.n` and `U.fixed` (`U.decoupled` is set); returns, per scalar interface unknown, its index
+/// if it stays free, else -1. A vertex scalar eliminated by a feature gets no unknown; the root
+/// of a feature class is an integer unknown.
+inline std::vector<int> number_unknown_pairs(const Seamless_layout& L, const Eliminated_relations& E,
+                                             const std::vector<char>& has_pair, Feature_alignment& A, Unknowns& U)
+{
+  const int nv = int(has_pair.size()), ns = 2 * L.vector_vars;
   int count = 0;
   for(int v = 0; v < nv; ++v)
-    if(has_pair(v)) ++count;
+    if(has_pair[v]) ++count;
   for(int j = 0; j < ns; j += 2) count += E.pivot_row[j] < 0 ? 1 : 0;
   U.half = U.decoupled ? count : 0;
   U.ref.assign(nv, -1);
+  U.scalar.assign(2 * std::size_t(nv), -1);
   int k = 0;
   for(int v = 0; v < nv; ++v)
-    if(has_pair(v)) U.ref[v] = k++;
+    if(has_pair[v]) U.ref[v] = k++;
   std::vector<int> free_index(ns, -1);
   if(U.decoupled) // both scalars of every interface pair are free, or both eliminated
   {
+    for(int v = 0; v < nv; ++v)
+      if(U.ref[v] >= 0)
+        for(int c = 0; c < 2; ++c) U.scalar[2 * v + c] = U.index(U.ref[v], c);
     for(int j = 0; j < ns; j += 2)
       if(E.pivot_row[j] < 0)
       {
@@ -178,9 +200,17 @@ inline std::vector<int> number_unknown_pairs(const Halfedge_arrays& M, const Sea
       }
     U.n = 2 * count;
   }
-  else // u and v mix (index = 2k + c): a pair may keep one scalar only, so number them one by one
+  else // u and v mix: the scalars are numbered one by one (a pair may keep one scalar only)
   {
-    int next = 2 * k;
+    int next = 0;
+    for(int v = 0; v < nv; ++v)
+      if(U.ref[v] >= 0)
+        for(int c = 0; c < 2; ++c)
+          if(!A.eliminated(2 * v + c))
+          {
+            U.scalar[2 * v + c] = next++;
+            if(A.is_root(2 * v + c)) U.fixed.push_back(U.scalar[2 * v + c]);
+          }
     for(int j = 0; j < ns; ++j)
       if(E.pivot_row[j] < 0) free_index[j] = next++;
     U.n = next;
@@ -221,6 +251,22 @@ inline std::vector<Form> interface_forms(const Eliminated_relations& E, const st
   return forms;
 }
 
+/// Per vertex scalar: itself if it is an unknown, or σ y_root + Φ (feature_alignment.h) with
+/// the interface scalars of Φ replaced by their forms; empty for none (0).
+inline std::vector<Form> vertex_scalar_forms(const Unknowns& U, Feature_alignment& A)
+{
+  std::vector<Form> forms(U.scalar.size());
+  for(std::size_t x = 0; x < U.scalar.size(); ++x)
+  {
+    if(U.scalar[x] >= 0) { forms[x].emplace_back(U.scalar[x], 1.0); continue; }
+    if(U.ref[x / 2] < 0 || !A.eliminated(int(x))) continue;
+    const Feature_alignment::Label l = A.find(int(x));
+    if(l.root != A.zero()) forms[x].emplace_back(U.scalar[std::size_t(l.root)], double(l.sign));
+    for(const auto& t : l.offset) add_scaled(forms[x], U.interface_forms[std::size_t(t.first)], t.second);
+  }
+  return forms;
+}
+
 /// The u and v forms of every wedge, w = J^rho w_ref + Σ M_k z_k, over the unknowns of `U`.
 inline std::vector<Form> wedge_forms(const Seamless_layout& L, const Unknowns& U)
 {
@@ -230,14 +276,14 @@ inline std::vector<Form> wedge_forms(const Seamless_layout& L, const Unknowns& U
     const Wedge& w = L.wedges[i];
     Form& fu = forms[2 * i];
     Form& fv = forms[2 * i + 1];
-    const int r = U.ref[w.vertex];
-    if(r >= 0)
+    if(U.ref[w.vertex] >= 0)
     {
       const Mat2 R = rotation(w.rho);
       for(int c = 0; c < 2; ++c)
       {
-        if(R(0, c) != 0) fu.emplace_back(U.index(r, c), R(0, c));
-        if(R(1, c) != 0) fv.emplace_back(U.index(r, c), R(1, c));
+        const Form& y = U.scalar_forms[2 * std::size_t(w.vertex) + std::size_t(c)];
+        add_scaled(fu, y, R(0, c));
+        add_scaled(fv, y, R(1, c));
       }
     }
     for(const Term& t : w.terms)
@@ -250,22 +296,21 @@ inline std::vector<Form> wedge_forms(const Seamless_layout& L, const Unknowns& U
   return forms;
 }
 
-/// Numbers the unknowns of the layout `L` with its relations eliminated (`E`) and builds the
-/// linear forms of every wedge. `singular_index`: the vertex of every singularity.
-/// \throws Invalid_input if every vertex of a connected component is singular (none can be pinned)
+/// Numbers the unknowns of the layout `L` with its relations eliminated (`E`) and the feature
+/// classes `A`, and builds the linear forms of every wedge. `has_pair`: vertices_with_scalars()
+/// (with the pinned vertices of pinned_vertices()).
 inline Unknowns number_unknowns(const Halfedge_arrays& M, const Seamless_layout& L, const Eliminated_relations& E,
-                                const std::vector<int>& singular_index)
+                                const std::vector<char>& has_pair, Feature_alignment& A)
 {
   Unknowns U;
-  const std::vector<char> is_pinned = pinned_vertices(M, L, singular_index);
-  U.decoupled = is_decoupled(L, E);
-  const std::vector<int> free_index = number_unknown_pairs(M, L, E, is_pinned, U);
   U.ref_corner = reference_corners(M, L);
+  U.decoupled = is_decoupled(L, E, A);
+  const std::vector<int> free_index = number_unknown_pairs(L, E, has_pair, A, U);
   U.vertex_of_unknown.assign(std::size_t(U.n), -1);
-  for(int v = 0; v < M.nv; ++v)
-    if(U.ref[v] >= 0)
-      for(int c = 0; c < 2; ++c) U.vertex_of_unknown[std::size_t(U.index(U.ref[v], c))] = v;
+  for(std::size_t x = 0; x < U.scalar.size(); ++x)
+    if(U.scalar[x] >= 0 && !A.is_root(int(x))) U.vertex_of_unknown[std::size_t(U.scalar[x])] = int(x / 2);
   U.interface_forms = interface_forms(E, free_index);
+  U.scalar_forms = vertex_scalar_forms(U, A);
   U.forms = wedge_forms(L, U);
   return U;
 }

@@ -144,7 +144,7 @@ if(TARGET quad_cover)
   cli_test(features_bamboo_pen 0 "features: [0-9]+ edges .*on iso-lines: [0-9]+ edges, [0-9]+ left off .*alignment error 0"
            ARGS ${data}/bamboo_pen.off --field smooth --features 35 --report ${rep}/cli_features.json
            FILES ${rep}/cli_features.json)
-  cli_test(features_bad_angle 2 "--features takes an angle in \\(0, 180\\] degrees or none" ARGS --features 200)
+  cli_test(features_bad_angle 2 "--features takes an angle in .0, 180. degrees or none" ARGS --features 200)
   cli_test(quads_without_rounding 2 "--quads and --quads-png need an integer-grid map" ARGS --quads ${rep}/cli_q.obj --rounding none)
   cli_test(png 0 "wrote .*cli_graph.png" ARGS --demo graph --png ${rep}/cli_graph.png --size 320x240 --view 0,-1,1 --marks
            FILES ${rep}/cli_graph.png)

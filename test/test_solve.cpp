@@ -704,6 +704,28 @@ BOOST_AUTO_TEST_CASE(fandisk_feature_edges_lie_on_integer_iso_lines)
   BOOST_TEST_MESSAGE("fandisk with features: " << r.flipped_faces << " flipped faces, " << r.unaligned_feature_edges
                      << " of " << F.feature_edges << " feature edges unaligned");
 
+  // Greedy rounding with stiffening leaves no fold-over, with the features still on their
+  // iso-lines; with every cone on an integer point too, the quad mesh is complete.
+  auto frames_f = m.add_property_map<face_descriptor, Frame>("f:features").first;
+  QC::smoothest_frame_field(m, frames_f, QC::parameters::feature_edge_map(fe));
+  for(bool integer : {false, true})
+  {
+    const UV g = m.add_property_map<halfedge_descriptor, K::Point_2>(integer ? "h:gi" : "h:g", K::Point_2(0, 0)).first;
+    QC::Seamless_parameterizer<Mesh> p(m, frames_f, QC::parameters::combine(QC::parameters::feature_edge_map(fe),
+                                                                            QC::parameters::integer_singularities(integer)));
+    const Report rg = p.solve(g, QC::parameters::combine(QC::parameters::rounding(QC::Rounding::greedy),
+                                                         QC::parameters::stiffening_rounds(3)));
+    BOOST_CHECK_EQUAL(rg.flipped_faces, 0u);
+    BOOST_CHECK_SMALL(rg.feature_max_error, 1e-9);
+    BOOST_CHECK_SMALL(independent_seam_error(m, g, rg), 1e-9);
+    BOOST_CHECK_LE(edges_off_iso_lines(m, g, fe, true, 1e-9), rg.unaligned_feature_edges);
+    if(!integer) continue;
+    Mesh q;
+    const QC::Quad_mesh_extraction_report X = QC::extract_quad_mesh(m, g, q);
+    BOOST_CHECK(X.complete());
+    BOOST_CHECK_EQUAL(X.euler_characteristic, 2);
+  }
+
   // The caller's map (an all-false one) changes nothing.
   auto none = m.add_property_map<Mesh::Edge_index, bool>("e:none", false).first;
   auto frames = frame_map(m);

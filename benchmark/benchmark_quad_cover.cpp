@@ -424,16 +424,16 @@ void run_generated(const Settings& s, double n, const char* self)
     QC::make_icosphere(m, icosphere_level(n));
     run_fields("icosphere", m);
   }
+  else if(s.kind == "box" || s.features)
+  {
+    QC::make_cube(m, std::size_t(std::round(std::sqrt(n / 12))));
+    run(s, "box", "smooth", m);
+  }
   else if(s.kind == "torus")
   {
     const std::size_t nv = std::size_t(std::round(std::sqrt(n / 4))), nu = 2 * nv; // 2·nu·nv faces
     QC::make_torus(m, 2.0, 0.7, nu, nv);
     run(s, "torus", "around", m);
-  }
-  else if(s.kind == "box" || s.features)
-  {
-    QC::make_cube(m, std::size_t(std::round(std::sqrt(n / 12))));
-    run(s, "box", "smooth", m);
   }
   else if(s.kind == "cubesphere")
   {

@@ -155,18 +155,24 @@ private:
   std::vector<char> has_scalars_; // per vertex: its reference wedge is an unknown
 };
 
-/// Whether feature halfedge h gives way in one of its faces to a better aligned feature edge
-/// there (`alignment(g)`: 1 along an axis of face(g)'s frame, 0 at 45°). A face with two feature
-/// edges that are not perpendicular cannot have both on iso-lines: they would be the same line,
-/// and the face flat.
-template <class Alignment>
-bool gives_way(const Halfedge_arrays& M, const std::vector<char>& feature, int h, const Alignment& alignment)
+/// Whether feature halfedge h gives way in one of its faces to another, better aligned feature
+/// edge there (`alignment(g)`: 1 along an axis of face(g)'s frame, 0 at 45°; ties to the first
+/// halfedge): always if both have the same constant coordinate (`coordinate(g)`: they would be on
+/// one iso-line, and the face flat), else if h is more than about 16° off its frame (alignment
+/// below 1/2: the face would be sheared into a right-angled corner). The two edges at a right
+/// angle of a box's corner face are both kept.
+template <class Coordinate, class Alignment>
+bool gives_way(const Halfedge_arrays& M, const std::vector<char>& feature, int h, const Coordinate& coordinate,
+               const Alignment& alignment)
 {
   for(int side : {h, M.opposite[h]})
   {
     if(M.is_border(side)) continue;
+    const double a = alignment(side);
     for(int g : {M.next[side], M.prev(side)})
-      if(feature[std::size_t(g)] && alignment(g) > alignment(side)) return true;
+      if(feature[std::size_t(g)] && (alignment(g) > a || (alignment(g) == a && g < side)) &&
+         (coordinate(g) == coordinate(side) || a < 0.5))
+        return true;
   }
   return false;
 }
@@ -190,7 +196,7 @@ Feature_alignment align_features(const Halfedge_arrays& M, Seamless_layout& L, c
     const int o = M.opposite[h];
     if(!M.is_border(o) && o < h) continue; // once per edge
     const Feature_constraint e{L.wedge_of[M.prev(h)], L.wedge_of[h], coordinate(h)};
-    if(gives_way(M, feature, h, alignment) || !A.add(L, e, relation)) { ++A.unaligned; continue; }
+    if(gives_way(M, feature, h, coordinate, alignment) || !A.add(L, e, relation)) { ++A.unaligned; continue; }
     if(relation.empty()) continue;
     Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(ns);
     for(const auto& t : relation) r[t.first] += t.second;

@@ -238,6 +238,7 @@ void run_features(const std::string& name, Mesh& mesh)
          << "_flipped_faces\": " << r.flipped_faces << ", \"" << tag << "_singularities\": " << r.singularities.size();
     if(with)
       line << ", \"aligned_edges\": " << r.feature_edges << ", \"unaligned_edges\": " << r.unaligned_feature_edges
+           << ", \"released_edges\": " << r.released_feature_edges << ", \"release_rounds\": " << r.feature_release_rounds
            << ", \"feature_max_error\": " << r.feature_max_error;
   }
   line << ", \"solve_ratio\": " << solve_s[1] / solve_s[0] << ", \"field_ratio\": " << field_s[1] / field_s[0]

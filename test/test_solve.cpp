@@ -694,11 +694,12 @@ BOOST_AUTO_TEST_CASE(fandisk_feature_edges_lie_on_integer_iso_lines)
   BOOST_CHECK_GT(F.corners, 10u);
   const UV uv = uv_map(m);
   const Report r = solve_with_features(m, fe, uv, false);
-  // Every edge is aligned but the less aligned of two feature edges in one face.
-  BOOST_CHECK_EQUAL(r.feature_edges + r.unaligned_feature_edges, F.feature_edges);
-  BOOST_CHECK_LE(r.unaligned_feature_edges, F.feature_edges / 20);
+  // Every edge is aligned but the less aligned of two feature edges in one face (and the curves
+  // released next to a fold-over).
+  BOOST_CHECK_EQUAL(r.feature_edges + r.unaligned_feature_edges + r.released_feature_edges, F.feature_edges);
+  BOOST_CHECK_LE(r.unaligned_feature_edges + r.released_feature_edges, F.feature_edges / 20);
   BOOST_CHECK_SMALL(r.feature_max_error, 1e-9);
-  BOOST_CHECK_LE(edges_off_iso_lines(m, uv, fe, true, 1e-9), r.unaligned_feature_edges);
+  BOOST_CHECK_LE(edges_off_iso_lines(m, uv, fe, true, 1e-9), r.unaligned_feature_edges + r.released_feature_edges);
   BOOST_CHECK_SMALL(independent_seam_error(m, uv, r), 1e-9);
   for(const auto& c : r.index_sums) BOOST_CHECK(c.holds());
   BOOST_TEST_MESSAGE("fandisk with features: " << r.flipped_faces << " flipped faces, " << r.unaligned_feature_edges
@@ -718,6 +719,7 @@ BOOST_AUTO_TEST_CASE(fandisk_feature_edges_lie_on_integer_iso_lines)
     BOOST_CHECK_EQUAL(rg.flipped_faces, 0u);
     BOOST_CHECK_SMALL(rg.feature_max_error, 1e-9);
     BOOST_CHECK_SMALL(independent_seam_error(m, g, rg), 1e-9);
+    BOOST_CHECK_EQUAL(rg.released_feature_edges, 0u);
     BOOST_CHECK_LE(edges_off_iso_lines(m, g, fe, true, 1e-9), rg.unaligned_feature_edges);
     if(!integer) continue;
     Mesh q;
@@ -735,4 +737,51 @@ BOOST_AUTO_TEST_CASE(fandisk_feature_edges_lie_on_integer_iso_lines)
   BOOST_CHECK_EQUAL(ra.energy, rb.energy);
   for(auto h : halfedges(m))
     if(!is_border(h, m)) BOOST_CHECK(a[h] == b[h]);
+}
+
+// A window border is a closed feature curve without corners; at the default density each of
+// plane_holes' 25 windows is about 1.4 grid cells across, too small for an iso-line loop around
+// it, and the strictly aligned map folds there. The feature release takes exactly those curves
+// off their iso-lines: fewer flips, every other feature edge still exactly on its line.
+BOOST_AUTO_TEST_CASE(feature_curves_next_to_fold_overs_are_released)
+{
+  Mesh m = read_mesh("plane_holes.off");
+  auto fe = feature_map(m);
+  const QC::Feature_report F = QC::detect_feature_edges(m, fe, QC::parameters::feature_angle(180)); // the borders
+  BOOST_REQUIRE_EQUAL(F.border_edges, 341u);
+  BOOST_REQUIRE_EQUAL(F.feature_edges, 341u);
+  auto frames = frame_map(m);
+  QC::smoothest_frame_field(m, frames, QC::parameters::combine(QC::parameters::boundary_alignment(true),
+                                                               QC::parameters::feature_edge_map(fe)));
+  QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::feature_edge_map(fe));
+  const UV strict = uv_map(m);
+  const Report r0 = p.solve(strict, QC::parameters::feature_release_rounds(0));
+  BOOST_CHECK_EQUAL(r0.released_feature_edges, 0u);
+  BOOST_CHECK_EQUAL(r0.feature_release_rounds, 0);
+  BOOST_CHECK_EQUAL(r0.feature_edges + r0.unaligned_feature_edges, F.feature_edges);
+  BOOST_CHECK_GT(r0.flipped_faces, 20u);
+
+  const UV uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:released", K::Point_2(0, 0)).first;
+  const Report r = p.solve(uv);
+  BOOST_CHECK_GT(r.released_feature_edges, 0u);
+  BOOST_CHECK(r.feature_release_rounds >= 1 && r.feature_release_rounds <= 3);
+  BOOST_CHECK_EQUAL(r.feature_edges + r.unaligned_feature_edges + r.released_feature_edges, F.feature_edges);
+  BOOST_CHECK_LT(4 * r.flipped_faces, r0.flipped_faces);
+  BOOST_CHECK_SMALL(r.feature_max_error, 1e-9);
+  BOOST_CHECK_LE(edges_off_iso_lines(m, uv, fe, true, 1e-9), r.unaligned_feature_edges + r.released_feature_edges);
+  BOOST_CHECK_SMALL(independent_seam_error(m, uv, r), 1e-9);
+  for(const auto& c : r.index_sums) BOOST_CHECK(c.holds());
+  BOOST_TEST_MESSAGE("plane_holes borders: " << r0.flipped_faces << " flips strictly aligned, " << r.flipped_faces << " after releasing "
+                     << r.released_feature_edges << " edges in " << r.feature_release_rounds << " rounds");
+
+  // Every solve starts with all the features: the strict solve again gives the same map.
+  const UV again = m.add_property_map<halfedge_descriptor, K::Point_2>("h:again", K::Point_2(0, 0)).first;
+  const Report r1 = p.solve(again, QC::parameters::feature_release_rounds(0));
+  BOOST_CHECK_EQUAL(r1.flipped_faces, r0.flipped_faces);
+  BOOST_CHECK_EQUAL(r1.feature_edges, r0.feature_edges);
+  std::size_t differ = 0;
+  for(auto h : halfedges(m))
+    if(!is_border(h, m)) differ += get(again, h) != get(strict, h);
+  BOOST_CHECK_EQUAL(differ, 0u);
+  BOOST_CHECK_THROW(p.solve(again, QC::parameters::feature_release_rounds(-1)), QC::Invalid_input);
 }

@@ -96,7 +96,8 @@ const char* const usage =
   "  --features A     sharp edges (dihedral angle above A degrees, in curves of at least 5 % of the\n"
   "                   bounding box diagonal) and the border as features: the smooth field follows\n"
   "                   them, and the map puts them on integer iso-lines (cones on them on integer\n"
-  "                   points); none (default) for no features\n"
+  "                   points; curves next to a fold-over are released); none for no features;\n"
+  "                   default 35 with --field smooth, none with the other fields\n"
   "  --help           this text\n"
   "  exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure, 5 result written but\n"
   "  failing a check (flipped triangles, quad star checks, seams, parts of the map left out of the quad\n"
@@ -121,7 +122,7 @@ struct Options
   QC::Rounding rounding = QC::Rounding::direct;
   bool integer_singularities = false, classic = false, untangle = true, repair = false;
   int stiffening = 0;
-  double features = 0; // --features: the dihedral angle of sharp edges, 0 for none
+  double features = -1; // --features: the dihedral angle of sharp edges, 0 for none, -1 for the field's default
 };
 
 void check_distinct_outputs(const Options& o);
@@ -506,6 +507,7 @@ struct Field
   int symmetry;
   Mesh::Property_map<Mesh::Edge_index, bool> features; // --features (all false without)
   std::optional<QC::Feature_report> feature_report;
+  double feature_angle = 0; // of the sharp edges (0: no features)
 };
 
 // The input's sizes, before the quad stars change the mesh.
@@ -677,7 +679,8 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
     out << "features: " << R.feature_edges << " edges (" << R.sharp_edges << " sharp, " << R.border_edges << " border, "
         << R.short_curve_edges << " sharp ones in short curves left out), " << R.curves << " curves, " << R.corners
         << " corners; on iso-lines: " << solved.feature_edges << " edges, " << solved.unaligned_feature_edges
-        << " left off (the less aligned of two in one face), alignment error " << solved.feature_max_error << "\n";
+        << " left off (the less aligned of two in one face), " << solved.released_feature_edges << " released ("
+        << solved.feature_release_rounds << " rounds: curves next to fold-overs), alignment error " << solved.feature_max_error << "\n";
   }
 }
 
@@ -818,10 +821,11 @@ void write_report(const Options& o, const std::string& source, const Field& F, c
   else
   {
     const QC::Feature_report& R = *F.feature_report;
-    out << "{\"angle\": " << number(o.features) << ", \"edges\": " << R.feature_edges << ", \"sharp_edges\": " << R.sharp_edges
+    out << "{\"angle\": " << number(F.feature_angle) << ", \"edges\": " << R.feature_edges << ", \"sharp_edges\": " << R.sharp_edges
         << ", \"border_edges\": " << R.border_edges << ", \"short_curve_edges\": " << R.short_curve_edges << ", \"curves\": " << R.curves
         << ", \"corners\": " << R.corners << ", \"aligned_edges\": " << solved.feature_edges << ", \"unaligned_edges\": "
-        << solved.unaligned_feature_edges << ", \"max_error\": " << number(solved.feature_max_error) << "}";
+        << solved.unaligned_feature_edges << ", \"released_edges\": " << solved.released_feature_edges
+        << ", \"release_rounds\": " << solved.feature_release_rounds << ", \"max_error\": " << number(solved.feature_max_error) << "}";
   }
   out << ",\n  \"gaps\": ";
   json_list(out, solved.cut_paths, [&](const auto& P) {
@@ -910,9 +914,10 @@ Field build_field(const Options& o, Mesh& mesh)
   Frame_map frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
   const auto features = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   std::optional<QC::Feature_report> feature_report;
-  if(o.features > 0) feature_report = QC::detect_feature_edges(mesh, features, QC::parameters::feature_angle(o.features));
-  QC::Frame_field_report field;
   const std::string kind = o.field.substr(0, o.field.find(':'));
+  const double angle = o.features >= 0 ? o.features : kind == "smooth" ? 35.0 : 0.0; // the smooth field follows features by default
+  if(angle > 0) feature_report = QC::detect_feature_edges(mesh, features, QC::parameters::feature_angle(angle));
+  QC::Frame_field_report field;
   const int cross_symmetry = o.symmetry != 0 ? o.symmetry : 4; // of the curvature, smooth and file fields
   if(kind == "height")
     field = QC::height_frame_field(mesh, axis_of(o.field), frames, QC::parameters::smoothing_time(smoothing_time_of(o.field, 7)));
@@ -928,7 +933,7 @@ Field build_field(const Options& o, Mesh& mesh)
   }
   else field = field_from_file(o.field.substr(5), mesh, frames, cross_symmetry);
   const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
-  return Field{frames, field, symmetry, features, feature_report};
+  return Field{frames, field, symmetry, features, feature_report, angle};
 }
 
 Input_counts count_input(const Mesh& mesh)

@@ -123,8 +123,13 @@ struct Parameterization_report
   /// equal at both ends, in one face's chart)
   std::size_t feature_edges = 0;
   /// feature edges left off their iso-line: where a closed chain of feature edges would have its
-  /// coordinate change sign around it (it cannot then lie on one integer line)
+  /// coordinate change sign around it (it cannot then lie on one integer line), and the less
+  /// aligned of two feature edges of one face
   std::size_t unaligned_feature_edges = 0;
+  /// feature edges taken off their iso-lines because the map folded within one grid cell of their
+  /// curve (`parameters::feature_release_rounds()`)
+  std::size_t released_feature_edges = 0;
+  int feature_release_rounds = 0; ///< solves again after a release (each with a new factorization)
   /// the largest difference of the constant coordinate between the ends of an aligned feature edge
   /// (and, when rounded, its distance to an integer), divided by max(1, parameter range); checked
   /// on the result, as the seams are
@@ -360,7 +365,8 @@ public:
   ///                    value type}
   ///     \cgalParamDefault{no feature edge}
   ///     \cgalParamExtra{the less aligned of two feature edges of one face is left off its iso-line
-  ///                     (`Parameterization_report::unaligned_feature_edges`)}
+  ///                     (`Parameterization_report::unaligned_feature_edges`); the curves next to a
+  ///                     fold-over are released (`Quad_cover::parameters::feature_release_rounds`)}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{Quad_cover::parameters::integer_singularities}
   ///     \cgalParamDescription{whether each cone (fractional singularity) is also placed on an integer
@@ -442,13 +448,14 @@ public:
       singular_index_.push_back(int(get(vim, s.vertex)));
     }
     solver_cholmod_ = internal::use_cholmod(choose_parameter(get_parameter(np, internal_np::linear_solver), Linear_solver::automatic));
-    const std::vector<char> feature = internal::feature_halfedges(tm, him, np);
+    feature_ = internal::feature_halfedges(tm, him, np);
     std::vector<char> integer_position(std::size_t(M_->nv), integer_singularities_ ? 1 : 0);
-    for(std::size_t h = 0; h < feature.size(); ++h) // a cone on a feature: on an integer point
-      if(feature[h]) integer_position[std::size_t(M_->target[h])] = 1;
+    for(std::size_t h = 0; h < feature_.size(); ++h) // a cone on a feature: on an integer point
+      if(feature_[h]) integer_position[std::size_t(M_->target[h])] = 1;
     L_ = internal::build_seamless_layout(*M_, seam, jump, type, singular, integer_position);
+    loop_relations_ = L_.relations;
     prepare_faces(frames, rotation, fim);
-    number_unknowns(feature);
+    number_unknowns();
     timings_.emplace_back("layout", clock.lap());
 
     base_weight_ = internal::face_weights(tm, fim, np);
@@ -510,6 +517,15 @@ public:
   ///     \cgalParamExtra{each round re-factorizes numerically; a negative number is refused
   ///                     (`Invalid_input`)}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::feature_release_rounds}
+  ///     \cgalParamDescription{with features: the rounds of feature release, each solving again (a new
+  ///                           factorization) after taking the feature curves within one grid cell
+  ///                           of a flipped triangle off their iso-lines}
+  ///     \cgalParamType{`int`, `≥ 0`}
+  ///     \cgalParamDefault{3}
+  ///     \cgalParamExtra{0 keeps every feature aligned; a negative number is refused (`Invalid_input`);
+  ///                     the released edges are reported (`Parameterization_report::released_feature_edges`)}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{Quad_cover::parameters::untangle}
   ///     \cgalParamDescription{whether the solve ends with the fold-over removal stage, which moves the
   ///                           vertices near inverted triangles, keeping every transition, integer gap
@@ -536,32 +552,57 @@ public:
     const Rounding rounding = choose_parameter(get_parameter(np, internal_np::rounding), Rounding::direct);
     const int rounds = choose_parameter(get_parameter(np, internal_np::stiffening_rounds), 0);
     if(rounds < 0) throw Invalid_input("the number of stiffening rounds must not be negative");
+    const int release_rounds = choose_parameter(get_parameter(np, internal_np::feature_release_rounds), 3);
+    if(release_rounds < 0) throw Invalid_input("the number of feature release rounds must not be negative");
+    const bool untangle = choose_parameter(get_parameter(np, internal_np::untangle), true);
+    const internal::Untangle_extension* extension = choose_parameter(
+      get_parameter(np, internal_np::untangle_extension), static_cast<const internal::Untangle_extension*>(nullptr));
 
     Report r;
     r.density = density;
     r.singularities = singularities_;
     r.index_sums = index_sums_;
     r.timings = timings_;
-    if(stiffened_) // every solve starts from the energy with the base weights
+    if(std::find(released_.begin(), released_.end(), 1) != released_.end()) // every solve starts with all features
+    {
+      released_.assign(released_.size(), 0);
+      weight_ = base_weight_;
+      renumber();
+    }
+    else if(stiffened_) // every solve starts from the energy with the base weights
     {
       weight_ = base_weight_;
       refactorize();
     }
-    const Eigen::VectorXd y0 = s * y1_;
-    r.energy_first_pass = energy(y0, s);
-    Eigen::VectorXd y = rounded_pass(y0, s, rounding);
-    r.flipped_faces_before_stiffening = flipped_faces(wedge_values(y));
-    stiffening_rounds(y, r.flipped_faces_before_stiffening, rounds, s, rounding, r);
-    if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
-    r.timings.emplace_back("rounding", clock.lap());
-
-    r.untangle.enabled = choose_parameter(get_parameter(np, internal_np::untangle), true);
-    if(r.untangle.enabled)
+    Eigen::VectorXd y0, y;
+    for(;;)
     {
-      const internal::Untangle_extension* extension = choose_parameter(
-        get_parameter(np, internal_np::untangle_extension), static_cast<const internal::Untangle_extension*>(nullptr));
-      untangle_unknowns(y, s, extension, r.untangle);
-      r.timings.emplace_back("untangle", clock.lap());
+      y0 = s * y1_;
+      r.energy_first_pass = energy(y0, s);
+      y = rounded_pass(y0, s, rounding);
+      r.flipped_faces_before_stiffening = flipped_faces(wedge_values(y));
+      r.stiffening_rounds = 0;
+      r.stiffening_stopped = false;
+      stiffening_rounds(y, r.flipped_faces_before_stiffening, rounds, s, rounding, r);
+      if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
+      r.timings.emplace_back("rounding", clock.lap());
+
+      r.untangle = Untangle_report();
+      r.untangle.enabled = untangle;
+      if(untangle)
+      {
+        untangle_unknowns(y, s, extension, r.untangle);
+        r.timings.emplace_back("untangle", clock.lap());
+      }
+      // Feature release: the curves that the map folds next to are taken off their iso-lines.
+      if(r.feature_release_rounds == release_rounds || features_.empty()) break;
+      const std::size_t released = release_features_near(flipped_face_list(wedge_values(y)), s);
+      if(released == 0) break;
+      r.released_feature_edges += released;
+      ++r.feature_release_rounds;
+      weight_ = base_weight_;
+      renumber();
+      r.timings.emplace_back("feature_release", clock.lap());
     }
     r.energy = energy(y, s);
     y_ = y;
@@ -843,10 +884,15 @@ private:
     if(X.norm() == 0 && (B - C).norm() <= 1e-12 * B.norm()) block_ = half_;
   }
 
-  // The feature edges on iso-lines (internal/feature_alignment.h), the elimination of the loop
-  // relations, the numbering of the unknowns and the linear forms of every wedge (internal/unknowns.h).
-  void number_unknowns(const std::vector<char>& feature)
+  // The feature edges on iso-lines (internal/feature_alignment.h), those released excepted, the
+  // elimination of the loop relations, the numbering of the unknowns and the linear forms of
+  // every wedge (internal/unknowns.h).
+  void number_unknowns()
   {
+    std::vector<char> feature = feature_;
+    for(std::size_t h = 0; h < released_.size(); ++h)
+      if(released_[h]) feature[h] = 0;
+    L_.relations = loop_relations_; // align_features() appends the relations of closed curves
     const std::vector<char> has_pair = internal::vertices_with_scalars(*M_, L_, internal::pinned_vertices(*M_, L_, singular_index_, feature));
     internal::Feature_alignment A =
       internal::align_features(*M_, L_, has_pair, feature, [this](int h) { return constant_coordinate(h); }, [this](int h) { return alignment_of(h); });
@@ -864,6 +910,77 @@ private:
     n_ = U.n;
     interface_forms_ = std::move(U.interface_forms);
     forms_ = std::move(U.forms);
+  }
+
+  // A new system after the set of released features changed: numbering, matrix, factorization
+  // (a new pattern), first pass.
+  void renumber()
+  {
+    number_unknowns();
+    assemble();
+    confirm_decoupled();
+    factorize(false);
+    precompute();
+    stiffened_ = false;
+  }
+
+  // Releases the feature curves (chains of aligned feature edges between vertices where other
+  // than two of them meet) that come within one grid cell (1/s, s per normalized unit) of a
+  // face of `flipped`; returns the number of edges released.
+  std::size_t release_features_near(const std::vector<std::size_t>& flipped, double s)
+  {
+    if(flipped.empty()) return 0;
+    if(released_.empty()) released_.assign(feature_.size(), 0);
+    auto active = [&](int h) { return feature_[std::size_t(h)] && !released_[std::size_t(h)]; };
+    auto around = [&](int v, auto&& f) { // the halfedges into v
+      const int start = M_->vertex_halfedge[v];
+      int h = start;
+      do { f(h); h = M_->opposite[M_->next[h]]; } while(h != start);
+    };
+    // the vertices within 1/s of a flipped face (a walk from its corners, by distance to its centroid)
+    std::vector<int> seen(std::size_t(M_->nv), -1), stack;
+    std::vector<char> near(std::size_t(M_->nv), 0);
+    for(std::size_t f : flipped)
+    {
+      int h = M_->face_halfedge[f];
+      internal::Vec3 c = internal::Vec3::Zero();
+      for(int k = 0; k < 3; ++k, h = M_->next[h]) { c += M_->point[M_->target[h]] / 3; stack.push_back(M_->target[h]); }
+      double reach = 0;
+      for(int v : stack) { reach = (std::max)(reach, (M_->point[v] - c).norm()); seen[std::size_t(v)] = int(f); }
+      reach += 1 / s;
+      while(!stack.empty())
+      {
+        const int v = stack.back();
+        stack.pop_back();
+        near[std::size_t(v)] = 1;
+        around(v, [&](int g) {
+          const int u = M_->source(g);
+          if(seen[std::size_t(u)] != int(f) && (M_->point[u] - c).norm() <= reach) { seen[std::size_t(u)] = int(f); stack.push_back(u); }
+        });
+      }
+    }
+    std::vector<int> degree(std::size_t(M_->nv), 0);
+    for(int h = 0; h < M_->nh; ++h)
+      if(active(h)) ++degree[std::size_t(M_->target[h])];
+    std::size_t released = 0;
+    std::vector<int> chain;
+    for(int h = 0; h < M_->nh; ++h)
+    {
+      if(!active(h) || !(near[std::size_t(M_->target[h])] || near[std::size_t(M_->source(h))])) continue;
+      chain.assign(1, h); // release the whole curve of h
+      while(!chain.empty())
+      {
+        const int g = chain.back();
+        chain.pop_back();
+        if(!active(g)) continue;
+        released_[std::size_t(g)] = released_[std::size_t(M_->opposite[g])] = 1;
+        ++released;
+        for(int v : {M_->target[g], M_->source(g)})
+          if(degree[std::size_t(v)] == 2)
+            around(v, [&](int x) { if(active(x)) chain.push_back(x); });
+      }
+    }
+    return released;
   }
 
   // The coordinate (0: u, 1: v) constant along halfedge h in its face's chart: ∇u ≈ s K_0, so u
@@ -1239,6 +1356,9 @@ private:
   std::vector<int> ref_, fixed_;
   std::vector<int> scalar_;             // per vertex scalar 2v + c: its unknown, or -1 (none, or eliminated by a feature)
   std::vector<internal::Feature_constraint> features_; // the aligned feature edges
+  std::vector<char> feature_;           // per halfedge: a feature edge (parameters::feature_edge_map())
+  std::vector<char> released_;          // per halfedge: a feature edge released by the current solve()
+  Eigen::MatrixXd loop_relations_;      // the layout's relations, before those of the closed feature curves
   std::size_t unaligned_features_ = 0;
   std::vector<int> ref_corner_;         // per vertex: a halfedge whose corner is its reference wedge
   std::vector<int> vertex_of_unknown_;  // per unknown: its vertex, or -1 (interface unknowns)
@@ -1368,7 +1488,8 @@ private:
 ///                    value type}
 ///     \cgalParamDefault{no feature edge}
 ///     \cgalParamExtra{the less aligned of two feature edges of one face is left off its iso-line
-///                     (`Parameterization_report::unaligned_feature_edges`)}
+///                     (`Parameterization_report::unaligned_feature_edges`); the curves next to a
+///                     fold-over are released (`Quad_cover::parameters::feature_release_rounds`)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::integer_singularities}
 ///     \cgalParamDescription{whether each cone (fractional singularity) is also placed on an integer
@@ -1421,6 +1542,15 @@ private:
 ///     \cgalParamDefault{0}
 ///     \cgalParamExtra{each round re-factorizes numerically; a negative number is refused
 ///                     (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::feature_release_rounds}
+///     \cgalParamDescription{with features: the rounds of feature release, each solving again (a new
+///                           factorization) after taking the feature curves within one grid cell
+///                           of a flipped triangle off their iso-lines}
+///     \cgalParamType{`int`, `≥ 0`}
+///     \cgalParamDefault{3}
+///     \cgalParamExtra{0 keeps every feature aligned; a negative number is refused (`Invalid_input`);
+///                     the released edges are reported (`Parameterization_report::released_feature_edges`)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::untangle}
 ///     \cgalParamDescription{whether the solve ends with the fold-over removal stage, which moves the

@@ -45,6 +45,7 @@ enum face_constraint_map_t { face_constraint_map };
 enum feature_edge_map_t { feature_edge_map };
 enum feature_angle_t { feature_angle };
 enum feature_min_length_t { feature_min_length };
+enum feature_release_rounds_t { feature_release_rounds };
 enum curvature_coupling_t { curvature_coupling };
 enum tessellation_level_t { tessellation_level };
 enum image_size_t { image_size };
@@ -292,6 +293,15 @@ inline Option<double, internal_np::feature_angle_t> feature_angle(double degrees
 /// with an edge the caller marked, and borders, are always kept.
 inline Option<double, internal_np::feature_min_length_t> feature_min_length(double fraction)
 { return Option<double, internal_np::feature_min_length_t>(fraction); }
+
+/// \ingroup PkgQuadCoverNamedParameters
+/// Rounds of feature release (default 3): when a solve with `feature_edge_map()` leaves flipped
+/// triangles, the feature curves within one grid cell of them are taken off their iso-lines and
+/// the map is solved again (a new factorization), at most this many times; 0 keeps every feature
+/// aligned whatever the fold-overs. The released edges are reported
+/// (`Parameterization_report::released_feature_edges`).
+inline Option<int, internal_np::feature_release_rounds_t> feature_release_rounds(int n)
+{ return Option<int, internal_np::feature_release_rounds_t>(n); }
 
 /// \ingroup PkgQuadCoverNamedParameters
 /// The parameter `s` ∈ [−1, 1] of Knöppel et al.'s energy family for `smoothest_frame_field()`

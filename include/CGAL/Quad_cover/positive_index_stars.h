@@ -203,7 +203,8 @@ std::vector<std::pair<std::size_t, Eigen::Vector2d>> working_corners(const S& so
 ///                    value type}
 ///     \cgalParamDefault{no feature edge}
 ///     \cgalParamExtra{the less aligned of two feature edges of one face is left off its iso-line
-///                     (`Parameterization_report::unaligned_feature_edges`)}
+///                     (`Parameterization_report::unaligned_feature_edges`); the curves next to a
+///                     fold-over are released (`Quad_cover::parameters::feature_release_rounds`)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::integer_singularities}
 ///     \cgalParamDescription{whether each cone (fractional singularity) is also placed on an integer
@@ -226,6 +227,15 @@ std::vector<std::pair<std::size_t, Eigen::Vector2d>> working_corners(const S& so
 ///     \cgalParamDefault{0}
 ///     \cgalParamExtra{each round re-factorizes numerically; a negative number is refused
 ///                     (`Invalid_input`)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::feature_release_rounds}
+///     \cgalParamDescription{with features: the rounds of feature release, each solving again (a new
+///                           factorization) after taking the feature curves within one grid cell
+///                           of a flipped triangle off their iso-lines}
+///     \cgalParamType{`int`, `≥ 0`}
+///     \cgalParamDefault{3}
+///     \cgalParamExtra{0 keeps every feature aligned; a negative number is refused (`Invalid_input`);
+///                     the released edges are reported (`Parameterization_report::released_feature_edges`)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::untangle}
 ///     \cgalParamDescription{whether the solve ends with the fold-over removal stage, which moves the

@@ -409,6 +409,8 @@ void report_on_input(S& sol, const Report& C, const Solver& solver)
   R.cone_max_error = C.cone_max_error;
   R.feature_edges = C.feature_edges;
   R.unaligned_feature_edges = C.unaligned_feature_edges;
+  R.released_feature_edges = C.released_feature_edges;
+  R.feature_release_rounds = C.feature_release_rounds;
   R.feature_max_error = C.feature_max_error;
   R.factorizations = C.factorizations;
   R.untangle = C.untangle;

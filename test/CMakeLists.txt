@@ -85,7 +85,7 @@ if(TARGET quad_cover)
   cli_test(missing_file 3 "cannot open the mesh file" ARGS ${data}/no_such_mesh.off)
   cli_test(size_too_large 2 "--size 16384x16384 has 268435456 pixels; at most 2\\^27" ARGS --png ${rep}/never.png --size 16384x16384)
   cli_test(every_vertex_singular 3 "every vertex of the connected component of vertex 1 \\(6 vertices\\) is a singularity of the field"
-           ARGS ${data}/unreferenced_vertices.off --field smooth)
+           ARGS ${data}/unreferenced_vertices.off --field smooth --features none)
   cli_test(degenerate_hint 3 "199 more degenerate faces \\(try --repair\\)" ARGS ${data}/capsule.off)
   cli_test(repair_capsule 0 "repair: 5252 points, 10200 polygons read; 250 duplicate points merged, 200 degenerate polygons removed.*5002 vertices, 10000 faces.*Euler characteristic 2.*0 flipped triangles"
            ARGS ${data}/capsule.off --repair --report ${rep}/capsule.json
@@ -145,6 +145,9 @@ if(TARGET quad_cover)
            ARGS ${data}/bamboo_pen.off --field smooth --features 35 --report ${rep}/cli_features.json
            FILES ${rep}/cli_features.json)
   cli_test(features_bad_angle 2 "--features takes an angle in .0, 180. degrees or none" ARGS --features 200)
+  # the smooth field follows the features by default: fandisk's 705 feature edges, all but one on iso-lines
+  cli_test(features_by_default_with_smooth 0 "0 flipped triangles.*features: 705 edges .*on iso-lines: 704 edges, 1 left off .*0 released"
+           ARGS ${data}/fandisk.off --field smooth)
   cli_test(quads_without_rounding 2 "--quads and --quads-png need an integer-grid map" ARGS --quads ${rep}/cli_q.obj --rounding none)
   cli_test(png 0 "wrote .*cli_graph.png" ARGS --demo graph --png ${rep}/cli_graph.png --size 320x240 --view 0,-1,1 --marks
            FILES ${rep}/cli_graph.png)

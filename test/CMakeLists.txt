@@ -145,9 +145,9 @@ if(TARGET quad_cover)
            ARGS ${data}/bamboo_pen.off --field smooth --features 35 --report ${rep}/cli_features.json
            FILES ${rep}/cli_features.json)
   cli_test(features_bad_angle 2 "--features takes an angle in .0, 180. degrees or none" ARGS --features 200)
-  # the smooth field follows the features by default: fandisk's 705 feature edges, all but one on iso-lines
-  cli_test(features_by_default_with_smooth 0 "0 flipped triangles.*features: 705 edges .*on iso-lines: 704 edges, 1 left off .*0 released"
-           ARGS ${data}/fandisk.off --field smooth)
+  # fandisk's 705 feature edges, all but one on iso-lines
+  cli_test(features_fandisk 0 "0 flipped triangles.*features: 705 edges .*on iso-lines: 704 edges, 1 left off .*0 released"
+           ARGS ${data}/fandisk.off --field smooth --features 35)
   cli_test(quads_without_rounding 2 "--quads and --quads-png need an integer-grid map" ARGS --quads ${rep}/cli_q.obj --rounding none)
   cli_test(png 0 "wrote .*cli_graph.png" ARGS --demo graph --png ${rep}/cli_graph.png --size 320x240 --view 0,-1,1 --marks
            FILES ${rep}/cli_graph.png)

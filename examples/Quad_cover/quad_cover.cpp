@@ -96,8 +96,8 @@ const char* const usage =
   "  --features A     sharp edges (dihedral angle above A degrees, in curves of at least 5 % of the\n"
   "                   bounding box diagonal) and the border as features: the smooth field follows\n"
   "                   them, and the map puts them on integer iso-lines (cones on them on integer\n"
-  "                   points; curves next to a fold-over are released); none for no features;\n"
-  "                   default 35 with --field smooth, none with the other fields\n"
+  "                   points; curves next to a fold-over are released); none (default) for no\n"
+  "                   features\n"
   "  --help           this text\n"
   "  exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure, 5 result written but\n"
   "  failing a check (flipped triangles, quad star checks, seams, parts of the map left out of the quad\n"
@@ -122,7 +122,7 @@ struct Options
   QC::Rounding rounding = QC::Rounding::direct;
   bool integer_singularities = false, classic = false, untangle = true, repair = false;
   int stiffening = 0;
-  double features = -1; // --features: the dihedral angle of sharp edges, 0 for none, -1 for the field's default
+  double features = 0; // --features: the dihedral angle of sharp edges, 0 for none
 };
 
 void check_distinct_outputs(const Options& o);
@@ -915,7 +915,7 @@ Field build_field(const Options& o, Mesh& mesh)
   const auto features = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   std::optional<QC::Feature_report> feature_report;
   const std::string kind = o.field.substr(0, o.field.find(':'));
-  const double angle = o.features >= 0 ? o.features : kind == "smooth" ? 35.0 : 0.0; // the smooth field follows features by default
+  const double angle = o.features;
   if(angle > 0) feature_report = QC::detect_feature_edges(mesh, features, QC::parameters::feature_angle(angle));
   QC::Frame_field_report field;
   const int cross_symmetry = o.symmetry != 0 ? o.symmetry : 4; // of the curvature, smooth and file fields

@@ -347,12 +347,22 @@ private:
     return delta;
   }
 
-  bool best_move(const std::vector<int>& cand, Eigen::VectorXd& c, const Eigen::VectorXd& yF, const std::vector<char>& is_bad,
+  bool best_move(std::vector<int> cand, Eigen::VectorXd& c, const Eigen::VectorXd& yF, const std::vector<char>& is_bad,
                  std::vector<std::pair<int, int>>& best) const
   {
-    const int m = int(cand.size());
-    for(int changes = 1; changes <= (std::min)(4, m); ++changes)
+    // Moves of two or more changes take their unknowns among the 12 whose single change costs
+    // least (|c ± 1 − y| − |c − y|), so that a check with many unknowns (a long feature curve's
+    // fan) costs at most C(12, 4) · 16 trials, not C(m, 4) · 16.
+    constexpr std::size_t most = 12;
+    for(int changes = 1; changes <= (std::min)(4, int(cand.size())); ++changes)
     {
+      if(changes == 2 && cand.size() > most)
+      {
+        auto cost = [&](int k) { return (std::min)(std::abs(c[k] + 1 - yF[k]), std::abs(c[k] - 1 - yF[k])) - std::abs(c[k] - yF[k]); };
+        std::stable_sort(cand.begin(), cand.end(), [&](int a, int b) { return cost(a) < cost(b); });
+        cand.resize(most);
+      }
+      const int m = int(cand.size());
       long best_delta = 0;
       double best_cost = 0;
       std::vector<int> pick(static_cast<std::size_t>(changes));

@@ -507,7 +507,6 @@ struct Field
   int symmetry;
   Mesh::Property_map<Mesh::Edge_index, bool> features; // --features (all false without)
   std::optional<QC::Feature_report> feature_report;
-  double feature_angle = 0; // of the sharp edges (0: no features)
 };
 
 // The input's sizes, before the quad stars change the mesh.
@@ -821,7 +820,7 @@ void write_report(const Options& o, const std::string& source, const Field& F, c
   else
   {
     const QC::Feature_report& R = *F.feature_report;
-    out << "{\"angle\": " << number(F.feature_angle) << ", \"edges\": " << R.feature_edges << ", \"sharp_edges\": " << R.sharp_edges
+    out << "{\"angle\": " << number(o.features) << ", \"edges\": " << R.feature_edges << ", \"sharp_edges\": " << R.sharp_edges
         << ", \"border_edges\": " << R.border_edges << ", \"short_curve_edges\": " << R.short_curve_edges << ", \"curves\": " << R.curves
         << ", \"corners\": " << R.corners << ", \"aligned_edges\": " << solved.feature_edges << ", \"unaligned_edges\": "
         << solved.unaligned_feature_edges << ", \"released_edges\": " << solved.released_feature_edges
@@ -915,8 +914,7 @@ Field build_field(const Options& o, Mesh& mesh)
   const auto features = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   std::optional<QC::Feature_report> feature_report;
   const std::string kind = o.field.substr(0, o.field.find(':'));
-  const double angle = o.features;
-  if(angle > 0) feature_report = QC::detect_feature_edges(mesh, features, QC::parameters::feature_angle(angle));
+  if(o.features > 0) feature_report = QC::detect_feature_edges(mesh, features, QC::parameters::feature_angle(o.features));
   QC::Frame_field_report field;
   const int cross_symmetry = o.symmetry != 0 ? o.symmetry : 4; // of the curvature, smooth and file fields
   if(kind == "height")
@@ -933,7 +931,7 @@ Field build_field(const Options& o, Mesh& mesh)
   }
   else field = field_from_file(o.field.substr(5), mesh, frames, cross_symmetry);
   const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
-  return Field{frames, field, symmetry, features, feature_report, angle};
+  return Field{frames, field, symmetry, features, feature_report};
 }
 
 Input_counts count_input(const Mesh& mesh)

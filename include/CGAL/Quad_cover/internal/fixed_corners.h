@@ -71,6 +71,7 @@ public:
       add_vertex_checks(v);
       add_face_checks(v, rank);
     }
+    known_.clear();
     checks_of_.resize(integer.size());
     for(std::size_t i = 0; i < checks_.size(); ++i)
       for(int k : unknowns_of(i)) checks_of_[std::size_t(k)].push_back(i);
@@ -128,9 +129,10 @@ private:
   struct Check
   {
     Kind kind;
-    std::vector<Point> p;    // distinct: 2 points; left_turn, spread: 3; fans: the fixed neighbours in order
+    std::vector<Point> p;    // distinct: 2 points; left_turn: 3; spread: 3 (their fixed coordinate, as
+                             // the first); fans: the fixed neighbours in order
     std::vector<int> faces;  // fans: triangles from neighbour i to the next
-    double angle = 0;        // closed fan: the angle the whole fan opens; spread: the coordinate
+    double angle = 0;        // closed fan: the angle the whole fan opens
   };
 
   bool is_fixed(int wedge, int k) const
@@ -216,8 +218,8 @@ private:
     // no two fixed neighbours (nor v itself, if fixed) on one point
     for(std::size_t a = 0; a < fixed.size(); ++a)
     {
-      if(v_fixed) checks_.push_back({Kind::distinct, {fixed[a].second, Point()}, {}, 0});
-      for(std::size_t b = a + 1; b < fixed.size(); ++b) checks_.push_back({Kind::distinct, {fixed[a].second, fixed[b].second}, {}, 0});
+      if(v_fixed) add_once({Kind::distinct, {fixed[a].second, Point()}, {}, 0});
+      for(std::size_t b = a + 1; b < fixed.size(); ++b) add_once({Kind::distinct, {fixed[a].second, fixed[b].second}, {}, 0});
     }
     // the fan of a fixed vertex sweeps its fixed neighbours in order
     if(!v_fixed || fixed.size() < 2) return;
@@ -251,21 +253,48 @@ private:
         else if(first)
           for(int k = 0; k < 2; ++k)
             if(is_fixed(w[0], k) && is_fixed(w[1], k) && is_fixed(w[2], k))
-              checks_.push_back({Kind::spread, {point(w[0], I), point(w[1], I), point(w[2], I)}, {}, double(k)});
+              add_once({Kind::spread, {coordinate(point(w[0], I), k), coordinate(point(w[1], I), k), coordinate(point(w[2], I), k)}, {}, 0});
       }
       h = M_.opposite[M_.next[h]];
     } while(h != start);
+  }
+
+  // Coordinate k of a point, as a point on the first axis.
+  static Point coordinate(const Point& p, int k)
+  {
+    Point q;
+    for(const auto& t : p) q.emplace_back(t.first, Eigen::Vector2d(t.second[k], 0));
+    return q;
+  }
+
+  // A distinct or spread check, unless the same one is there already: its points, as forms in
+  // the unknowns, are compared as a set. The faces between two long feature curves all ask the
+  // same (that the two curves' iso-lines differ); as one check, a curve's unknown sits in a
+  // few checks, not in one per face, and a move is weighed by the conditions it changes.
+  void add_once(Check C)
+  {
+    std::vector<std::vector<double>> forms;
+    for(const Point& p : C.p)
+    {
+      std::vector<std::pair<int, Eigen::Vector2d>> t;
+      for(const auto& x : p)
+        if(!x.second.isZero(0)) t.push_back(x);
+      std::sort(t.begin(), t.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      std::vector<double> f;
+      for(const auto& x : t) f.insert(f.end(), {double(x.first), x.second.x(), x.second.y()});
+      forms.push_back(std::move(f));
+    }
+    std::sort(forms.begin(), forms.end());
+    if(C.kind == Kind::spread) forms.erase(std::unique(forms.begin(), forms.end()), forms.end()); // all equal is the condition
+    forms.insert(forms.begin(), {double(C.kind)});
+    if(known_.insert(std::move(forms)).second) checks_.push_back(std::move(C));
   }
 
   bool bad(const Check& C, const Eigen::VectorXd& x) const
   {
     using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
     if(C.kind == Kind::distinct) return at(C.p[0], x) == at(C.p[1], x);
-    if(C.kind == Kind::spread)
-    {
-      const int k = int(C.angle);
-      return at(C.p[0], x)[k] == at(C.p[1], x)[k] && at(C.p[1], x)[k] == at(C.p[2], x)[k];
-    }
+    if(C.kind == Kind::spread) return at(C.p[0], x)[0] == at(C.p[1], x)[0] && at(C.p[1], x)[0] == at(C.p[2], x)[0];
     if(C.kind == Kind::left_turn)
     {
       const Eigen::Vector2d a = at(C.p[0], x), b = at(C.p[1], x), d = at(C.p[2], x);
@@ -407,6 +436,7 @@ private:
   const std::vector<int>& quarter_;
   std::vector<int> position_;
   std::vector<Check> checks_;
+  std::set<std::vector<std::vector<double>>> known_; // the distinct and spread checks' forms
   std::vector<std::vector<std::size_t>> checks_of_;
 };
 

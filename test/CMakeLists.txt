@@ -148,6 +148,18 @@ if(TARGET quad_cover)
   # fandisk's 705 feature edges, all but one on iso-lines
   cli_test(features_fandisk 0 "0 flipped triangles.*features: 705 edges .*on iso-lines: 704 edges, 1 left off .*0 released"
            ARGS ${data}/fandisk.off --field smooth --features 35)
+  # --field smooth follows the features without being asked; the other fields do not
+  cli_test(features_smooth_default 0 "0 flipped triangles.*features: 705 edges .*on iso-lines: 704 edges"
+           ARGS ${data}/fandisk.off --field smooth --report ${rep}/cli_features_default.json REPORT ${rep}/cli_features_default.json
+           REPORT_REGEX "\"features\": {\"angle\": 35, .*\"field_follows\": true, \"followed_field\": null}")
+  cli_test(features_not_with_height 0 "0 flipped triangles"
+           ARGS ${data}/fandisk.off --field height:z --report ${rep}/cli_features_height.json REPORT ${rep}/cli_features_height.json
+           REPORT_REGEX "\"features\": null")
+  # skull: the map of the field that follows its creases releases curves; the free field's map
+  # puts more of them on iso-lines, without folding, and is kept
+  cli_test(features_free_field_kept 0 " 0 flipped triangles.*features: the field solved without them kept; the map of the field that follows them had 0 flipped triangles, [0-9]+ edges on iso-lines, [1-9][0-9]* released"
+           ARGS ${data}/skull_lowres.off --field smooth --report ${rep}/cli_features_free.json REPORT ${rep}/cli_features_free.json
+           REPORT_REGEX "\"field_follows\": false, \"followed_field\": {\"flipped_faces\": 0, ")
   cli_test(quads_without_rounding 2 "--quads and --quads-png need an integer-grid map" ARGS --quads ${rep}/cli_q.obj --rounding none)
   cli_test(png 0 "wrote .*cli_graph.png" ARGS --demo graph --png ${rep}/cli_graph.png --size 320x240 --view 0,-1,1 --marks
            FILES ${rep}/cli_graph.png)

@@ -96,8 +96,11 @@ const char* const usage =
   "  --features A     sharp edges (dihedral angle above A degrees, in curves of at least 5 % of the\n"
   "                   bounding box diagonal) and the border as features: the smooth field follows\n"
   "                   them, and the map puts them on integer iso-lines (cones on them on integer\n"
-  "                   points; curves next to a fold-over are released); none (default) for no\n"
-  "                   features\n"
+  "                   points; curves next to a fold-over are released); when the map of the field\n"
+  "                   that follows them folds or releases curves, the map of the field solved\n"
+  "                   without them is tried as well and the better kept (fewer flipped triangles,\n"
+  "                   then more feature edges on iso-lines); none for no features; default 35\n"
+  "                   with --field smooth, none with the other fields\n"
   "  --help           this text\n"
   "  exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure, 5 result written but\n"
   "  failing a check (flipped triangles, quad star checks, seams, parts of the map left out of the quad\n"
@@ -122,7 +125,12 @@ struct Options
   QC::Rounding rounding = QC::Rounding::direct;
   bool integer_singularities = false, classic = false, untangle = true, repair = false;
   int stiffening = 0;
-  double features = 0; // --features: the dihedral angle of sharp edges, 0 for none
+  double features = -1; // --features: the dihedral angle of sharp edges, 0 for none, -1 for the field's default
+
+  double feature_angle() const // the smooth field follows features by default
+  {
+    return features >= 0 ? features : field.rfind("smooth", 0) == 0 ? 35.0 : 0.0;
+  }
 };
 
 void check_distinct_outputs(const Options& o);
@@ -500,6 +508,12 @@ struct Input
 };
 
 // The frame field and the symmetry order the solve uses (--symmetry, or the field's own).
+// What the map of the field that follows the features gave, when another map was kept.
+struct Feature_attempt
+{
+  std::size_t flipped_faces = 0, aligned_edges = 0, released_edges = 0;
+};
+
 struct Field
 {
   Frame_map frames;
@@ -507,6 +521,9 @@ struct Field
   int symmetry;
   Mesh::Property_map<Mesh::Edge_index, bool> features; // --features (all false without)
   std::optional<QC::Feature_report> feature_report;
+  bool follows_features = false; // the smooth field's K0 is fixed along the feature edges
+  std::optional<Feature_attempt> followed; // this field is free: what the one that followed them gave
+  std::string free_field_failure;          // this field follows them: why the free field's attempt failed
 };
 
 // The input's sizes, before the quad stars change the mesh.
@@ -680,6 +697,11 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
         << " corners; on iso-lines: " << solved.feature_edges << " edges, " << solved.unaligned_feature_edges
         << " left off (the less aligned of two in one face), " << solved.released_feature_edges << " released ("
         << solved.feature_release_rounds << " rounds: curves next to fold-overs), alignment error " << solved.feature_max_error << "\n";
+    if(F.followed)
+      out << "features: the field solved without them kept; the map of the field that follows them had "
+          << F.followed->flipped_faces << " flipped triangles, " << F.followed->aligned_edges << " edges on iso-lines, "
+          << F.followed->released_edges << " released\n";
+    if(!F.free_field_failure.empty()) out << "features: the field solved without them failed: " << F.free_field_failure << "\n";
   }
 }
 
@@ -741,11 +763,19 @@ void write_untangle_json(std::ostream& out, const QC::Untangle_report& U)
       << ", \"free_vertices\": " << U.free_vertices << ", \"budget_spent\": " << (U.budget_spent ? "true" : "false") << ", \"seconds\": " << number(U.seconds) << "}";
 }
 
-// {"stage": seconds, ...}
+// {"stage": seconds, ...}, in the order of first appearance; a stage run several times (the
+// rounding and the fold-over removal, once per feature release round) is summed
 void write_timings_json(std::ostream& out, const std::vector<std::pair<std::string, double>>& timings)
 {
+  std::vector<std::pair<std::string, double>> sum;
+  for(const auto& t : timings)
+  {
+    auto it = std::find_if(sum.begin(), sum.end(), [&](const auto& x) { return x.first == t.first; });
+    if(it == sum.end()) sum.push_back(t);
+    else it->second += t.second;
+  }
   out << "{";
-  for(std::size_t i = 0; i < timings.size(); ++i) out << (i ? ", " : "") << json_string(timings[i].first) << ": " << number(timings[i].second);
+  for(std::size_t i = 0; i < sum.size(); ++i) out << (i ? ", " : "") << json_string(sum[i].first) << ": " << number(sum[i].second);
   out << "}";
 }
 
@@ -820,11 +850,17 @@ void write_report(const Options& o, const std::string& source, const Field& F, c
   else
   {
     const QC::Feature_report& R = *F.feature_report;
-    out << "{\"angle\": " << number(o.features) << ", \"edges\": " << R.feature_edges << ", \"sharp_edges\": " << R.sharp_edges
+    out << "{\"angle\": " << number(o.feature_angle()) << ", \"edges\": " << R.feature_edges << ", \"sharp_edges\": " << R.sharp_edges
         << ", \"border_edges\": " << R.border_edges << ", \"short_curve_edges\": " << R.short_curve_edges << ", \"curves\": " << R.curves
         << ", \"corners\": " << R.corners << ", \"aligned_edges\": " << solved.feature_edges << ", \"unaligned_edges\": "
         << solved.unaligned_feature_edges << ", \"released_edges\": " << solved.released_feature_edges
-        << ", \"release_rounds\": " << solved.feature_release_rounds << ", \"max_error\": " << number(solved.feature_max_error) << "}";
+        << ", \"release_rounds\": " << solved.feature_release_rounds << ", \"max_error\": " << number(solved.feature_max_error)
+        << ", \"field_follows\": " << (F.follows_features ? "true" : "false") << ", \"followed_field\": ";
+    if(!F.followed) out << "null";
+    else
+      out << "{\"flipped_faces\": " << F.followed->flipped_faces << ", \"aligned_edges\": " << F.followed->aligned_edges
+          << ", \"released_edges\": " << F.followed->released_edges << "}";
+    out << "}";
   }
   out << ",\n  \"gaps\": ";
   json_list(out, solved.cut_paths, [&](const auto& P) {
@@ -907,15 +943,17 @@ QC::Frame_field_report field_from_file(const std::string& path, const Mesh& mesh
   return QC::frames_from_vectors(mesh, file.k0, frames, QC::parameters::combine(order, QC::parameters::second_vector_map(k1)));
 }
 
-// The frame field --field names (checked by check_field()), in the face property "f:frame".
-Field build_field(const Options& o, Mesh& mesh)
+// The frame field --field names (checked by check_field()), in the face property "f:frame"; the
+// smooth field follows the features unless `follow_features` is false.
+Field build_field(const Options& o, Mesh& mesh, bool follow_features = true)
 {
   Frame_map frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
   const auto features = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   std::optional<QC::Feature_report> feature_report;
   const std::string kind = o.field.substr(0, o.field.find(':'));
-  if(o.features > 0) feature_report = QC::detect_feature_edges(mesh, features, QC::parameters::feature_angle(o.features));
+  if(o.feature_angle() > 0) feature_report = QC::detect_feature_edges(mesh, features, QC::parameters::feature_angle(o.feature_angle()));
   QC::Frame_field_report field;
+  bool follows = false;
   const int cross_symmetry = o.symmetry != 0 ? o.symmetry : 4; // of the curvature, smooth and file fields
   if(kind == "height")
     field = QC::height_frame_field(mesh, axis_of(o.field), frames, QC::parameters::smoothing_time(smoothing_time_of(o.field, 7)));
@@ -925,13 +963,15 @@ Field build_field(const Options& o, Mesh& mesh)
   else if(kind == "smooth")
   {
     const double w = o.field.size() > 7 ? std::stod(o.field.substr(7)) : 0.0;
-    field = QC::smoothest_frame_field(mesh, frames, QC::parameters::combine(
-      QC::parameters::symmetry_order(cross_symmetry), QC::parameters::alignment_weight(w),
-      QC::parameters::boundary_alignment(true), QC::parameters::feature_edge_map(features)));
+    const auto common = QC::parameters::combine(QC::parameters::symmetry_order(cross_symmetry), QC::parameters::alignment_weight(w),
+                                                QC::parameters::boundary_alignment(true));
+    follows = follow_features && feature_report && feature_report->feature_edges > 0;
+    field = follows ? QC::smoothest_frame_field(mesh, frames, QC::parameters::combine(common, QC::parameters::feature_edge_map(features)))
+                    : QC::smoothest_frame_field(mesh, frames, common);
   }
   else field = field_from_file(o.field.substr(5), mesh, frames, cross_symmetry);
   const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
-  return Field{frames, field, symmetry, features, feature_report};
+  return Field{frames, field, symmetry, features, feature_report, follows, std::nullopt, std::string()};
 }
 
 Input_counts count_input(const Mesh& mesh)
@@ -1097,17 +1137,47 @@ int run(const Options& o)
   Stopwatch clock;
   Progress progress;
   prepare_outputs(o);
-  Mesh mesh;
-  const Input input = read_input(o, mesh, progress);
+  Mesh first_mesh;
+  const Input input = read_input(o, first_mesh, progress);
   clock.stage("input");
-  const Field field = build_field(o, mesh);
+  const Input_counts counts = count_input(first_mesh);
+  progress.enable(num_faces(first_mesh) >= 100000);
+  // A second attempt, if the field follows the features, on a copy of the input (the quad stars
+  // change the mesh): the map of a field that follows noisy creases can fold where the free
+  // field's map puts the same curves on iso-lines.
+  Mesh second_mesh;
+  if(o.feature_angle() > 0 && o.field.rfind("smooth", 0) == 0) second_mesh = first_mesh;
+  Field field = build_field(o, first_mesh);
   clock.stage("field");
-  progress.enable(num_faces(mesh) >= 100000);
-
-  const Input_counts counts = count_input(mesh);
-  Uv_map uv = mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
-  const Result result = parameterize(o, field, mesh, uv, progress);
+  Uv_map uv = first_mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+  Result result = parameterize(o, field, first_mesh, uv, progress);
   clock.stage("parameterization");
+  Mesh* chosen = &first_mesh;
+  const auto& P = result.parameterization;
+  if(field.follows_features && (P.flipped_faces > 0 || P.released_feature_edges > 0))
+  {
+    try
+    {
+      Field free_field = build_field(o, second_mesh, false);
+      Uv_map free_uv = second_mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;
+      Result free_result = parameterize(o, free_field, second_mesh, free_uv, progress);
+      const auto& Q = free_result.parameterization;
+      if(Q.flipped_faces < P.flipped_faces || (Q.flipped_faces == P.flipped_faces && Q.feature_edges > P.feature_edges))
+      {
+        free_field.followed = Feature_attempt{P.flipped_faces, P.feature_edges, P.released_feature_edges};
+        field = free_field;
+        uv = free_uv;
+        result = std::move(free_result);
+        chosen = &second_mesh;
+      }
+    }
+    catch(const std::runtime_error& e) // Invalid_input, Numerical_failure: the first map stands
+    {
+      field.free_field_failure = e.what();
+    }
+    clock.stage("second parameterization (free field)");
+  }
+  Mesh& mesh = *chosen;
   write_outputs(o, mesh, uv, progress);
   clock.stage("output");
   const Extraction quads = extract_quads(o, mesh, uv, progress);

@@ -146,7 +146,8 @@ struct Parameterization_report
   /// exists with the rounded gaps, they are usually the cause (cones rounded too close)
   std::vector<VertexDescriptor> singularities_near_flips;
   /// seconds per stage: matching, singularities, cut_graph, layout, assembly, factorization,
-  /// solve (of the constructor), rounding, untangle, output (of this solve)
+  /// solve (of the constructor), rounding, untangle, feature_release, output (of this solve);
+  /// rounding, untangle and feature_release appear once per feature release round
   std::vector<std::pair<std::string, double>> timings;
 };
 

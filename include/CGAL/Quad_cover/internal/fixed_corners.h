@@ -89,9 +89,14 @@ public:
   /// Changes the rounded integers `c` (continuous values `yF`) to remove conflicts: around a
   /// conflict, its integer unknowns and those of the conflicts next to it (at most 12); moves
   /// of 1 to 4 of them by ±1, the fewest first, then the closest to `yF`; a move is taken when
-  /// it lowers the number of conflicts. Returns the conflicts left.
+  /// it lowers the number of conflicts. The work (checks evaluated) is bounded by a multiple of
+  /// the checks' size: an unknown shared by many checks (a long feature curve's, where many
+  /// curves meet) makes every trial move cost as many, and a conflict no move removes is tried
+  /// again after every move near it. Returns the conflicts left.
   std::size_t separate(Eigen::VectorXd& c, const Eigen::VectorXd& yF) const
   {
+    std::size_t work = 0, budget = 1000000;
+    for(const auto& of : checks_of_) budget += 64 * of.size();
     std::vector<char> is_bad(checks_.size());
     std::size_t conflicts = 0;
     std::set<std::size_t> pending; // conflicts to try, the first one first
@@ -99,12 +104,12 @@ public:
       if((is_bad[i] = bad(checks_[i], c))) pending.insert(i), ++conflicts;
     // Every move removes a conflict at least; a conflict without a move waits until a move
     // near it (within the reach of its candidates) changes something.
-    while(!pending.empty() && conflicts > 0)
+    while(!pending.empty() && conflicts > 0 && work < budget)
     {
       const std::size_t i = *pending.begin();
       pending.erase(pending.begin());
       std::vector<std::pair<int, int>> move;
-      if(!is_bad[i] || !best_move(candidates(i, is_bad), c, yF, is_bad, move)) continue;
+      if(!is_bad[i] || !best_move(candidates(i, is_bad), c, yF, is_bad, move, work, budget)) continue;
       for(const auto& kd : move)
       {
         c[kd.first] += kd.second;
@@ -359,8 +364,9 @@ private:
     return cand;
   }
 
-  // Conflicts after − before, if `move` were applied to c.
-  long change(const std::vector<std::pair<int, int>>& move, Eigen::VectorXd& c, const std::vector<char>& is_bad) const
+  // Conflicts after − before, if `move` were applied to c; `work` counts the checks evaluated.
+  long change(const std::vector<std::pair<int, int>>& move, Eigen::VectorXd& c, const std::vector<char>& is_bad,
+              std::size_t& work) const
   {
     std::vector<std::size_t> touched;
     for(const auto& kd : move)
@@ -371,13 +377,14 @@ private:
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
     long delta = 0;
+    work += touched.size();
     for(std::size_t i : touched) delta += long(bad(checks_[i], c)) - long(is_bad[i]);
     for(const auto& kd : move) c[kd.first] -= kd.second;
     return delta;
   }
 
   bool best_move(std::vector<int> cand, Eigen::VectorXd& c, const Eigen::VectorXd& yF, const std::vector<char>& is_bad,
-                 std::vector<std::pair<int, int>>& best) const
+                 std::vector<std::pair<int, int>>& best, std::size_t& work, std::size_t budget) const
   {
     // Moves of two or more changes take their unknowns among the 12 whose single change costs
     // least (|c ± 1 − y| − |c − y|), so that a check with many unknowns (a long feature curve's
@@ -408,7 +415,7 @@ private:
             move.emplace_back(k, d);
             cost += std::abs(c[k] + d - yF[k]) - std::abs(c[k] - yF[k]);
           }
-          const long delta = change(move, c, is_bad);
+          const long delta = change(move, c, is_bad, work);
           // (costs within 1e-9 are equal: the first move found wins, so that round-off in the
           // continuous values does not decide)
           if(delta < best_delta || (delta == best_delta && delta < 0 && cost < best_cost - 1e-9))
@@ -420,11 +427,12 @@ private:
         }
         int a = changes - 1; // the next subset
         while(a >= 0 && pick[std::size_t(a)] == m - changes + a) --a;
-        if(a < 0) break;
+        if(a < 0 || work >= budget) break;
         ++pick[std::size_t(a)];
         for(int b = a + 1; b < changes; ++b) pick[std::size_t(b)] = pick[std::size_t(b - 1)] + 1;
       }
       if(best_delta < 0) return true;
+      if(work >= budget) return false;
     }
     return false;
   }

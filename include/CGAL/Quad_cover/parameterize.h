@@ -1102,6 +1102,7 @@ private:
     std::vector<Eigen::Triplet<double>> T;
     T.reserve(std::size_t(M_->nf) * 40);
     g1_ = Eigen::VectorXd::Zero(n_);
+    std::vector<std::pair<int, Eigen::Vector3d>> terms; // per unknown, its coefficients at the 3 corners
     for(int f = 0; f < M_->nf; ++f)
     {
       const Face_data& F = face_[f];
@@ -1110,18 +1111,43 @@ private:
       for(int c = 0; c < 2; ++c) // c = 0: u, c = 1: v
       {
         const Eigen::Vector3d b = a * F.D.transpose() * F.k[c];
-        for(int i = 0; i < 3; ++i)
-          for(const auto& ti : forms_[2 * F.wedge[i] + c])
-          {
-            g1_[ti.first] += b[i] * ti.second;
-            for(int j = 0; j < 3; ++j)
-              for(const auto& tj : forms_[2 * F.wedge[j] + c])
-                T.emplace_back(ti.first, tj.first, Q(i, j) * ti.second * tj.second);
-          }
+        face_terms(F, c, terms);
+        for(const auto& p : terms)
+        {
+          g1_[p.first] += b.dot(p.second);
+          const Eigen::Vector3d Qp = Q * p.second;
+          for(const auto& q : terms) T.emplace_back(p.first, q.first, Qp.dot(q.second));
+        }
       }
     }
     H_.resize(n_, n_);
     H_.setFromTriplets(T.begin(), T.end());
+  }
+
+  // The unknowns of coordinate c at the three corners of F, each with its three coefficients,
+  // without those that have the same coefficient at every corner: a constant on the face has no
+  // gradient (D·1 = 0), so it adds nothing to the energy (eq. 9). A feature curve's scalar,
+  // taken across the cut paths the curve crosses, carries their translations into every wedge
+  // along it; in a face, most of them are the same at the three corners.
+  void face_terms(const Face_data& F, int c, std::vector<std::pair<int, Eigen::Vector3d>>& terms) const
+  {
+    terms.clear();
+    for(int i = 0; i < 3; ++i)
+      for(const auto& t : forms_[2 * F.wedge[i] + c])
+      {
+        Eigen::Vector3d e = Eigen::Vector3d::Zero();
+        e[i] = t.second;
+        terms.emplace_back(t.first, e);
+      }
+    std::sort(terms.begin(), terms.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::size_t n = 0;
+    for(std::size_t i = 0; i < terms.size(); ++i)
+      if(n > 0 && terms[n - 1].first == terms[i].first) terms[n - 1].second += terms[i].second;
+      else terms[n++] = terms[i];
+    terms.resize(n);
+    terms.erase(std::remove_if(terms.begin(), terms.end(), [](const auto& t) {
+                  return t.second[0] == t.second[1] && t.second[1] == t.second[2];
+                }), terms.end());
   }
 
   void factorize(bool same_pattern)

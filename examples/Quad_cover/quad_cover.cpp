@@ -127,9 +127,11 @@ struct Options
   int stiffening = 0;
   double features = -1; // --features: the dihedral angle of sharp edges, 0 for none, -1 for the field's default
 
+  bool smooth_field() const { return field.substr(0, field.find(':')) == "smooth"; }
+
   double feature_angle() const // the smooth field follows features by default
   {
-    return features >= 0 ? features : field.rfind("smooth", 0) == 0 ? 35.0 : 0.0;
+    return features >= 0 ? features : smooth_field() ? 35.0 : 0.0;
   }
 };
 
@@ -1146,7 +1148,7 @@ int run(const Options& o)
   // change the mesh): the map of a field that follows noisy creases can fold where the free
   // field's map puts the same curves on iso-lines.
   Mesh second_mesh;
-  if(o.feature_angle() > 0 && o.field.rfind("smooth", 0) == 0) second_mesh = first_mesh;
+  if(o.feature_angle() > 0 && o.smooth_field()) second_mesh = first_mesh;
   Field field = build_field(o, first_mesh);
   clock.stage("field");
   Uv_map uv = first_mesh.add_property_map<Mesh::Halfedge_index, K::Point_2>("h:uv").first;

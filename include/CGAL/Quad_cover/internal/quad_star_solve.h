@@ -601,10 +601,10 @@ auto solve_with_quad_stars(const TM& tm, const FrameMap& frames, const NP& np)
   // 3. the solve of the cut-open mesh (line 8) and the quads' texture coordinates (lines 9-12)
   solve_cut_open(sol, frames, A.user_weight, A.feature, np, bounding_box_diagonal(sol.W));
   auto& R = sol.report.parameterization;
-  R.timings.insert(R.timings.begin(), {{"input_analysis", analysis_time}, {"refinement_and_cut", refinement_time}});
   double solve_time = 0; // the solve's own stages, within this lap
   for(const auto& t : R.timings) solve_time += t.second;
-  R.timings.emplace_back("quad_stars", (std::max)(0.0, clock.lap() - solve_time + analysis_time + refinement_time));
+  R.timings.insert(R.timings.begin(), {{"input_analysis", analysis_time}, {"refinement_and_cut", refinement_time}});
+  R.timings.emplace_back("quad_stars", (std::max)(0.0, clock.lap() - solve_time));
   for(const Star_layout& L : sol.stars) sol.report.refined_stars += L.refined;
   sol.report.refinement_vertices = sol.working_ids - sol.vertex.size();
   // 4. what it claims: every index where the field has it

@@ -610,7 +610,7 @@ BOOST_AUTO_TEST_CASE(cube_edges_are_feature_curves_and_corners)
 
 BOOST_AUTO_TEST_CASE(cube_features_give_six_grids_and_eight_valence_three_corners)
 {
-  for(std::size_t n : {2, 4})
+  for(std::size_t n : {2, 4, 12})
   {
     Mesh m;
     QC::make_cube(m, n);
@@ -633,6 +633,21 @@ BOOST_AUTO_TEST_CASE(cube_features_give_six_grids_and_eight_valence_three_corner
       check_on_integer_point(m, uv, s.vertex); // a cone on a feature is an integer point
     }
     for(const auto& c : r.index_sums) BOOST_CHECK(c.holds());
+    // The rounded map is a scaling on each side, to an a × b cell rectangle: its energy is that
+    // of a box of integer sides a, b, c, E = 16 Σ (a/2 − s)² (sides of length 2 at density s, a
+    // unit frame). The map's translation is left to the rounded integers: a vertex held at its
+    // first-pass place would bend the map around it.
+    const double s = r.density;
+    bool box_energy = false;
+    for(double a = std::floor(2 * s) - 1; a <= std::ceil(2 * s) + 1; ++a)
+      for(double b = a; b <= std::ceil(2 * s) + 1; ++b)
+        for(double c = b; c <= std::ceil(2 * s) + 1; ++c)
+        {
+          const double e = 16 * ((a / 2 - s) * (a / 2 - s) + (b / 2 - s) * (b / 2 - s) + (c / 2 - s) * (c / 2 - s));
+          box_energy = box_energy || std::abs(r.energy - e) <= 1e-7 * (1 + e);
+        }
+    BOOST_CHECK_MESSAGE(box_energy, "cube of " << n << " cells: energy " << r.energy << " is not that of a box of integer sides");
+    BOOST_CHECK_EQUAL(r.untangle.inverted_before, 0u);
 
     Mesh q;
     const QC::Quad_mesh_extraction_report X = QC::extract_quad_mesh(m, uv, q);

@@ -17,6 +17,7 @@
 #include <CGAL/Quad_cover/cut_graph.h>
 #include <CGAL/Quad_cover/features.h>
 #include <CGAL/Quad_cover/frame_field.h>
+#include <CGAL/Quad_cover/internal/anchor_springs.h>
 #include <CGAL/Quad_cover/internal/fixed_corners.h>
 #include <CGAL/Quad_cover/internal/poincare_hopf.h>
 #include <CGAL/Quad_cover/internal/seamless_layout.h>
@@ -810,7 +811,9 @@ private:
     }
     const std::size_t faces_in = extension ? std::size_t(std::count(extension->skip_face.begin(), extension->skip_face.end(), 0))
                                            : std::size_t(M_->nf);
-    internal::Untangler U(untangle_elements(s, w, extension), vertex_of_unknown_, M_->nv);
+    std::vector<int> movable = vertex_of_unknown_; // the vertex of every unknown that may move
+    for(int j : springs_.held_unknowns()) movable[std::size_t(j)] = -1; // an anchor that fixes the translation
+    internal::Untangler U(untangle_elements(s, w, extension), std::move(movable), M_->nv);
     internal::Untangle_options o;
     o.cholmod = solver_cholmod_;
     const internal::Untangle_result res = U.run(y, o);
@@ -894,7 +897,7 @@ private:
     for(std::size_t h = 0; h < released_.size(); ++h)
       if(released_[h]) feature[h] = 0;
     L_.relations = loop_relations_; // align_features() appends the relations of closed curves
-    const std::vector<char> has_pair = internal::vertices_with_scalars(*M_, L_, internal::pinned_vertices(*M_, L_, singular_index_, feature));
+    const std::vector<char> has_pair = internal::vertices_with_scalars(*M_, L_);
     internal::Feature_alignment A =
       internal::align_features(*M_, L_, has_pair, feature, [this](int h) { return constant_coordinate(h); }, [this](int h) { return alignment_of(h); });
     E_ = internal::eliminate_relations(L_.relations);
@@ -911,6 +914,10 @@ private:
     n_ = U.n;
     interface_forms_ = std::move(U.interface_forms);
     forms_ = std::move(U.forms);
+    std::vector<internal::Form> anchor_forms;
+    for(int v : internal::anchor_vertices(*M_, L_, singular_index_, feature))
+      for(int c = 0; c < 2; ++c) anchor_forms.push_back(U.scalar_forms[2 * std::size_t(v) + std::size_t(c)]);
+    springs_ = internal::Anchor_springs(std::move(anchor_forms));
   }
 
   // A new system after the set of released features changed: numbering, matrix, factorization
@@ -1120,6 +1127,7 @@ private:
         }
       }
     }
+    springs_.add(T, n_);
     H_.resize(n_, n_);
     H_.setFromTriplets(T.begin(), T.end());
   }
@@ -1164,6 +1172,7 @@ private:
     y1_ = solver_.solve(g1_);
     if(!y1_.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
     S_.resize(0, 0); // (H^-1)_FF, computed when greedy rounding needs it
+    springs_.prepare(H_, fixed_, [this](const Eigen::VectorXd& e) { return solver_.solve_leading(e); });
   }
 
   // S = (H^-1)_FF, by solves for the unit vectors of F, 16 right-hand sides at a time.
@@ -1242,13 +1251,15 @@ private:
   }
 
   // The minimizer with y_F = c: A y_rest = s g1_rest − H_{rest,F} c, with A = H without the rows
-  // and columns of F, one solve with the leading block of the factor.
+  // and columns of F, one solve with the leading block of the factor, the anchors' springs then
+  // taken out.
   Eigen::VectorXd solve_fixed(const Eigen::VectorXd& c, double s) const
   {
     const int nF = int(fixed_.size());
     Eigen::VectorXd cf = Eigen::VectorXd::Zero(n_);
     for(int k = 0; k < nF; ++k) cf[fixed_[k]] = c[k];
     Eigen::VectorXd y = solver_.solve_leading(s * g1_ - H_ * cf);
+    springs_.release(y); // the anchors follow the rounded map (internal/anchor_springs.h)
     for(int k = 0; k < nF; ++k) y[fixed_[k]] = c[k]; // exact integers
     return y;
   }
@@ -1299,7 +1310,7 @@ private:
     return solve_fixed(c, s);
   }
 
-  // Rounding choices that put fixed corners (cones, the pinned vertex) where no fold-free map can
+  // Rounding choices that put fixed corners (cones) where no fold-free map can
   // reach them are undone (see internal/fixed_corners.h).
   void separate_fixed_corners(Eigen::VectorXd& c, const Eigen::VectorXd& yF) const
   {
@@ -1389,6 +1400,7 @@ private:
   std::size_t unaligned_features_ = 0;
   std::vector<int> ref_corner_;         // per vertex: a halfedge whose corner is its reference wedge
   std::vector<int> vertex_of_unknown_;  // per unknown: its vertex, or -1 (interface unknowns)
+  internal::Anchor_springs springs_;   // hold each component's anchor at (0, 0) in the first pass
   std::vector<int> singular_index_;     // per singularity: its vertex index
   bool solver_cholmod_ = false;
   Eigen::VectorXd y_;                   // the unknowns of the last solve

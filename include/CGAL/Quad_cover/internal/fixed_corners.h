@@ -11,7 +11,7 @@
 #define CGAL_QUAD_COVER_INTERNAL_FIXED_CORNERS_H
 
 // Rounding that leaves the fold-over removal something to work with. After rounding, a corner
-// whose value depends on the integer unknowns only (a cone's, or the pinned vertex's) is fixed:
+// whose value depends on the integer unknowns only (a cone's) is fixed:
 // no later stage moves it. Some roundings put fixed corners where no fold-free map can reach:
 //  - two fixed corners around one vertex on the same point (as seen from that vertex, through
 //    its charts), e.g. two neighbouring cones rounded onto one grid point;

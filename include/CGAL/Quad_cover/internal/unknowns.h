@@ -11,8 +11,7 @@
 #define CGAL_QUAD_COVER_INTERNAL_UNKNOWNS_H
 
 // The scalar unknowns of the QuadCover system (DESIGN §3.1) and the linear forms over them:
-// two unknowns per vertex reference wedge (one pinned vertex per component is left out; a
-// scalar on a feature curve is eliminated in favour of its curve's integer unknown,
+// two unknowns per vertex reference wedge (a scalar on a feature curve is eliminated in favour of its curve's integer unknown,
 // feature_alignment.h), then the free scalar interface unknowns left by the elimination of the
 // loop relations (the integer unknowns). Every wedge's u and v are forms over these unknowns.
 
@@ -50,7 +49,7 @@ inline void add_scaled(Form& out, const Form& f, double c)
 /// The numbering of the unknowns and the forms of the interface unknowns and of the wedges.
 struct Unknowns
 {
-  std::vector<int> ref;               // per vertex: its unknown pair k, or -1 (pinned, no reference wedge, isolated)
+  std::vector<int> ref;               // per vertex: its unknown pair k, or -1 (no reference wedge, isolated)
   std::vector<int> scalar;            // per vertex scalar 2v + c: its unknown, or -1 (none, or eliminated by a feature)
   std::vector<Form> scalar_forms;     // per vertex scalar: its form over the unknowns (empty: 0)
   std::vector<int> fixed;             // the integer unknowns: the free scalar interface unknowns and the feature iso-lines
@@ -84,10 +83,9 @@ inline std::vector<char> near_singular_vertices(const Halfedge_arrays& M, const 
 }
 
 /// Labels the connected component (through faces) of vertex `v0` with `c` in `comp` and returns
-/// its pinned vertex: the one with the smallest coordinates, so that the choice does not depend
-/// on the vertex order, among those with no singular vertex in their ring where there are such
-/// (a pinned vertex cannot move when fold-overs are removed).
-inline int pinned_vertex_of_component(const Halfedge_arrays& M, const Seamless_layout& L,
+/// its anchor vertex: the one with the smallest coordinates, so that the choice does not depend
+/// on the vertex order, among those with no singular vertex in their ring where there are such.
+inline int anchor_vertex_of_component(const Halfedge_arrays& M, const Seamless_layout& L,
                                       const std::vector<char>& near_singular, int v0, int c, std::vector<int>& comp)
 {
   std::vector<int> q{v0};
@@ -118,30 +116,30 @@ inline int pinned_vertex_of_component(const Halfedge_arrays& M, const Seamless_l
   }
   if(best < 0) // every vertex is singular: there is no regular vertex to fix the translation at
     throw Invalid_input("every vertex of the connected component of vertex " + std::to_string(v0) + " (" + std::to_string(q.size()) +
-                        " vertices) is a singularity of the field, so none can be pinned: refine the mesh (for example with "
-                        "CGAL::Polygon_mesh_processing::isotropic_remeshing() or subdivision) or use a field with fewer singularities");
+                        " vertices) is a singularity of the field, so the translation of its map cannot be fixed at a vertex: "
+                        "refine the mesh (for example with CGAL::Polygon_mesh_processing::isotropic_remeshing() or "
+                        "subdivision) or use a field with fewer singularities");
   return best;
 }
 
-/// Per vertex: whether it is the pinned vertex of its connected component, away from the
-/// singularities and from the feature edges (`feature` per halfedge, or empty) where it can be.
-inline std::vector<char> pinned_vertices(const Halfedge_arrays& M, const Seamless_layout& L,
-                                         const std::vector<int>& singular_index, const std::vector<char>& feature = {})
+/// The anchor vertex of every connected component, away from the singularities and from the
+/// feature edges (`feature` per halfedge, or empty) where it can be: a spring holds it at (0, 0)
+/// in the first pass, which fixes the map's translation (internal/anchor_springs.h).
+inline std::vector<int> anchor_vertices(const Halfedge_arrays& M, const Seamless_layout& L,
+                                        const std::vector<int>& singular_index, const std::vector<char>& feature = {})
 {
   std::vector<char> near_singular = near_singular_vertices(M, singular_index);
   for(int h = 0; h < int(feature.size()); ++h) // the faces along a feature edge
     if(feature[std::size_t(h)] && !M.is_border(h))
       for(int g = h, k = 0; k < 3; ++k, g = M.next[g]) near_singular[std::size_t(M.target[g])] = 1;
   std::vector<int> comp(M.nv, -1);
-  std::vector<int> pinned;
+  std::vector<int> anchors;
   for(int v0 = 0; v0 < M.nv; ++v0)
   {
     if(comp[v0] >= 0 || M.vertex_halfedge[v0] < 0) continue;
-    pinned.push_back(pinned_vertex_of_component(M, L, near_singular, v0, int(pinned.size()), comp));
+    anchors.push_back(anchor_vertex_of_component(M, L, near_singular, v0, int(anchors.size()), comp));
   }
-  std::vector<char> is_pinned(M.nv, 0);
-  for(int v : pinned) is_pinned[v] = 1;
-  return is_pinned;
+  return anchors;
 }
 
 /// With only even matchings and types (always for symmetry orders 1 and 2), u and v do not
@@ -157,13 +155,11 @@ inline bool is_decoupled(const Seamless_layout& L, const Eliminated_relations& E
   return decoupled;
 }
 
-/// Per vertex: whether its reference wedge is a pair of unknowns (not pinned, not a cone, not
-/// isolated).
-inline std::vector<char> vertices_with_scalars(const Halfedge_arrays& M, const Seamless_layout& L,
-                                               const std::vector<char>& is_pinned)
+/// Per vertex: whether its reference wedge is a pair of unknowns (not a cone, not isolated).
+inline std::vector<char> vertices_with_scalars(const Halfedge_arrays& M, const Seamless_layout& L)
 {
   std::vector<char> has(M.nv, 0);
-  for(int v = 0; v < M.nv; ++v) has[v] = L.has_ref[v] && !is_pinned[v] && M.vertex_halfedge[v] >= 0;
+  for(int v = 0; v < M.nv; ++v) has[v] = L.has_ref[v] && M.vertex_halfedge[v] >= 0;
   return has;
 }
 
@@ -297,8 +293,7 @@ inline std::vector<Form> wedge_forms(const Seamless_layout& L, const Unknowns& U
 }
 
 /// Numbers the unknowns of the layout `L` with its relations eliminated (`E`) and the feature
-/// classes `A`, and builds the linear forms of every wedge. `has_pair`: vertices_with_scalars()
-/// (with the pinned vertices of pinned_vertices()).
+/// classes `A`, and builds the linear forms of every wedge. `has_pair`: vertices_with_scalars().
 inline Unknowns number_unknowns(const Halfedge_arrays& M, const Seamless_layout& L, const Eliminated_relations& E,
                                 const std::vector<char>& has_pair, Feature_alignment& A)
 {

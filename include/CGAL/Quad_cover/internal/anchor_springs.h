@@ -79,6 +79,7 @@ public:
     const int n = int(H.rows());
     spring_.clear();
     piece_.clear();
+    piece_of_root_.clear();
     pieces_.clear();
     std::vector<char> in_f(std::size_t(n), 0);
     for(int k : fixed) in_f[std::size_t(k)] = 1;
@@ -106,12 +107,13 @@ public:
       z_[c] = solve_leading(e);
     }
     // per piece, its springs (one component's u and v at most, one of each coordinate)
+    piece_of_root_.assign(std::size_t(n), -1);
     for(std::size_t i = 0; i < spring_.size(); ++i)
     {
       const int p = piece_[std::size_t(spring_[i].unknown)];
-      auto it = std::find_if(pieces_.begin(), pieces_.end(), [&](const Piece& P) { return P.root == p; });
-      if(it == pieces_.end()) it = pieces_.insert(pieces_.end(), Piece{p, {}, Eigen::MatrixXd(), false});
-      it->springs.push_back(i);
+      int& k = piece_of_root_[std::size_t(p)];
+      if(k < 0) { k = int(pieces_.size()); pieces_.push_back(Piece{{}, Eigen::MatrixXd(), false}); }
+      pieces_[std::size_t(k)].springs.push_back(i);
     }
     for(Piece& P : pieces_)
     {
@@ -143,12 +145,10 @@ public:
   void release(Eigen::VectorXd& y) const
   {
     if(pieces_.empty()) return;
-    std::vector<std::size_t> index(y.size(), pieces_.size()); // per piece representative: its piece
     std::vector<Eigen::Vector2d> amount(pieces_.size(), Eigen::Vector2d::Zero()); // of z_[0] and z_[1]
     for(std::size_t k = 0; k < pieces_.size(); ++k)
     {
       const Piece& P = pieces_[k];
-      index[std::size_t(P.root)] = k;
       if(P.inverse.size() == 0) continue;
       Eigen::VectorXd r(P.springs.size());
       for(std::size_t i = 0; i < P.springs.size(); ++i) r[Eigen::Index(i)] = y[spring_[P.springs[i]].unknown];
@@ -158,8 +158,8 @@ public:
     for(Eigen::Index x = 0; x < y.size(); ++x)
     {
       const int p = piece_[std::size_t(x)];
-      if(p < 0 || index[std::size_t(p)] == pieces_.size()) continue;
-      const Eigen::Vector2d& t = amount[index[std::size_t(p)]];
+      if(p < 0 || piece_of_root_[std::size_t(p)] < 0) continue;
+      const Eigen::Vector2d& t = amount[std::size_t(piece_of_root_[std::size_t(p)])];
       y[x] += t[0] * z_[0][x] + t[1] * z_[1][x];
     }
   }
@@ -172,9 +172,8 @@ public:
     std::vector<int> held;
     for(const Spring& sp : spring_)
     {
-      const int p = piece_.empty() ? -1 : piece_[std::size_t(sp.unknown)];
-      const auto it = std::find_if(pieces_.begin(), pieces_.end(), [&](const Piece& P) { return P.root == p; });
-      if(it == pieces_.end() || !it->full) held.push_back(sp.unknown);
+      const int k = piece_.empty() ? -1 : piece_of_root_[std::size_t(piece_[std::size_t(sp.unknown)])];
+      if(k < 0 || !pieces_[std::size_t(k)].full) held.push_back(sp.unknown);
     }
     return held;
   }
@@ -192,13 +191,13 @@ private:
   std::vector<Spring> spring_;  // the springs on unknowns free in the rounded pass
   struct Piece
   {
-    int root;                         // its representative unknown
     std::vector<std::size_t> springs; // its springs
     Eigen::MatrixXd inverse;          // (W⁻¹ − UᵀZ)⁺ on its springs (empty: left with its springs)
     bool full;                        // no direction left free
   };
 
   std::vector<int> piece_;      // per unknown: its piece (a representative), -1 in F; empty: nothing to release
+  std::vector<int> piece_of_root_; // per piece representative: its index in pieces_, or -1
   std::vector<Piece> pieces_;   // the pieces with springs
   Eigen::VectorXd z_[2];        // A⁻¹ Σ e over the springs of u (0) and of v (1)
 };

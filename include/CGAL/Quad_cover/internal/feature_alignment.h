@@ -19,8 +19,9 @@
 // The equations are solved by a union-find over the vertex scalars whose labels are these
 // affine relations, y_x = σ_x y_root + Φ_x: every scalar of a curve is eliminated in favour of
 // its class's root, which becomes an integer unknown (the curve's iso-line), or of the constant
-// 0 (a cone with an integer position: the class is then on an integer line already). An equation between two scalars of one class closes a loop: it is a relation among
-// the interface scalars, eliminated with the loop relations (the cut paths' translations across
+// 0 (a cone with an integer position: the class is then on an integer line already). An
+// equation between two scalars of one class closes a loop: it is a relation among the interface
+// scalars, eliminated with the loop relations (the cut paths' translations across
 // a closed curve), or, where the loop flips the coordinate's sign, it cannot hold on integers and
 // the edge is left unaligned (counted). So is the less aligned of two feature edges of one face
 // (gives_way()).

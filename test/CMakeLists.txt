@@ -214,3 +214,16 @@ if(TARGET paper_figures)
   set_tests_properties(example_paper_figures PROPERTIES PASS_REGULAR_EXPRESSION
     "fig. 1 left.*8 singularities left.*fig. 1 middle \\(classic\\): 5120 faces, 0 quad stars.*fig. 1 right \\(quad stars\\): [0-9]+ faces, 2 quad stars.*coarse bump\\): [0-9]+ faces, 1 quad stars.*wrote fig9_texture.svg.*wrote fig7_tessellated.obj.*sin x cos y\\): [0-9]+ faces, 2 quad stars.*genus 3\\).*all figures written")
 endif()
+
+# quad_cover_checks: the test programs and the tool that the CLI checks run, not the examples.
+# One target, so that they build in parallel: the top-level Makefile builds several targets
+# named on the command line one after another (.NOTPARALLEL), each of one file on one core.
+add_custom_target(quad_cover_checks)
+foreach(t test_analysis test_input_and_genericity test_solve test_quad_stars test_fields test_output fuzz_readers)
+  if(TARGET quad_cover_${t})
+    add_dependencies(quad_cover_checks quad_cover_${t})
+  endif()
+endforeach()
+if(TARGET quad_cover)
+  add_dependencies(quad_cover_checks quad_cover)
+endif()

@@ -717,6 +717,11 @@ BOOST_AUTO_TEST_CASE(fandisk_feature_edges_lie_on_integer_iso_lines)
   BOOST_CHECK_LE(edges_off_iso_lines(m, uv, fe, true, 1e-9), r.unaligned_feature_edges + r.released_feature_edges);
   BOOST_CHECK_SMALL(independent_seam_error(m, uv, r), 1e-9);
   for(const auto& c : r.index_sums) BOOST_CHECK(c.holds());
+  // The rounding keeps every cone on its first-pass side of the curves' iso-lines next to it
+  // (internal/fixed_corners.h): 7 triangles inverted after rounding, 15 without that check,
+  // all next to a cone.
+  BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
+  BOOST_CHECK_LE(r.untangle.inverted_before, 10u);
   BOOST_TEST_MESSAGE("fandisk with features: " << r.flipped_faces << " flipped faces, " << r.unaligned_feature_edges
                      << " of " << F.feature_edges << " feature edges unaligned");
 
@@ -754,9 +759,9 @@ BOOST_AUTO_TEST_CASE(fandisk_feature_edges_lie_on_integer_iso_lines)
     if(!is_border(h, m)) BOOST_CHECK(a[h] == b[h]);
 }
 
-// A window border is a closed feature curve without corners; at the default density each of
-// plane_holes' 25 windows is about 1.4 grid cells across, too small for an iso-line loop around
-// it, and the strictly aligned map folds there. The feature release takes exactly those curves
+// A window border is a closed feature curve without corners; at a density of 2.2 each of
+// plane_holes' 25 windows is about 1.25 grid cells across, too small for an iso-line loop around
+// it, and the strictly aligned map folds there (at the default density, 2.47, one triangle). The feature release takes exactly those curves
 // off their iso-lines: fewer flips, every other feature edge still exactly on its line.
 BOOST_AUTO_TEST_CASE(feature_curves_next_to_fold_overs_are_released)
 {
@@ -770,15 +775,17 @@ BOOST_AUTO_TEST_CASE(feature_curves_next_to_fold_overs_are_released)
                                                                QC::parameters::feature_edge_map(fe)));
   QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::feature_edge_map(fe));
   const UV strict = uv_map(m);
-  const Report r0 = p.solve(strict, QC::parameters::feature_release_rounds(0));
+  const auto density = QC::parameters::density(2.2);
+  const Report r0 = p.solve(strict, QC::parameters::combine(density, QC::parameters::feature_release_rounds(0)));
   BOOST_CHECK_EQUAL(r0.released_feature_edges, 0u);
   BOOST_CHECK_EQUAL(r0.feature_release_rounds, 0);
   BOOST_CHECK_EQUAL(r0.feature_edges + r0.unaligned_feature_edges, F.feature_edges);
   BOOST_CHECK_GT(r0.flipped_faces, 20u);
 
   const UV uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:released", K::Point_2(0, 0)).first;
-  const Report r = p.solve(uv);
+  const Report r = p.solve(uv, density);
   BOOST_CHECK_GT(r.released_feature_edges, 0u);
+  BOOST_CHECK_LT(r.released_feature_edges, F.feature_edges);
   BOOST_CHECK(r.feature_release_rounds >= 1 && r.feature_release_rounds <= 3);
   BOOST_CHECK_EQUAL(r.feature_edges + r.unaligned_feature_edges + r.released_feature_edges, F.feature_edges);
   BOOST_CHECK_LT(4 * r.flipped_faces, r0.flipped_faces);
@@ -791,7 +798,7 @@ BOOST_AUTO_TEST_CASE(feature_curves_next_to_fold_overs_are_released)
 
   // Every solve starts with all the features: the strict solve again gives the same map.
   const UV again = m.add_property_map<halfedge_descriptor, K::Point_2>("h:again", K::Point_2(0, 0)).first;
-  const Report r1 = p.solve(again, QC::parameters::feature_release_rounds(0));
+  const Report r1 = p.solve(again, QC::parameters::combine(density, QC::parameters::feature_release_rounds(0)));
   BOOST_CHECK_EQUAL(r1.flipped_faces, r0.flipped_faces);
   BOOST_CHECK_EQUAL(r1.feature_edges, r0.feature_edges);
   std::size_t differ = 0;

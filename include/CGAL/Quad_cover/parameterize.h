@@ -1316,8 +1316,8 @@ private:
   {
     std::vector<int> quarter(std::size_t(M_->nv), 0);
     for(std::size_t i = 0; i < singularities_.size(); ++i) quarter[std::size_t(singular_index_[i])] = singularities_[i].quarter_index;
-    const internal::Fixed_corner_checks checks(*M_, L_, forms_, vertex_of_unknown_, fixed_, quarter);
-    checks.separate(c, yF);
+    const internal::Fixed_corner_checks checks(*M_, L_, forms_, vertex_of_unknown_, fixed_, quarter, yF);
+    checks.separate(c);
   }
 
   // Largest violation of uv_R = J^r uv_L + d with one d per path (integral when rounded), over

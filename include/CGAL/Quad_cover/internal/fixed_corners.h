@@ -18,6 +18,9 @@
 //  - a face whose three corners are fixed and turn clockwise;
 //  - a face whose three corners have one coordinate fixed at the same value, e.g. a cone next to
 //    a feature edge rounded onto the feature's iso-line;
+//  - a cone, or a vertex of another curve, rounded to the other side of a feature curve's
+//    iso-line than the first pass put it: the difference in one fixed coordinate of two corners
+//    of a face (not two cones), or of a cone and a curve vertex in its second ring, changes sign;
 //  - a fixed vertex whose fixed neighbours lie at angles its fan cannot sweep: the triangles
 //    between two of them open less than π each, and the whole fan of a cone of index k/4 opens
 //    (4 − k)·π/2 (e.g. a +1/4 cone whose two fixed neighbours are 270° apart the wrong way round).
@@ -49,11 +52,12 @@ public:
 
   /// `forms`: the u and v forms of every wedge over the unknowns; `vertex_of_unknown`: -1 for
   /// the unknowns that are not a vertex's; `integer`: the integer unknowns, in the order of `c`
-  /// in `separate()`; `quarter_index`: 4·ind(v) per vertex.
+  /// in `separate()`; `quarter_index`: 4·ind(v) per vertex; `yF`: the integer unknowns' values
+  /// in the first pass (which side of an iso-line each corner is on).
   Fixed_corner_checks(const Halfedge_arrays& M, const Seamless_layout& L, const std::vector<Form>& forms,
                       const std::vector<int>& vertex_of_unknown, const std::vector<int>& integer,
-                      const std::vector<int>& quarter_index)
-    : M_(M), L_(L), forms_(forms), vertex_of_unknown_(vertex_of_unknown), quarter_(quarter_index)
+                      const std::vector<int>& quarter_index, const Eigen::VectorXd& yF)
+    : M_(M), L_(L), forms_(forms), vertex_of_unknown_(vertex_of_unknown), quarter_(quarter_index), yF_(yF)
   {
     position_.assign(vertex_of_unknown.size(), -1);
     for(std::size_t k = 0; k < integer.size(); ++k) position_[std::size_t(integer[k])] = int(k);
@@ -86,15 +90,16 @@ public:
     return n;
   }
 
-  /// Changes the rounded integers `c` (continuous values `yF`) to remove conflicts: around a
+  /// Changes the rounded integers `c` (first-pass values `yF`) to remove conflicts: around a
   /// conflict, its integer unknowns and those of the conflicts next to it (at most 12); moves
   /// of 1 to 4 of them by ±1, the fewest first, then the closest to `yF`; a move is taken when
   /// it lowers the number of conflicts. The work (checks evaluated) is bounded by a multiple of
   /// the checks' size: an unknown shared by many checks (a long feature curve's, where many
   /// curves meet) makes every trial move cost as many, and a conflict no move removes is tried
   /// again after every move near it. Returns the conflicts left.
-  std::size_t separate(Eigen::VectorXd& c, const Eigen::VectorXd& yF) const
+  std::size_t separate(Eigen::VectorXd& c) const
   {
+    const Eigen::VectorXd& yF = yF_;
     std::size_t work = 0, budget = 1000000;
     for(const auto& of : checks_of_) budget += 64 * of.size();
     std::vector<char> is_bad(checks_.size());
@@ -130,14 +135,15 @@ public:
   }
 
 private:
-  enum class Kind { distinct, left_turn, spread, closed_fan, open_fan };
+  enum class Kind { distinct, left_turn, spread, side, closed_fan, open_fan };
   struct Check
   {
     Kind kind;
     std::vector<Point> p;    // distinct: 2 points; left_turn: 3; spread: 3 (their fixed coordinate, as
-                             // the first); fans: the fixed neighbours in order
+                             // the first); side: a difference of coordinates (as the first) and 0;
+                             // fans: the fixed neighbours in order
     std::vector<int> faces;  // fans: triangles from neighbour i to the next
-    double angle = 0;        // closed fan: the angle the whole fan opens
+    double angle = 0;        // closed fan: the angle the whole fan opens; side: the sign to keep
   };
 
   bool is_fixed(int wedge, int k) const
@@ -226,6 +232,7 @@ private:
       if(v_fixed) add_once({Kind::distinct, {fixed[a].second, Point()}, {}, 0});
       for(std::size_t b = a + 1; b < fixed.size(); ++b) add_once({Kind::distinct, {fixed[a].second, fixed[b].second}, {}, 0});
     }
+    if(v_fixed) add_side_checks(in);
     // the fan of a fixed vertex sweeps its fixed neighbours in order
     if(!v_fixed || fixed.size() < 2) return;
     Check C{closed ? Kind::closed_fan : Kind::open_fan, {}, {}, 0};
@@ -239,8 +246,63 @@ private:
     checks_.push_back(std::move(C));
   }
 
+  // A fixed vertex v (a cone) stays on the side where the first pass put it of the curves
+  // through its second ring: for a corner a, not fixed but with one coordinate fixed (a feature
+  // curve's vertex), in a face around a neighbour x of v, that coordinate of a − v keeps its sign.
+  // a − v is (x − v) in v's first chart (relative()) plus (a − x), rotated from the face of a and
+  // x to the chart of x in v's face and then to v's first chart: the charts of one vertex differ
+  // by rotations and translations, so the unknowns of x cancel.
+  void add_side_checks(const std::vector<int>& in)
+  {
+    const int v = M_.target[in.front()];
+    for(int h : in)
+    {
+      if(M_.is_border(h)) continue;
+      const int hx = M_.next[h], x = M_.target[hx];
+      const Point xv = relative(h, hx);
+      const Eigen::Matrix2d to_v = rotation(-L_.wedges[std::size_t(L_.wedge_of[std::size_t(h)])].rho) *
+                                   rotation(L_.wedges[std::size_t(L_.wedge_of[std::size_t(hx)])].rho);
+      const int start = M_.vertex_halfedge[x];
+      int g = start;
+      do { // the halfedges into x
+        if(!M_.is_border(g))
+        {
+          const int wx = L_.wedge_of[std::size_t(g)];
+          const Eigen::Matrix2d T = to_v * rotation(-L_.wedges[std::size_t(wx)].rho);
+          for(int a : {M_.next[g], M_.prev(g)})
+          {
+            const int wa = L_.wedge_of[std::size_t(a)];
+            if(M_.target[a] == v || is_fixed(wa)) continue;
+            for(int k = 0; k < 2; ++k)
+            {
+              if(!is_fixed(wa, k)) continue;
+              Point d = xv;
+              for(const auto& t : point(wa, T)) add(d, t.first, t.second);
+              for(const auto& t : point(wx, T)) add(d, t.first, -t.second);
+              const Eigen::Vector2d axis = T.col(k); // a's fixed coordinate, in v's first chart
+              Point s;
+              for(const auto& t : d) s.emplace_back(t.first, Eigen::Vector2d(t.second.dot(axis), 0));
+              add_side(s);
+            }
+          }
+        }
+        g = M_.opposite[M_.next[g]];
+      } while(g != start);
+    }
+  }
+
+  // A side check on the difference `d` (its first coordinate), with the sign it has in the first
+  // pass; none where the first pass has it within 0.01 of 0 (a side the rounding may choose).
+  void add_side(const Point& d)
+  {
+    const double d0 = at(d, yF_)[0];
+    if(std::abs(d0) > 0.01) add_once({Kind::side, {d, Point()}, {}, d0 > 0 ? 1.0 : -1.0});
+  }
+
   // The faces whose three corners are fixed, or have one coordinate fixed, each once (from its
-  // first corner in point order).
+  // first corner in point order), and the face's edges whose two ends have one coordinate fixed
+  // (a curve vertex and a fixed corner, or vertices of two curves).
+
   void add_face_checks(int v, const std::vector<int>& rank)
   {
     if(M_.vertex_halfedge[v] < 0) return;
@@ -259,6 +321,18 @@ private:
           for(int k = 0; k < 2; ++k)
             if(is_fixed(w[0], k) && is_fixed(w[1], k) && is_fixed(w[2], k))
               add_once({Kind::spread, {coordinate(point(w[0], I), k), coordinate(point(w[1], I), k), coordinate(point(w[2], I), k)}, {}, 0});
+        for(int a = 0; first && a < 3; ++a)
+        {
+          const int b = (a + 1) % 3;
+          if(is_fixed(w[a]) && is_fixed(w[b])) continue; // two cones: either side may do
+          for(int k = 0; k < 2; ++k)
+            if(is_fixed(w[a], k) && is_fixed(w[b], k))
+            {
+              Point d = coordinate(point(w[a], I), k);
+              for(const auto& t : coordinate(point(w[b], I), k)) add(d, t.first, -t.second);
+              add_side(d);
+            }
+        }
       }
       h = M_.opposite[M_.next[h]];
     } while(h != start);
@@ -299,6 +373,7 @@ private:
   {
     using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
     if(C.kind == Kind::distinct) return at(C.p[0], x) == at(C.p[1], x);
+    if(C.kind == Kind::side) return at(C.p[0], x)[0] * C.angle < 0;
     if(C.kind == Kind::spread) return at(C.p[0], x)[0] == at(C.p[1], x)[0] && at(C.p[1], x)[0] == at(C.p[2], x)[0];
     if(C.kind == Kind::left_turn)
     {
@@ -442,6 +517,7 @@ private:
   const std::vector<Form>& forms_;
   const std::vector<int>& vertex_of_unknown_;
   const std::vector<int>& quarter_;
+  const Eigen::VectorXd& yF_;
   std::vector<int> position_;
   std::vector<Check> checks_;
   std::set<std::vector<std::vector<double>>> known_; // the distinct and spread checks' forms

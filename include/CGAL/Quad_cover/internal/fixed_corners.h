@@ -155,6 +155,20 @@ private:
 
   bool is_fixed(int wedge) const { return is_fixed(wedge, 0) && is_fixed(wedge, 1); }
 
+  // Coordinate k of a wedge in the first pass, without its vertex unknowns.
+  double value(int wedge, int k) const
+  {
+    double x = 0;
+    for(const auto& t : forms_[2 * std::size_t(wedge) + std::size_t(k)])
+    {
+      const int j = position_[std::size_t(t.first)];
+      if(j >= 0) x += t.second * yF_[j];
+    }
+    return x;
+  }
+
+  Eigen::Vector2d value(int wedge) const { return Eigen::Vector2d(value(wedge, 0), value(wedge, 1)); }
+
   // M times the value of a wedge without its vertex unknowns.
   Point point(int wedge, const Eigen::Matrix2d& M) const
   {
@@ -259,7 +273,9 @@ private:
     {
       if(M_.is_border(h)) continue;
       const int hx = M_.next[h], x = M_.target[hx];
-      const Point xv = relative(h, hx);
+      const Eigen::Matrix2d back = rotation(-L_.wedges[std::size_t(L_.wedge_of[std::size_t(h)])].rho);
+      const Eigen::Vector2d xv0 = back * (value(L_.wedge_of[std::size_t(hx)]) - value(L_.wedge_of[std::size_t(h)]));
+      Point xv; // relative(h, hx), when needed
       const Eigen::Matrix2d to_v = rotation(-L_.wedges[std::size_t(L_.wedge_of[std::size_t(h)])].rho) *
                                    rotation(L_.wedges[std::size_t(L_.wedge_of[std::size_t(hx)])].rho);
       const int start = M_.vertex_halfedge[x];
@@ -275,11 +291,14 @@ private:
             if(M_.target[a] == v || is_fixed(wa)) continue;
             for(int k = 0; k < 2; ++k)
             {
-              if(!is_fixed(wa, k)) continue;
+              const Eigen::Vector2d axis = T.col(k); // a's fixed coordinate, in v's first chart
+              // the first-pass value first: a corner's own curves run through its second ring
+              // on its own iso-lines (d = 0, no check), and points are slow to build
+              if(!is_fixed(wa, k) || std::abs(axis.dot(xv0 + T * (value(wa) - value(wx)))) <= 0.01) continue;
+              if(xv.empty()) xv = relative(h, hx);
               Point d = xv;
               for(const auto& t : point(wa, T)) add(d, t.first, t.second);
               for(const auto& t : point(wx, T)) add(d, t.first, -t.second);
-              const Eigen::Vector2d axis = T.col(k); // a's fixed coordinate, in v's first chart
               Point s;
               for(const auto& t : d) s.emplace_back(t.first, Eigen::Vector2d(t.second.dot(axis), 0));
               add_side(s);
@@ -326,8 +345,8 @@ private:
           const int b = (a + 1) % 3;
           if(is_fixed(w[a]) && is_fixed(w[b])) continue; // two cones: either side may do
           for(int k = 0; k < 2; ++k)
-            if(is_fixed(w[a], k) && is_fixed(w[b], k))
-            {
+            if(is_fixed(w[a], k) && is_fixed(w[b], k) && std::abs(value(w[a], k) - value(w[b], k)) > 0.01)
+            { // (the test first: along a curve, every face has two corners on one iso-line)
               Point d = coordinate(point(w[a], I), k);
               for(const auto& t : coordinate(point(w[b], I), k)) add(d, t.first, -t.second);
               add_side(d);

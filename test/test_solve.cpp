@@ -718,8 +718,8 @@ BOOST_AUTO_TEST_CASE(fandisk_feature_edges_lie_on_integer_iso_lines)
   BOOST_CHECK_SMALL(independent_seam_error(m, uv, r), 1e-9);
   for(const auto& c : r.index_sums) BOOST_CHECK(c.holds());
   // The rounding keeps every cone on its first-pass side of the curves' iso-lines next to it
-  // (internal/fixed_corners.h): 7 triangles inverted after rounding, 15 without that check,
-  // all next to a cone.
+  // (internal/fixed_corners.h): 7 triangles inverted after rounding, 15 without that check
+  // (most of them next to a cone).
   BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
   BOOST_CHECK_LE(r.untangle.inverted_before, 10u);
   BOOST_TEST_MESSAGE("fandisk with features: " << r.flipped_faces << " flipped faces, " << r.unaligned_feature_edges

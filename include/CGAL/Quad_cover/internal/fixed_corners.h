@@ -276,8 +276,7 @@ private:
       const Eigen::Matrix2d back = rotation(-L_.wedges[std::size_t(L_.wedge_of[std::size_t(h)])].rho);
       const Eigen::Vector2d xv0 = back * (value(L_.wedge_of[std::size_t(hx)]) - value(L_.wedge_of[std::size_t(h)]));
       Point xv; // relative(h, hx), when needed
-      const Eigen::Matrix2d to_v = rotation(-L_.wedges[std::size_t(L_.wedge_of[std::size_t(h)])].rho) *
-                                   rotation(L_.wedges[std::size_t(L_.wedge_of[std::size_t(hx)])].rho);
+      const Eigen::Matrix2d to_v = back * rotation(L_.wedges[std::size_t(L_.wedge_of[std::size_t(hx)])].rho);
       const int start = M_.vertex_halfedge[x];
       int g = start;
       do { // the halfedges into x

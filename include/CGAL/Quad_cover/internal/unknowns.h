@@ -12,8 +12,9 @@
 
 // The scalar unknowns of the QuadCover system (DESIGN §3.1) and the linear forms over them:
 // two unknowns per vertex reference wedge (a scalar on a feature curve is eliminated in favour
-// of its curve's integer unknown, feature_alignment.h), then the free scalar interface unknowns left by the elimination of the
-// loop relations (the integer unknowns). Every wedge's u and v are forms over these unknowns.
+// of its curve's integer unknown, feature_alignment.h), then the free scalar interface unknowns
+// left by the elimination of the loop relations (the integer unknowns). Every wedge's u and v
+// are forms over these unknowns.
 
 #include <CGAL/Quad_cover/errors.h>
 #include <CGAL/Quad_cover/internal/feature_alignment.h>

@@ -1104,10 +1104,19 @@ private:
   // H = Σ_f w_f A_f DᵀD on the u and the v forms, g1 = Σ_f w_f A_f Dᵀ K (density 1): the
   // normal equations of DESIGN §3's energy E = Σ_f A_f (|∇u − s K0|² + |∇v − s K1|²), with
   // face weights w_f (the base weights, raised by stiffening). The sparsity pattern does not depend on the weights.
+  // H and g1 (eq. 9): a face adds a Q_f (3×3) per coordinate, spread over the unknowns of its
+  // corner forms. Most faces have a few such unknowns: their entries go in as triplets. A face
+  // next to a feature curve can have dozens (the curve's scalar carries the translations of the
+  // cut paths it crosses), and the t² triplets of such faces, repeated along the curve, would
+  // cost more than the rest of the system: those faces go into G instead, a row per coordinate
+  // and gradient component, √(w·area) ∇(the corner form), and add GᵀG.
   void assemble()
   {
+    constexpr std::size_t few = 8; // unknowns of a face's coordinate taken as triplets
     std::vector<Eigen::Triplet<double>> T;
-    T.reserve(std::size_t(M_->nf) * 40);
+    T.reserve(std::size_t(M_->nf) * 20);
+    std::vector<int> outer(1, 0), inner; // G, by compressed rows
+    std::vector<double> value;
     g1_ = Eigen::VectorXd::Zero(n_);
     std::vector<std::pair<int, Eigen::Vector3d>> terms; // per unknown, its coefficients at the 3 corners
     for(int f = 0; f < M_->nf; ++f)
@@ -1118,18 +1127,43 @@ private:
       for(int c = 0; c < 2; ++c) // c = 0: u, c = 1: v
       {
         const Eigen::Vector3d b = a * F.D.transpose() * F.k[c];
-        face_terms(F, c, terms);
-        for(const auto& p : terms)
-        {
-          g1_[p.first] += b.dot(p.second);
-          const Eigen::Vector3d Qp = Q * p.second;
-          for(const auto& q : terms) T.emplace_back(p.first, q.first, Qp.dot(q.second));
-        }
+        face_terms(F, c, terms); // sorted by unknown
+        for(const auto& p : terms) g1_[p.first] += b.dot(p.second);
+        if(terms.size() <= few)
+          for(const auto& p : terms)
+          {
+            const Eigen::Vector3d Qp = Q * p.second;
+            for(const auto& q : terms) T.emplace_back(p.first, q.first, Qp.dot(q.second));
+          }
+        else
+          for(int j = 0; j < 2; ++j)
+          {
+            for(const auto& p : terms)
+            {
+              inner.push_back(p.first);
+              value.push_back(std::sqrt(a) * F.D.row(j).dot(p.second));
+            }
+            outer.push_back(int(inner.size()));
+          }
       }
     }
-    springs_.add(T, n_);
+    std::vector<Eigen::Triplet<double>> springs;
     H_.resize(n_, n_);
     H_.setFromTriplets(T.begin(), T.end());
+    if(!inner.empty())
+    {
+      const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> G(int(outer.size()) - 1, n_, int(inner.size()),
+                                                                           outer.data(), inner.data(), value.data());
+      const Eigen::SparseMatrix<double> Gt = G.transpose(), Gc = G;
+      H_ += Gt * Gc;
+    }
+    springs_.add(springs, H_.diagonal());
+    if(!springs.empty())
+    {
+      Eigen::SparseMatrix<double> S(n_, n_);
+      S.setFromTriplets(springs.begin(), springs.end());
+      H_ += S;
+    }
   }
 
   // The unknowns of coordinate c at the three corners of F, each with its three coefficients,

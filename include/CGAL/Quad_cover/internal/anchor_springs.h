@@ -51,18 +51,15 @@ public:
   /// a feature, a form over integer unknowns only).
   explicit Anchor_springs(std::vector<Form> forms) : forms_(std::move(forms)) {}
 
-  /// Appends the springs to the triplets `T` of H (n unknowns), each with the weight of its
-  /// largest diagonal entry there.
-  void add(std::vector<Eigen::Triplet<double>>& T, int n)
+  /// Appends the springs to the triplets `T`, each with the weight of its largest entry in
+  /// `diagonal` (H's diagonal without them).
+  void add(std::vector<Eigen::Triplet<double>>& T, const Eigen::VectorXd& diagonal)
   {
-    std::vector<double> diagonal(std::size_t(n), 0.0);
-    for(const auto& t : T)
-      if(t.row() == t.col()) diagonal[std::size_t(t.row())] += t.value();
     weight_.clear();
     for(const Form& a : forms_)
     {
       double d = 0;
-      for(const auto& t : a) d = (std::max)(d, diagonal[std::size_t(t.first)]);
+      for(const auto& t : a) d = (std::max)(d, diagonal[t.first]);
       const double w = d > 0 ? d : 1.0;
       weight_.push_back(w);
       for(const auto& p : a)

@@ -20,7 +20,7 @@
 #include <CGAL/Quad_cover/internal/geometry.h>
 #include <CGAL/Quad_cover/internal/mesh_checks.h>
 #include <CGAL/Quad_cover/internal/setup.h>
-#include <CGAL/Quad_cover/internal/sparse_solver.h>
+#include <CGAL/Quad_cover/internal/hermitian_solver.h>
 
 #include <Eigen/Sparse>
 
@@ -138,21 +138,18 @@ Face_curvature face_curvature_term(const TM& tm, const VPM& vpm, const VIM& vim,
   return C;
 }
 
-/// The linear system of the components solved on the faces. Unknowns: (Re z, Im z) of every free
-/// face, interleaved; K = S_ff + diag(α), − s D + (c + σ) M with the curvature term; S is real
-/// symmetric in this form (the block of an edge is −w R(Nκ)).
+/// The linear system of the components solved on the faces. Unknowns: z of every free face;
+/// K = S_ff + diag(α) − s D + (c + σ) M with the curvature term, Hermitian (the entry of an edge
+/// is −w e^{iNκ}), kept by its lower triangle: a complex factorization has the fill of the face
+/// graph's, where (Re z, Im z) pairs would have 4 times it (see hermitian_solver.h).
 struct Face_system
 {
-  std::vector<int> unknown;               ///< per face, the row of Re z_f, or -1 if not an unknown
-  int n = 0;                              ///< rows
-  std::vector<Eigen::Triplet<double>> T;  ///< the entries of K
-  Eigen::VectorXd drive;                  ///< the right-hand side
+  std::vector<int> unknown;                ///< per face, its unknown, or -1 if it is not one
+  int n = 0;                               ///< unknowns
+  std::vector<Eigen::Triplet<Complex>> T;  ///< the entries of K's lower triangle
+  Eigen::VectorXcd drive;                  ///< the right-hand side
 
-  void add_diagonal(std::size_t i, double d)
-  {
-    T.emplace_back(unknown[i], unknown[i], d);
-    T.emplace_back(unknown[i] + 1, unknown[i] + 1, d);
-  }
+  void add_diagonal(std::size_t i, double d) { T.emplace_back(unknown[i], unknown[i], d); }
 };
 
 /// The unknowns of `Face_system`: the faces of the components of `K` solved on the faces that
@@ -163,9 +160,9 @@ inline Face_system face_unknowns(const std::vector<char>& fixed, const Dual_comp
   Face_system F;
   F.unknown.assign(nf, -1);
   for(std::size_t i = 0; i < nf; ++i)
-    if(!fixed[i] && K.on_faces[K.root[i]]) { F.unknown[i] = F.n; F.n += 2; }
-  F.T.reserve(8 * num_dual_edges + 2 * nf);
-  F.drive = Eigen::VectorXd::Zero(F.n);
+    if(!fixed[i] && K.on_faces[K.root[i]]) F.unknown[i] = F.n++;
+  F.T.reserve(3 * num_dual_edges + nf);
+  F.drive = Eigen::VectorXcd::Zero(F.n);
   return F;
 }
 
@@ -177,33 +174,20 @@ inline void add_edge_terms(Face_system& F, const std::vector<Dual_edge>& E, int 
   for(const auto& e : E)
   {
     if(!K.on_faces[K.root[e.i]]) continue;
-    const double c = std::cos(N * e.kappa), s = std::sin(N * e.kappa);
+    const Complex r = std::polar(1.0, N * e.kappa);
     const int a = F.unknown[e.i], b = F.unknown[e.j];
-    // w |z_j − R z_i|² = w (|z_i|² + |z_j|² − 2 z_jᵀ R z_i), R = [c −s; s c]
+    // w |z_j − r z_i|² = w (|z_i|² + |z_j|² − 2 Re(conj(z_j) r z_i)): K_ji = −w r, K_ij = −w conj(r)
     if(a >= 0) F.add_diagonal(e.i, e.w);
     if(b >= 0) F.add_diagonal(e.j, e.w);
     if(a >= 0 && b >= 0)
     {
-      const double R[2][2] = {{c, -s}, {s, c}};
-      for(int r = 0; r < 2; ++r)
-        for(int q = 0; q < 2; ++q)
-        {
-          F.T.emplace_back(b + r, a + q, -e.w * R[r][q]);
-          F.T.emplace_back(a + q, b + r, -e.w * R[r][q]);
-        }
+      if(b > a) F.T.emplace_back(b, a, -e.w * r);
+      else F.T.emplace_back(a, b, -e.w * std::conj(r));
     }
-    else if(a >= 0) // z_j fixed: −2 w z_jᵀ R z_i moves to the right-hand side as w Rᵀ z_j
-    {
-      const Complex t = std::conj(std::polar(1.0, N * e.kappa)) * z[e.j];
-      F.drive[a] += e.w * t.real();
-      F.drive[a + 1] += e.w * t.imag();
-    }
+    else if(a >= 0) // z_j fixed: −2 w Re(conj(z_j) r z_i) moves to the right-hand side as w conj(r) z_j
+      F.drive[a] += e.w * std::conj(r) * z[e.j];
     else if(b >= 0)
-    {
-      const Complex t = std::polar(1.0, N * e.kappa) * z[e.i];
-      F.drive[b] += e.w * t.real();
-      F.drive[b + 1] += e.w * t.imag();
-    }
+      F.drive[b] += e.w * r * z[e.i];
   }
 }
 
@@ -219,8 +203,7 @@ inline void add_face_terms(Face_system& F, const std::vector<double>& alpha, con
     if(alpha[i] > 0)
     {
       F.add_diagonal(i, alpha[i]);
-      F.drive[F.unknown[i]] += alpha[i] * aim[i].real();
-      F.drive[F.unknown[i] + 1] += alpha[i] * aim[i].imag();
+      F.drive[F.unknown[i]] += alpha[i] * aim[i];
     }
     if(curvature.shift > 0 || curvature.term[i] != 0)
       F.add_diagonal(i, (curvature.shift + sigma) * basis[i].area - curvature.term[i]);
@@ -233,18 +216,18 @@ inline void solve_face_system(const Face_system& F, bool cholmod, std::vector<Co
                               std::vector<std::pair<std::string, double>>& timings)
 {
   if(F.n == 0) return;
-  Sparse_matrix K(F.n, F.n);
+  Complex_matrix K(F.n, F.n);
   K.setFromTriplets(F.T.begin(), F.T.end());
   timings.emplace_back("face_system", clock.lap());
-  Spd_solver solver(cholmod);
-  if(!solver.factorize(K, 0, false, {}, 2)) // (Re z, Im z) pairs
+  Hermitian_solver solver(cholmod);
+  if(!solver.factorize(K))
     throw Numerical_failure("the sparse factorization of the smoothest-field system failed");
   timings.emplace_back("face_factorization", clock.lap());
-  const Eigen::VectorXd x = solver.solve(F.drive);
+  const Eigen::VectorXcd x = solver.solve(F.drive);
   for(std::size_t i = 0; i < z.size(); ++i)
     if(F.unknown[i] >= 0)
     {
-      z[i] = Complex(x[F.unknown[i]], x[F.unknown[i] + 1]);
+      z[i] = x[F.unknown[i]];
       if(!std::isfinite(z[i].real()) || !std::isfinite(z[i].imag()))
         throw Numerical_failure("the smoothest-field solve is not finite");
     }

@@ -10,11 +10,11 @@
 #ifndef CGAL_QUAD_COVER_INTERNAL_HERMITIAN_SOLVER_H
 #define CGAL_QUAD_COVER_INTERNAL_HERMITIAN_SOLVER_H
 
-// The sparse Hermitian positive definite solver of the vertex-based smoothest field: CHOLMOD's
-// complex supernodal Cholesky (AMD order) when the package is built with
-// CGAL_QUAD_COVER_USE_CHOLMOD, else Eigen's SimplicialLLT with AMD. A complex factorization has
-// the sparsity of the real Laplacian's and about 4 times its flops; the same system as real
-// 2 x 2 blocks would have 4 times the fill and 8 times the flops.
+// The sparse Hermitian positive definite solver of the smoothest field (its vertex-based and
+// face-based systems): CHOLMOD's complex supernodal Cholesky (AMD order) when the package is
+// built with CGAL_QUAD_COVER_USE_CHOLMOD, else Eigen's SimplicialLLT with AMD. A complex
+// factorization has the sparsity of the real Laplacian's and about 4 times its flops; the same
+// system as real 2 x 2 blocks would have 4 times the fill and 8 times the flops.
 
 #include <CGAL/Quad_cover/errors.h>
 #include <CGAL/Quad_cover/internal/sparse_solver.h>

@@ -1104,12 +1104,12 @@ private:
   // H = Σ_f w_f A_f DᵀD on the u and the v forms, g1 = Σ_f w_f A_f Dᵀ K (density 1): the
   // normal equations of DESIGN §3's energy E = Σ_f A_f (|∇u − s K0|² + |∇v − s K1|²), with
   // face weights w_f (the base weights, raised by stiffening). The sparsity pattern does not depend on the weights.
-  // H and g1 (eq. 9): a face adds a Q_f (3×3) per coordinate, spread over the unknowns of its
-  // corner forms. Most faces have a few such unknowns: their entries go in as triplets. A face
-  // next to a feature curve can have dozens (the curve's scalar carries the translations of the
-  // cut paths it crosses), and the t² triplets of such faces, repeated along the curve, would
-  // cost more than the rest of the system: those faces go into G instead, a row per coordinate
-  // and gradient component, √(w·area) ∇(the corner form), and add GᵀG.
+  // A face adds w_f A_f DᵀD (3×3) per coordinate, spread over the unknowns of its corner forms.
+  // Most faces have a few such unknowns: their entries go in as triplets. A face next to a
+  // feature curve can have dozens (the curve's scalar carries the translations of the cut paths
+  // it crosses), and the t² triplets of such faces, repeated along the curve, would cost more
+  // than the rest of the system: those faces go into G instead, a row per coordinate and
+  // gradient component, √(w_f A_f) D (the corner form), and add GᵀG.
   void assemble()
   {
     constexpr std::size_t few = 8; // unknowns of a face's coordinate taken as triplets

@@ -366,6 +366,21 @@ BOOST_AUTO_TEST_CASE(boundary_alignment_and_constraints)
     BOOST_CHECK_LT(angle_mod(v3(sf[f].k0), want, n, 4), 1e-9);
   }
   BOOST_CHECK_EQUAL(analyze(s, 4).index_sum_quarters, 8);
+
+  // On the flat disk the parallel field is the smoothest: with one face given and the border
+  // free, the face-based solve gives every face that direction. The face bases differ, so the
+  // transport angles κ are not 0 and the rotations of the edge terms are exercised.
+  for(int N : {1, 2, 4})
+  {
+    auto given = d.add_property_map<face_descriptor, K::Vector_3>("f:given" + std::to_string(N), CGAL::NULL_VECTOR).first;
+    given[face_descriptor(7)] = K::Vector_3(1, 0.3, 0);
+    QC::smoothest_frame_field(d, frames, QC::parameters::combine(QC::parameters::symmetry_order(N),
+                                                                QC::parameters::boundary_alignment(false),
+                                                                QC::parameters::face_constraint_map(given)));
+    double worst = 0;
+    for(auto f : d.faces()) worst = (std::max)(worst, angle_mod(v3(frames[f].k0), Vec3(1, 0.3, 0), normal(d, f), N));
+    BOOST_CHECK_MESSAGE(worst < 1e-6, "N = " << N << ": worst " << worst << "°");
+  }
 }
 
 // DESIGN §5: the geodesic polar field has index +1 at its source and, on a sphere, at the

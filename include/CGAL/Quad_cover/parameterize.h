@@ -1138,10 +1138,11 @@ private:
         else
           for(int j = 0; j < 2; ++j)
           {
+            const double root_a = std::sqrt(a);
             for(const auto& p : terms)
             {
               inner.push_back(p.first);
-              value.push_back(std::sqrt(a) * F.D.row(j).dot(p.second));
+              value.push_back(root_a * F.D.row(j).dot(p.second));
             }
             outer.push_back(int(inner.size()));
           }

@@ -15,8 +15,8 @@
 //   --features: detect the sharp features (35°), then the smoothest field and the solve with and
 //   without them: the seconds of each, the ratio with / without, the edges aligned and the flips,
 //   and the seconds of every solve stage ("with_stage_NAME_s", "without_stage_NAME_s"; rounding,
-//   untangle and feature_release once per release round) (generated case: box, the cube of
-//   make_cube(), 12 n² faces).
+//   untangle and feature_release again in every release round, as NAME_2, NAME_3, ...)
+//   (generated case: box, the cube of make_cube(), 12 n² faces).
 //   --fields: time the frame-field builders instead (curvature, smoothest, smoothest aligned
 //   with weight 100, geodesic polar field from the first vertex), each with its singularity
 //   count and the seconds of its stages (Frame_field_report::timings).
@@ -242,7 +242,12 @@ void run_features(const std::string& name, Mesh& mesh)
       line << ", \"aligned_edges\": " << r.feature_edges << ", \"unaligned_edges\": " << r.unaligned_feature_edges
            << ", \"released_edges\": " << r.released_feature_edges << ", \"release_rounds\": " << r.feature_release_rounds
            << ", \"feature_max_error\": " << r.feature_max_error;
-    for(const auto& st : r.timings) line << ", \"" << tag << "_stage_" << st.first << "_s\": " << st.second; // a stage may repeat
+    std::map<std::string, int> seen; // a stage run again (a release round) gets _2, _3, ...
+    for(const auto& st : r.timings)
+    {
+      const int k = ++seen[st.first];
+      line << ", \"" << tag << "_stage_" << st.first << (k > 1 ? "_" + std::to_string(k) : std::string()) << "_s\": " << st.second;
+    }
   }
   line << ", \"solve_ratio\": " << solve_s[1] / solve_s[0] << ", \"field_ratio\": " << field_s[1] / field_s[0]
        << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";

@@ -1122,7 +1122,7 @@ private:
     for(int f = 0; f < M_->nf; ++f)
     {
       const Face_data& F = face_[f];
-      const double a = weight_[f] * F.area;
+      const double a = weight_[f] * F.area, root_a = std::sqrt(a);
       const Eigen::Matrix3d Q = a * F.D.transpose() * F.D;
       for(int c = 0; c < 2; ++c) // c = 0: u, c = 1: v
       {
@@ -1138,7 +1138,6 @@ private:
         else
           for(int j = 0; j < 2; ++j)
           {
-            const double root_a = std::sqrt(a);
             for(const auto& p : terms)
             {
               inner.push_back(p.first);

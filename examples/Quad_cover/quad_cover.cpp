@@ -41,7 +41,8 @@ namespace {
 const char* const usage =
   "usage: quad_cover [MESH] [--repair] [--demo sphere|torus|graph] [--field SPEC] [--symmetry N] [--report FILE.json]\n"
   "                  [--out FILE.obj] [--density S | --edge-length H] [--rounding none|direct|greedy]\n"
-  "                  [--integer-singularities] [--stiffening ROUNDS] [--no-untangle] [--classic]\n"
+  "                  [--integer-singularities] [--cancel-cones CELLS|none] [--stiffening ROUNDS]\n"
+  "                  [--no-untangle] [--classic]\n"
   "                  [--tessellated FILE.obj] [--tessellation K] [--svg FILE.svg]\n"
   "                  [--png FILE.png] [--view VIEW] [--size WxH] [--texture PATTERN] [--marks] [--edges]\n"
   "                  [--quads FILE.obj|FILE.off] [--quads-png FILE.png] [--features ANGLE|none]\n"
@@ -71,6 +72,8 @@ const char* const usage =
   "  --edge-length H  target quad edge length (the same as --density 1/H)\n"
   "  --rounding MODE  none (first pass only), direct (default), greedy\n"
   "  --integer-singularities  also put every cone on an integer point\n"
+  "  --cancel-cones C cancel the pairs of cones of index +1/4 and -1/4 closer than C grid cells\n"
+  "                   (along edges) by a change of matching; none keeps every cone (default 1)\n"
   "  --stiffening R   up to R rounds of re-weighting flipped and distorted faces (default 0)\n"
   "  --no-untangle    skip the fold-over removal after rounding (on by default: the vertices near\n"
   "                   flipped triangles and non-convex quads move, gaps and cones stay)\n"
@@ -124,6 +127,7 @@ struct Options
   double density = 0, edge_length = 0;
   QC::Rounding rounding = QC::Rounding::direct;
   bool integer_singularities = false, classic = false, untangle = true, repair = false;
+  double cancel_cones = 1; // --cancel-cones, in grid cells
   int stiffening = 0;
   double features = -1; // --features: the dihedral angle of sharp edges, 0 for none, -1 for the field's default
 
@@ -253,6 +257,16 @@ double parse_features(const std::string& v)
   return x;
 }
 
+double parse_cancel_cones(const std::string& v)
+{
+  if(v == "none") return 0;
+  double x = 0;
+  std::size_t used = 0;
+  try { x = std::stod(v, &used); } catch(const std::exception&) { used = 0; }
+  if(used != v.size() || !(x >= 0 && x <= 100)) throw Usage_error("--cancel-cones takes a number of grid cells in [0, 100] or none, not '" + v + "'");
+  return x;
+}
+
 int parse_symmetry(const std::string& v)
 {
   if(v != "1" && v != "2" && v != "4") throw Usage_error("--symmetry takes 1, 2 or 4, not '" + v + "'");
@@ -287,6 +301,7 @@ const Option_rule option_rules[] = {
   {"--edge-length", true, [](Options& o, const std::string& v) { o.edge_length = parse_positive("--edge-length", v); }},
   {"--rounding", true, [](Options& o, const std::string& v) { o.rounding = parse_rounding(v); }},
   {"--integer-singularities", false, [](Options& o, const std::string&) { o.integer_singularities = true; }},
+  {"--cancel-cones", true, [](Options& o, const std::string& v) { o.cancel_cones = parse_cancel_cones(v); }},
   {"--stiffening", true, [](Options& o, const std::string& v) { o.stiffening = parse_stiffening(v); }},
   {"--no-untangle", false, [](Options& o, const std::string&) { o.untangle = false; }},
   {"--classic", false, [](Options& o, const std::string&) { o.classic = true; }},
@@ -671,7 +686,8 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
       << ")\n"
       << S.singularities.size() << " singularities: " << S.count[int(QC::Singularity_class::fractional)] << " fractional, "
       << S.count[int(QC::Singularity_class::negative_integer)] << " negative integer, "
-      << S.count[int(QC::Singularity_class::positive_integer)] << " positive integer; index sum " << number(S.index_quarters / 4.0) << "\n";
+      << S.count[int(QC::Singularity_class::positive_integer)] << " positive integer; index sum " << number(S.index_quarters / 4.0)
+      << "; " << solved.cancelled_cone_pairs << " pair(s) of cones +-1/4 cancelled (closer than " << number(o.cancel_cones) << " cell(s))\n";
   if(o.classic) out << "classic QuadCover: positive-index vertices not resolved\n";
   else
     out << result.stars.size() << " quad star(s), " << S.quads << " quads (" << result.refined_stars << " refined first, "
@@ -819,7 +835,8 @@ void write_report(const Options& o, const std::string& source, const Field& F, c
   write_repair_json(out, S.repair);
   out
       << ",\n  \"components\": " << result.cut_graph.components << ",\n  \"boundary_loops\": " << S.boundary_loops
-      << ",\n  \"euler_characteristic\": " << S.chi << ",\n  \"singularities\": ";
+      << ",\n  \"euler_characteristic\": " << S.chi << ",\n  \"cancelled_cone_pairs\": " << solved.cancelled_cone_pairs
+      << ",\n  \"singularities\": ";
   json_list(out, S.singularities, [&](const auto& x) { out << "{\"vertex\": " << x.first << ", \"index\": " << x.second / 4.0 << "}"; });
   out << ",\n  \"index_sum\": " << number(S.index_quarters / 4.0) << ",\n  \"index_sums\": ";
   json_list(out, solved.index_sums, [&](const QC::Component_index_sum& c) {
@@ -991,7 +1008,18 @@ Input_counts count_input(const Mesh& mesh)
 Result parameterize(const Options& o, const Field& field, Mesh& mesh, Uv_map uv, Progress& progress)
 {
   const double density = o.edge_length > 0 ? 1 / o.edge_length : o.density; // 0: default
+  double cell = density > 0 ? 1 / density : 0; // of --cancel-cones; the default density is 50 / bbox diagonal
+  if(density == 0)
+  {
+    CGAL::Bbox_3 box;
+    for(Mesh::Vertex_index v : mesh.vertices())
+      if(!mesh.is_isolated(v)) box += mesh.point(v).bbox();
+    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                      CGAL::square(box.zmax() - box.zmin()));
+    cell = diagonal > 0 && std::isfinite(diagonal) ? diagonal / 50 : 0; // 0: no extent, which the checks name
+  }
   const auto options = QC::parameters::combine(QC::parameters::symmetry_order(field.symmetry),
+                                               QC::parameters::cone_cancellation_distance(o.cancel_cones * cell),
                                                QC::parameters::integer_singularities(o.integer_singularities),
                                                QC::parameters::rounding(o.rounding),
                                                QC::parameters::stiffening_rounds(o.stiffening),

@@ -14,6 +14,7 @@
 /// The QuadCover solve (DESIGN §3, paper §4): a seamless parameterization whose gradients match
 /// the frame field best, with grid-automorphism transitions across the cut and integer gaps.
 
+#include <CGAL/Quad_cover/cancel_cone_pairs.h>
 #include <CGAL/Quad_cover/cut_graph.h>
 #include <CGAL/Quad_cover/features.h>
 #include <CGAL/Quad_cover/frame_field.h>
@@ -106,7 +107,11 @@ struct Parameterization_report
   double density = 0;           ///< grid density `s` used
   double energy_first_pass = 0; ///< `E` of the continuous minimizer (gaps free)
   double energy = 0;            ///< `E` of the returned map, with the weights of `parameters::face_weight_map()`, not the stiffened ones (≥ `energy_first_pass`)
-  std::vector<Singularity<VertexDescriptor>> singularities; ///< the field's singular vertices
+  /// the field's singular vertices, less the cone pairs cancelled
+  std::vector<Singularity<VertexDescriptor>> singularities;
+  /// pairs of cones of index ±1/4 cancelled by a change of matching
+  /// (`parameters::cone_cancellation_distance()`, `cancel_cone_pairs()`)
+  std::size_t cancelled_cone_pairs = 0;
   std::vector<Cut_path_transition<HalfedgeDescriptor>> cut_paths; ///< transitions per cut path
   std::size_t flipped_faces = 0; ///< faces whose (u, v) triangle is not positively oriented (exact test)
   std::size_t flipped_faces_before_stiffening = 0; ///< the same before the stiffening rounds
@@ -146,7 +151,7 @@ struct Parameterization_report
   /// the singular vertices within two rings of a face still flipped: where no flip-free map
   /// exists with the rounded gaps, they are usually the cause (cones rounded too close)
   std::vector<VertexDescriptor> singularities_near_flips;
-  /// seconds per stage: matching, singularities, cut_graph, layout, assembly, factorization,
+  /// seconds per stage: matching, cone_cancellation, singularities, cut_graph, layout, assembly, factorization,
   /// solve (of the constructor), rounding, untangle, feature_release, output (of this solve);
   /// rounding, untangle and feature_release appear once per feature release round
   std::vector<std::pair<std::string, double>> timings;
@@ -207,6 +212,23 @@ double density_of(const NP& np, double diagonal)
     throw Invalid_input(m.str());
   }
   return s;
+}
+
+/// `parameters::cone_cancellation_distance()` for the functions that know the density: the
+/// caller's, else one grid cell `1/s`. 0 on a mesh without extent, which the mesh checks name.
+template <class TM, class NP>
+double cone_cancellation_distance_of(const TM& tm, const NP& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  if constexpr(!CGAL::parameters::is_default_parameter<NP, internal_np::cone_cancellation_distance_t>::value)
+    return choose_parameter(get_parameter(np, internal_np::cone_cancellation_distance), 0.0);
+  else
+  {
+    const double diagonal = bounding_box_diagonal(
+      tm, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, tm)));
+    return diagonal > 0 && std::isfinite(diagonal) ? 1 / density_of(np, diagonal) : 0.0;
+  }
 }
 
 /// The face weights of `parameters::face_weight_map()` by face index (1 without it), checked.
@@ -344,6 +366,15 @@ public:
   ///     \cgalParamExtra{takes precedence over `Quad_cover::parameters::matching_map` and the symmetry
   ///                     order; jumps with `p_ji ≠ −p_ij` are refused (`Invalid_input` naming the edge)}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::cone_cancellation_distance}
+  ///     \cgalParamDescription{cones of index +1/4 and −1/4 closer than this, along edges, are cancelled
+  ///                           in pairs by a change of matching (see `cancel_cone_pairs()`)}
+  ///     \cgalParamType{`double`, in model length units}
+  ///     \cgalParamDefault{0: every cone of the field is kept (the density, and so the grid cell `1 / s`, is given only to `solve()`)}
+  ///     \cgalParamExtra{0 keeps every cone of the field; not used with
+  ///                     `Quad_cover::parameters::matching_map` or `Quad_cover::parameters::period_jump_map`;
+  ///                     a negative or non-finite value is refused (`Invalid_input`)}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{Quad_cover::parameters::singularity_index_map}
   ///     \cgalParamDescription{receives `4·ind(v)` of every vertex (0 on boundary and isolated
   ///                           vertices)}
@@ -430,6 +461,10 @@ public:
     compute_period_jumps(tm, frames, jump_map, np); // validates the mesh, once for all stages
     timings_.emplace_back("matching", clock.lap());
     const auto checked = parameters::combine(np, CGAL::Named_function_parameters<bool, internal_np::mesh_checked_t>(true));
+    if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, internal_np::period_jump_map_t>::value &&
+                 CGAL::parameters::is_default_parameter<NamedParameters, internal_np::matching_map_t>::value)
+      cancelled_cone_pairs_ = cancel_cone_pairs(tm, jump_map, choose_parameter(get_parameter(np, internal_np::cone_cancellation_distance), 0.0), checked);
+    timings_.emplace_back("cone_cancellation", clock.lap());
     singularities_ = compute_singularities(tm, jump_map, checked);
     timings_.emplace_back("singularities", clock.lap());
     cut_ = compute_cut_graph(tm, jump_map, singularities_, internal::Seam_writer<TriangleMesh, decltype(him)>{&tm, &seam, him},
@@ -563,6 +598,7 @@ public:
     Report r;
     r.density = density;
     r.singularities = singularities_;
+    r.cancelled_cone_pairs = cancelled_cone_pairs_;
     r.index_sums = index_sums_;
     r.timings = timings_;
     if(std::find(released_.begin(), released_.end(), 1) != released_.end()) // every solve starts with all features
@@ -633,6 +669,7 @@ public:
     Report r;
     r.density = std::ldexp(s_, -length_exponent_);
     r.singularities = singularities_;
+    r.cancelled_cone_pairs = cancelled_cone_pairs_;
     r.index_sums = index_sums_;
     Eigen::VectorXd y = y_;
     for(int v = 0; v < M_->nv; ++v)
@@ -1418,6 +1455,7 @@ private:
 
   const TriangleMesh& tm_;
   bool integer_singularities_ = false;
+  std::size_t cancelled_cone_pairs_ = 0;
   std::vector<Singularity<vertex_descriptor>> singularities_;
   std::vector<Component_index_sum> index_sums_;
   Cut_graph_report cut_;
@@ -1538,6 +1576,15 @@ private:
 ///     \cgalParamExtra{takes precedence over `Quad_cover::parameters::matching_map` and the symmetry
 ///                     order; jumps with `p_ji ≠ −p_ij` are refused (`Invalid_input` naming the edge)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::cone_cancellation_distance}
+///     \cgalParamDescription{cones of index +1/4 and −1/4 closer than this, along edges, are cancelled
+///                           in pairs by a change of matching (see `cancel_cone_pairs()`)}
+///     \cgalParamType{`double`, in model length units}
+///     \cgalParamDefault{one grid cell, `1 / s` (of the density or the target edge length)}
+///     \cgalParamExtra{0 keeps every cone of the field; not used with
+///                     `Quad_cover::parameters::matching_map` or `Quad_cover::parameters::period_jump_map`;
+///                     a negative or non-finite value is refused (`Invalid_input`)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::singularity_index_map}
 ///     \cgalParamDescription{receives `4·ind(v)` of every vertex (0 on boundary and isolated
 ///                           vertices)}
@@ -1646,7 +1693,8 @@ typename Seamless_parameterizer<TriangleMesh>::Report
 parameterize(const TriangleMesh& tm, const FaceFrameMap& frames, UVMap uv,
              const NamedParameters& np = CGAL::parameters::default_values())
 {
-  Seamless_parameterizer<TriangleMesh> p(tm, frames, np);
+  const double cancellation = internal::cone_cancellation_distance_of(tm, np);
+  Seamless_parameterizer<TriangleMesh> p(tm, frames, parameters::combine(np, parameters::cone_cancellation_distance(cancellation)));
   return p.solve(uv, np);
 }
 

@@ -46,6 +46,7 @@ enum feature_edge_map_t { feature_edge_map };
 enum feature_angle_t { feature_angle };
 enum feature_min_length_t { feature_min_length };
 enum feature_release_rounds_t { feature_release_rounds };
+enum cone_cancellation_distance_t { cone_cancellation_distance };
 enum curvature_coupling_t { curvature_coupling };
 enum tessellation_level_t { tessellation_level };
 enum image_size_t { image_size };
@@ -302,6 +303,15 @@ inline Option<double, internal_np::feature_min_length_t> feature_min_length(doub
 /// (`Parameterization_report::released_feature_edges`).
 inline Option<int, internal_np::feature_release_rounds_t> feature_release_rounds(int n)
 { return Option<int, internal_np::feature_release_rounds_t>(n); }
+
+/// \ingroup PkgQuadCoverNamedParameters
+/// Cones of index +1/4 and −1/4 closer than `d` (model length units, along edges) are cancelled
+/// in pairs by a change of matching along a shortest edge path between them (see
+/// `cancel_cone_pairs()`); 0 keeps every cone of the field. Default: one grid cell `1/s` for
+/// `parameterize_with_quad_stars()`, 0 for `Seamless_parameterizer` (which learns the density
+/// only in `solve()`). Not used when the caller gives `matching_map()` or `period_jump_map()`.
+inline Option<double, internal_np::cone_cancellation_distance_t> cone_cancellation_distance(double d)
+{ return Option<double, internal_np::cone_cancellation_distance_t>(d); }
 
 /// \ingroup PkgQuadCoverNamedParameters
 /// The parameter `s` ∈ [−1, 1] of Knöppel et al.'s energy family for `smoothest_frame_field()`

@@ -174,6 +174,15 @@ std::vector<std::pair<std::size_t, Eigen::Vector2d>> working_corners(const S& so
 ///     \cgalParamExtra{takes precedence over `Quad_cover::parameters::matching_map` and the symmetry
 ///                     order; jumps with `p_ji ≠ −p_ij` are refused (`Invalid_input` naming the edge)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::cone_cancellation_distance}
+///     \cgalParamDescription{cones of index +1/4 and −1/4 closer than this, along edges, are cancelled
+///                           in pairs by a change of matching (see `cancel_cone_pairs()`)}
+///     \cgalParamType{`double`, in model length units}
+///     \cgalParamDefault{one grid cell, `1 / s` (of the density or the target edge length)}
+///     \cgalParamExtra{0 keeps every cone of the field; not used with
+///                     `Quad_cover::parameters::matching_map` or `Quad_cover::parameters::period_jump_map`;
+///                     a negative or non-finite value is refused (`Invalid_input`)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::density}
 ///     \cgalParamDescription{the grid density `s`, in parameter units per model length unit: the
 ///                           energy matches `∇u` to `s·K0` and `∇v` to `s·K1`}

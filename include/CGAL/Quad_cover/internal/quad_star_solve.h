@@ -498,6 +498,7 @@ struct Input_analysis
   std::vector<Singularity<typename boost::graph_traits<TM>::vertex_descriptor>> singularities;
   std::vector<double> user_weight; // parameters::face_weight_map(), by face index
   std::vector<char> feature;       // parameters::feature_edge_map(), by halfedge index (empty: none)
+  std::size_t cancelled_cone_pairs = 0; // cancel_cone_pairs(), before the singularities
 };
 
 template <class S, class TM, class FrameMap, class NP>
@@ -513,6 +514,9 @@ Input_analysis<TM> analyze_input(S& sol, const TM& tm, const FrameMap& frames, c
   const auto jump_map = boost::make_iterator_property_map(A.jump.begin(), him);
   compute_period_jumps(tm, frames, jump_map, np); // checks the mesh, once for all stages
   const auto checked = parameters::combine(np, CGAL::Named_function_parameters<bool, internal_np::mesh_checked_t>(true));
+  if constexpr(CGAL::parameters::is_default_parameter<NP, internal_np::period_jump_map_t>::value &&
+               CGAL::parameters::is_default_parameter<NP, internal_np::matching_map_t>::value)
+    A.cancelled_cone_pairs = cancel_cone_pairs(tm, jump_map, cone_cancellation_distance_of(tm, np), checked);
   A.singularities = compute_singularities(tm, jump_map, checked);
   A.user_weight = face_weights(tm, fim, np);
   A.feature = feature_halfedges(tm, him, np);
@@ -601,6 +605,7 @@ auto solve_with_quad_stars(const TM& tm, const FrameMap& frames, const NP& np)
   // 3. the solve of the cut-open mesh (line 8) and the quads' texture coordinates (lines 9-12)
   solve_cut_open(sol, frames, A.user_weight, A.feature, np, bounding_box_diagonal(sol.W));
   auto& R = sol.report.parameterization;
+  R.cancelled_cone_pairs = A.cancelled_cone_pairs; // the cut-open mesh is solved with the input's jumps
   double solve_time = 0; // the solve's own stages, within this lap
   for(const auto& t : R.timings) solve_time += t.second;
   R.timings.insert(R.timings.begin(), {{"input_analysis", analysis_time}, {"refinement_and_cut", refinement_time}});

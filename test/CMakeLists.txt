@@ -57,6 +57,12 @@ if(TARGET quad_cover)
   cli_test(sphere_classic 5 "classic QuadCover: positive-index vertices not resolved.*fold-over removal: not run.*2544 flipped triangles.*check failed: 2544 flipped triangle\\(s\\)" ARGS --classic)
   cli_test(fold_overs_removed 0 "fold-over removal: [1-9][0-9]* -> 0 inverted elements.* 0 flipped triangles"
            ARGS ${data}/skull_lowres.off --field curvature)
+  # the curvature field of a scan: its close ±1/4 cone pairs are cancelled (one cell by default)
+  cli_test(close_cones_cancelled 0 "; [1-9][0-9]* pair\\(s\\) of cones \\+-1/4 cancelled \\(closer than 1 cell\\(s\\)\\).* 0 flipped triangles"
+           ARGS ${data}/demosthenes_lowres.off --field curvature --report ${rep}/cancelled.json REPORT ${rep}/cancelled.json
+           REPORT_REGEX "\"cancelled_cone_pairs\": [1-9][0-9]*,")
+  cli_test(close_cones_kept 0 "; 0 pair\\(s\\) of cones \\+-1/4 cancelled \\(closer than 0 cell\\(s\\)\\)"
+           ARGS ${data}/skull_lowres.off --field curvature --cancel-cones none)
   cli_test(no_untangle 5 "fold-over removal: off.* [1-9][0-9]* flipped triangles.*check failed: [1-9][0-9]* flipped triangle"
            ARGS ${data}/skull_lowres.off --field curvature --no-untangle)
   cli_test(geodesic_field 0 "2 singularities: 0 fractional, 0 negative integer, 2 positive integer.*2 quad star\\(s\\).*exact checks passed"
@@ -122,6 +128,7 @@ if(TARGET quad_cover)
   cli_test(bad_field_file 3 "bad_field.txt, line 3: expected 3 or 6 numbers, found 4" ARGS ${data}/torus.off --field file:${data}/bad_field.txt)
   cli_test(short_field_file 3 "the field has 1 vectors for a mesh of 4608 faces" ARGS ${data}/torus.off --field file:${data}/one_vector.txt)
   cli_test(bad_symmetry 2 "--symmetry takes 1, 2 or 4" ARGS --symmetry 3)
+  cli_test(bad_cancel_cones 2 "--cancel-cones takes a number of grid cells in \\[0, 100\\] or none" ARGS --cancel-cones -1)
   cli_test(bad_option 2 "unknown option --frobnicate" ARGS --frobnicate)
   cli_test(bad_field 2 "unknown field" ARGS --field curl:z)
   # The viewer outputs.

@@ -3,8 +3,11 @@
 #define BOOST_TEST_MODULE quad_cover_analysis
 #include "test_util.h"
 
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/boost/graph/Seam_mesh.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -338,4 +341,83 @@ BOOST_AUTO_TEST_CASE(meshes_with_boundary_and_several_components)
   BOOST_CHECK_EQUAL(a.cut.components, 3u);
   BOOST_CHECK_EQUAL(a.cut.boundary_loops, 1u);
   check_analysis(m, a, "three components");
+}
+
+// cancel_cone_pairs() on real meshes and noisy fields: every cancelled cone is a ±1/4 cone with a
+// partner of opposite index within the distance; no index appears or moves elsewhere; the jumps
+// stay antisymmetric and change only on a path's edges; cones on features and the border stay.
+BOOST_AUTO_TEST_CASE(close_cone_pairs_are_cancelled_by_a_change_of_matching)
+{
+  struct Case { const char* mesh; bool curvature; };
+  for(const Case c : {Case{"demosthenes_lowres.off", true}, Case{"plane_holes.off", false}})
+    BOOST_TEST_CONTEXT(c.mesh)
+    {
+      Mesh m = read_mesh(c.mesh);
+      auto frames = frame_map(m);
+      auto feature = m.add_property_map<edge_descriptor, bool>("e:feature", false).first;
+      if(c.curvature) QC::curvature_frame_field(m, frames);
+      else
+      {
+        QC::detect_feature_edges(m, feature);
+        QC::smoothest_frame_field(m, frames, QC::parameters::feature_edge_map(feature));
+      }
+      auto jumps = m.add_property_map<halfedge_descriptor, int>("h:jump", 0).first;
+      QC::compute_period_jumps(m, frames, jumps);
+      std::vector<int> before(num_vertices(m), 0), after(num_vertices(m), 0);
+      for(const auto& s : QC::compute_singularities(m, jumps)) before[s.vertex] = s.quarter_index;
+      const std::vector<int> old_jumps(jumps.begin(), jumps.end());
+      CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);
+      const double cell = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin())) / 50;
+      const std::size_t pairs = QC::cancel_cone_pairs(m, jumps, cell, QC::parameters::feature_edge_map(feature));
+      BOOST_CHECK_GT(pairs, 0u);
+      for(const auto& s : QC::compute_singularities(m, jumps)) after[s.vertex] = s.quarter_index;
+
+      std::vector<vertex_descriptor> gone_plus, gone_minus;
+      long sum_before = 0, sum_after = 0;
+      for(vertex_descriptor v : vertices(m))
+      {
+        sum_before += before[v];
+        sum_after += after[v];
+        if(after[v] == before[v]) continue;
+        BOOST_CHECK_EQUAL(after[v], 0); // a cone vanishes, none appears or changes
+        BOOST_CHECK(before[v] == 1 || before[v] == -1);
+        BOOST_CHECK(!m.is_border(v));
+        for(halfedge_descriptor h : CGAL::halfedges_around_target(v, m)) BOOST_CHECK(!feature[m.edge(h)]);
+        (before[v] == 1 ? gone_plus : gone_minus).push_back(v);
+      }
+      BOOST_CHECK_EQUAL(sum_after, sum_before);
+      BOOST_CHECK_EQUAL(gone_plus.size(), pairs);
+      BOOST_CHECK_EQUAL(gone_minus.size(), pairs);
+      for(vertex_descriptor a : gone_plus) // a partner within the distance (a path is no shorter than the chord)
+      {
+        double nearest = std::numeric_limits<double>::infinity();
+        for(vertex_descriptor b : gone_minus) nearest = (std::min)(nearest, std::sqrt(CGAL::squared_distance(m.point(a), m.point(b))));
+        BOOST_CHECK_LE(nearest, cell);
+      }
+      std::size_t changed = 0;
+      for(halfedge_descriptor h : halfedges(m))
+      {
+        BOOST_CHECK_EQUAL(jumps[h], -jumps[m.opposite(h)]);
+        if(jumps[h] != old_jumps[std::size_t(h)])
+        {
+          ++changed;
+          BOOST_CHECK(!feature[m.edge(h)] && !m.is_border(m.edge(h)));
+        }
+      }
+      BOOST_CHECK_GE(changed, 2 * pairs); // each path has an edge
+      BOOST_TEST_MESSAGE(c.mesh << ": " << pairs << " pairs cancelled, " << changed / 2 << " edges changed");
+    }
+  // nothing with distance 0; a negative or non-finite distance is refused
+  Mesh m = read_mesh("skull_lowres.off");
+  auto frames = frame_map(m);
+  QC::curvature_frame_field(m, frames);
+  auto jumps = m.add_property_map<halfedge_descriptor, int>("h:jump", 0).first;
+  QC::compute_period_jumps(m, frames, jumps);
+  const std::vector<int> old_jumps(jumps.begin(), jumps.end());
+  BOOST_CHECK_EQUAL(QC::cancel_cone_pairs(m, jumps, 0.0), 0u);
+  BOOST_CHECK(std::equal(old_jumps.begin(), old_jumps.end(), jumps.begin()));
+  BOOST_CHECK_THROW(QC::cancel_cone_pairs(m, jumps, -1.0), QC::Invalid_input);
+  BOOST_CHECK_THROW(QC::cancel_cone_pairs(m, jumps, std::numeric_limits<double>::quiet_NaN()), QC::Invalid_input);
+  BOOST_CHECK(std::equal(old_jumps.begin(), old_jumps.end(), jumps.begin()));
 }

@@ -458,6 +458,40 @@ BOOST_AUTO_TEST_CASE(fold_overs_of_real_meshes_are_removed)
     }
 }
 
+// Noisy fields (the curvature directions of scanned meshes) hold pairs of ±1/4 cones closer than
+// a grid cell, which no grid resolves: the free function cancels them by default (one cell), and
+// the map has no flip; the class does the same when given the distance.
+BOOST_AUTO_TEST_CASE(close_cones_of_noisy_fields_are_cancelled_in_the_solve)
+{
+  for(const std::string name : {"demosthenes_lowres.off", "plane_holes.off"})
+    BOOST_TEST_CONTEXT(name)
+    {
+      Mesh m = read_mesh(name);
+      auto frames = frame_map(m);
+      QC::curvature_frame_field(m, frames);
+      UV kept_uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:kept").first;
+      UV uv = uv_map(m);
+      const Report kept = QC::parameterize(m, frames, kept_uv, QC::parameters::cone_cancellation_distance(0.0));
+      const Report r = QC::parameterize(m, frames, uv);
+      BOOST_TEST_MESSAGE(name << ": " << r.cancelled_cone_pairs << " pairs cancelled, " << kept.flipped_faces << " -> "
+                              << r.flipped_faces << " flipped");
+      BOOST_CHECK_EQUAL(kept.cancelled_cone_pairs, 0u);
+      BOOST_CHECK_GT(r.cancelled_cone_pairs, 0u);
+      BOOST_CHECK_EQUAL(r.singularities.size() + 2 * r.cancelled_cone_pairs, kept.singularities.size());
+      BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
+      BOOST_CHECK_EQUAL(independent_flips(m, uv), 0u);
+      check_map(m, uv, r, true, name);
+      for(const auto& sum : r.index_sums) BOOST_CHECK(sum.holds());
+
+      QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::cone_cancellation_distance(1 / r.density));
+      UV b = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv_b").first;
+      const Report rb = p.solve(b);
+      BOOST_CHECK_EQUAL(rb.cancelled_cone_pairs, r.cancelled_cone_pairs);
+      BOOST_CHECK_CLOSE(rb.energy, r.energy, 1e-6);
+      BOOST_CHECK_THROW(QC::Seamless_parameterizer<Mesh>(m, frames, QC::parameters::cone_cancellation_distance(-1.0)), QC::Invalid_input);
+    }
+}
+
 // Flips put into a good map by hand are removed by Seamless_parameterizer::untangle(), with the
 // transitions, the gaps and the cones (on integer points) of the solve kept.
 BOOST_AUTO_TEST_CASE(untangle_removes_injected_flips)

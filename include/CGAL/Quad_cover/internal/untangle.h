@@ -88,7 +88,10 @@ struct Untangle_options
   double work_budget = 40;  // Newton steps over all movable unknowns, at most (the relief pass apart),
   double least_work = 2e6;  // but never less than this many unknowns over all Newton steps (small meshes)
   double relief_budget = 1; // the relief pass's Newton steps over all movable unknowns, at most (or least_work)
-  bool cholmod = false;
+  bool cholmod = false;     // CHOLMOD for the regions of at least cholmod_min_unknowns, else Eigen's LDLT:
+  // on the local regions (a few thousand unknowns) Eigen's simplicial LDLT was 25-35 % faster per
+  // Newton step (plane_holes, nefertiti_lowres); at about 70,000 unknowns CHOLMOD was 8 % faster
+  std::size_t cholmod_min_unknowns = 50000;
 };
 
 struct Untangle_result
@@ -523,7 +526,7 @@ private:
   // The projected Newton iteration of one region, with ε decreasing by the paper's rule.
   void newton(Eigen::VectorXd& y, Problem& P, const Untangle_options& o, Untangle_result& R) const
   {
-    Newton_state N(o.cholmod, P.unknown.size(), 1 + y.cwiseAbs().maxCoeff());
+    Newton_state N(o.cholmod && P.unknown.size() >= o.cholmod_min_unknowns, P.unknown.size(), 1 + y.cwiseAbs().maxCoeff());
     double eps = o.first_eps;
     int clean_iterations = 0, stalled = 0;
     std::size_t fewest = std::numeric_limits<std::size_t>::max();

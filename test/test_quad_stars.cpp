@@ -585,6 +585,15 @@ BOOST_AUTO_TEST_CASE(face_map_and_in_place)
 
   Mesh nonempty = input;
   BOOST_CHECK_THROW(QC::parameterize_with_quad_stars_into(input, S.frames, nonempty, uv2, QC::parameters::symmetry_order(1)), QC::Invalid_input);
+  // a nonsense cone cancellation distance is refused before the mesh is changed
+  Mesh kept = input;
+  UV uv3 = uv_map(kept);
+  BOOST_CHECK_THROW(QC::parameterize_with_quad_stars(kept, S.frames, uv3,
+                      QC::parameters::combine(QC::parameters::symmetry_order(1), QC::parameters::cone_cancellation_distance(-1.0))),
+                    QC::Invalid_input);
+  BOOST_CHECK_EQUAL(num_vertices(kept), num_vertices(input));
+  BOOST_CHECK_EQUAL(num_faces(kept), num_faces(input));
+  BOOST_CHECK(CGAL::is_valid_polygon_mesh(kept));
 }
 
 // DESIGN §4.4: linear on triangles, bilinear on quads, continuous across the quads' shared edges.

@@ -369,9 +369,12 @@ BOOST_AUTO_TEST_CASE(close_cone_pairs_are_cancelled_by_a_change_of_matching)
       CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(m);
       const double cell = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                     CGAL::square(box.zmax() - box.zmin())) / 50;
-      const std::size_t pairs = QC::cancel_cone_pairs(m, jumps, cell, QC::parameters::feature_edge_map(feature));
+      auto written = m.add_property_map<vertex_descriptor, int>("v:quarter", 99).first;
+      const std::size_t pairs = QC::cancel_cone_pairs(m, jumps, cell, QC::parameters::combine(QC::parameters::feature_edge_map(feature),
+                                                                                             QC::parameters::singularity_index_map(written)));
       BOOST_CHECK_GT(pairs, 0u);
       for(const auto& s : QC::compute_singularities(m, jumps)) after[s.vertex] = s.quarter_index;
+      for(vertex_descriptor v : vertices(m)) BOOST_CHECK_EQUAL(written[v], after[v]); // the indices after the cancellation
 
       std::vector<vertex_descriptor> gone_plus, gone_minus;
       long sum_before = 0, sum_after = 0;

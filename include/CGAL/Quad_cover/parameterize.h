@@ -151,7 +151,7 @@ struct Parameterization_report
   /// the singular vertices within two rings of a face still flipped: where no flip-free map
   /// exists with the rounded gaps, they are usually the cause (cones rounded too close)
   std::vector<VertexDescriptor> singularities_near_flips;
-  /// seconds per stage: matching, cone_cancellation, singularities, cut_graph, layout, assembly, factorization,
+  /// seconds per stage: matching, singularities, cone_cancellation, cut_graph, layout, assembly, factorization,
   /// solve (of the constructor), rounding, untangle, feature_release, output (of this solve);
   /// rounding, untangle and feature_release appear once per feature release round
   std::vector<std::pair<std::string, double>> timings;
@@ -461,12 +461,13 @@ public:
     compute_period_jumps(tm, frames, jump_map, np); // validates the mesh, once for all stages
     timings_.emplace_back("matching", clock.lap());
     const auto checked = parameters::combine(np, CGAL::Named_function_parameters<bool, internal_np::mesh_checked_t>(true));
-    if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, internal_np::period_jump_map_t>::value &&
-                 CGAL::parameters::is_default_parameter<NamedParameters, internal_np::matching_map_t>::value)
-      cancelled_cone_pairs_ = cancel_cone_pairs(tm, jump_map, choose_parameter(get_parameter(np, internal_np::cone_cancellation_distance), 0.0), checked);
-    timings_.emplace_back("cone_cancellation", clock.lap());
     singularities_ = compute_singularities(tm, jump_map, checked);
     timings_.emplace_back("singularities", clock.lap());
+    if constexpr(CGAL::parameters::is_default_parameter<NamedParameters, internal_np::period_jump_map_t>::value &&
+                 CGAL::parameters::is_default_parameter<NamedParameters, internal_np::matching_map_t>::value)
+      cancelled_cone_pairs_ = internal::cancel_cone_pairs(
+        tm, jump_map, choose_parameter(get_parameter(np, internal_np::cone_cancellation_distance), 0.0), singularities_, checked);
+    timings_.emplace_back("cone_cancellation", clock.lap());
     cut_ = compute_cut_graph(tm, jump_map, singularities_, internal::Seam_writer<TriangleMesh, decltype(him)>{&tm, &seam, him},
                       parameters::combine(checked, parameters::face_rotation_map(boost::make_iterator_property_map(rotation.begin(), fim))));
     timings_.emplace_back("cut_graph", clock.lap());

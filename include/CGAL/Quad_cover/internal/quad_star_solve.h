@@ -514,10 +514,10 @@ Input_analysis<TM> analyze_input(S& sol, const TM& tm, const FrameMap& frames, c
   const auto jump_map = boost::make_iterator_property_map(A.jump.begin(), him);
   compute_period_jumps(tm, frames, jump_map, np); // checks the mesh, once for all stages
   const auto checked = parameters::combine(np, CGAL::Named_function_parameters<bool, internal_np::mesh_checked_t>(true));
+  A.singularities = compute_singularities(tm, jump_map, checked);
   if constexpr(CGAL::parameters::is_default_parameter<NP, internal_np::period_jump_map_t>::value &&
                CGAL::parameters::is_default_parameter<NP, internal_np::matching_map_t>::value)
-    A.cancelled_cone_pairs = cancel_cone_pairs(tm, jump_map, cone_cancellation_distance_of(tm, np), checked);
-  A.singularities = compute_singularities(tm, jump_map, checked);
+    A.cancelled_cone_pairs = cancel_cone_pairs(tm, jump_map, cone_cancellation_distance_of(tm, np), A.singularities, checked);
   A.user_weight = face_weights(tm, fim, np);
   A.feature = feature_halfedges(tm, him, np);
   const auto normalized = normalized_point_map(tm, vpm); // see normalized_points.h

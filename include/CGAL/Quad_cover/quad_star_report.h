@@ -49,7 +49,8 @@ struct Quad_star_parameterization_report
 {
   /// The solve of the cut-open mesh, with its singularities and cut paths expressed on the
   /// input mesh (the stars' centres, spokes and refinement do not occur in them): its
-  /// singularities and `stars` together are exactly the input field's. `flipped_faces` counts
+  /// singularities and `stars` together are exactly the input field's, less the cone pairs of
+  /// `cancelled_cone_pairs` (`parameters::cone_cancellation_distance()`). `flipped_faces` counts
   /// the output's triangles only (the quads are judged by `check`), and `flipped_face_indices`
   /// gives the input faces they lie in; `flipped_faces_before_stiffening` counts the triangles
   /// of the cut-open mesh; `untangle` counts triangles and quad corners.

@@ -829,6 +829,26 @@ BOOST_AUTO_TEST_CASE(feature_curves_next_to_fold_overs_are_released)
   for(const auto& c : r.index_sums) BOOST_CHECK(c.holds());
   BOOST_TEST_MESSAGE("plane_holes borders: " << r0.flipped_faces << " flips strictly aligned, " << r.flipped_faces << " after releasing "
                      << r.released_feature_edges << " edges in " << r.feature_release_rounds << " rounds");
+  // The release rounds go on from the untangled map: the rounded pass (its gaps) and the first
+  // pass are those of the strict solve, and no new factorization is made.
+  BOOST_REQUIRE_EQUAL(r.cut_paths.size(), r0.cut_paths.size());
+  for(std::size_t i = 0; i < r.cut_paths.size(); ++i)
+    for(int c = 0; c < 2; ++c)
+    {
+      BOOST_CHECK_EQUAL(r.cut_paths[i].gap[c], r0.cut_paths[i].gap[c]);
+      BOOST_CHECK_EQUAL(r.cut_paths[i].gap_first_pass[c], r0.cut_paths[i].gap_first_pass[c]);
+    }
+  BOOST_CHECK_EQUAL(r.energy_first_pass, r0.energy_first_pass);
+  BOOST_CHECK_EQUAL(r.untangle.inverted_before, r0.untangle.inverted_before);
+  BOOST_CHECK_LE(r.untangle.inverted_after, r0.untangle.inverted_after);
+  BOOST_CHECK_EQUAL(r.factorizations, r0.factorizations);
+  // Without the untangle each release round solves the new layout again (a new factorization).
+  const UV plain = m.add_property_map<halfedge_descriptor, K::Point_2>("h:plain", K::Point_2(0, 0)).first;
+  const Report rp = p.solve(plain, QC::parameters::combine(density, QC::parameters::untangle(false)));
+  BOOST_CHECK_GT(rp.released_feature_edges, 0u);
+  BOOST_CHECK_GE(rp.factorizations, r.factorizations + 1 + std::size_t(rp.feature_release_rounds));
+  BOOST_CHECK_SMALL(rp.feature_max_error, 1e-9);
+  BOOST_CHECK_SMALL(independent_seam_error(m, plain, rp), 1e-9);
 
   // Every solve starts with all the features: the strict solve again gives the same map.
   const UV again = m.add_property_map<halfedge_descriptor, K::Point_2>("h:again", K::Point_2(0, 0)).first;

@@ -76,7 +76,9 @@ struct Cut_path_transition
 /// quad of a star (a quad is strictly convex exactly when its four corner triangles are
 /// counter-clockwise). An element is inverted when its (u, v) triangle is not counter-clockwise
 /// (exact predicate). `det J` is measured in the metric of the frame field: `J = I` where the
-/// map's gradients equal `s·K0`, `s·K1`.
+/// map's gradients equal `s·K0`, `s·K1`. With feature release rounds the stage runs once per
+/// round, each time from the map of the last: "before" is before the first run, "after" after
+/// the last, and the work (rounds, iterations, Newton steps, seconds) is summed.
 struct Untangle_report
 {
   bool enabled = false;             ///< whether the stage was asked for
@@ -105,8 +107,12 @@ template <class VertexDescriptor, class HalfedgeDescriptor>
 struct Parameterization_report
 {
   double density = 0;           ///< grid density `s` used
-  double energy_first_pass = 0; ///< `E` of the continuous minimizer (gaps free)
-  double energy = 0;            ///< `E` of the returned map, with the weights of `parameters::face_weight_map()`, not the stiffened ones (≥ `energy_first_pass`)
+  /// `E` of the continuous minimizer (gaps free), with every feature edge on its iso-line (the
+  /// feature release rounds go on from the untangled map, they do not solve again)
+  double energy_first_pass = 0;
+  /// `E` of the returned map, with the weights of `parameters::face_weight_map()`, not the
+  /// stiffened ones (≥ `energy_first_pass` when no feature curve is released)
+  double energy = 0;
   /// the field's singular vertices, less the cone pairs cancelled
   std::vector<Singularity<VertexDescriptor>> singularities;
   /// pairs of cones of index ±1/4 cancelled by a change of matching
@@ -135,7 +141,9 @@ struct Parameterization_report
   /// feature edges taken off their iso-lines because the map folded within one grid cell of their
   /// curve (`parameters::feature_release_rounds()`)
   std::size_t released_feature_edges = 0;
-  int feature_release_rounds = 0; ///< solves again after a release (each with a new factorization)
+  /// rounds of fold-over removal after a release (each goes on from the map of the last; only
+  /// without the fold-over removal does a round solve again, with a new factorization)
+  int feature_release_rounds = 0;
   /// the largest difference of the constant coordinate between the ends of an aligned feature edge
   /// (and, when rounded, its distance to an integer), divided by max(1, parameter range); checked
   /// on the result, as the seams are
@@ -153,7 +161,8 @@ struct Parameterization_report
   std::vector<VertexDescriptor> singularities_near_flips;
   /// seconds per stage: matching, singularities, cone_cancellation, cut_graph, layout, assembly, factorization,
   /// solve (of the constructor), rounding, untangle, feature_release, output (of this solve);
-  /// rounding, untangle and feature_release appear once per feature release round
+  /// untangle and feature_release appear once per feature release round (and untangle once more
+  /// when its wider regions are tried after the last)
   std::vector<std::pair<std::string, double>> timings;
 };
 
@@ -556,9 +565,10 @@ public:
   ///                     (`Invalid_input`)}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{Quad_cover::parameters::feature_release_rounds}
-  ///     \cgalParamDescription{with features: the rounds of feature release, each solving again (a new
-  ///                           factorization) after taking the feature curves within one grid cell
-  ///                           of a flipped triangle off their iso-lines}
+  ///     \cgalParamDescription{with features: the rounds of feature release, each taking the feature
+  ///                           curves within one grid cell of a flipped triangle off their iso-lines
+  ///                           and removing fold-overs again from the map of the last round (without
+  ///                           the fold-over removal: solving again, with a new factorization)}
   ///     \cgalParamType{`int`, `≥ 0`}
   ///     \cgalParamDefault{3}
   ///     \cgalParamExtra{0 keeps every feature aligned; a negative number is refused (`Invalid_input`);
@@ -602,7 +612,7 @@ public:
     r.cancelled_cone_pairs = cancelled_cone_pairs_;
     r.index_sums = index_sums_;
     r.timings = timings_;
-    if(std::find(released_.begin(), released_.end(), 1) != released_.end()) // every solve starts with all features
+    if(system_stale_ || std::find(released_.begin(), released_.end(), 1) != released_.end()) // every solve starts with all features
     {
       released_.assign(released_.size(), 0);
       weight_ = base_weight_;
@@ -613,41 +623,67 @@ public:
       weight_ = base_weight_;
       refactorize();
     }
-    Eigen::VectorXd y0, y;
+    Eigen::VectorXd y0 = s * y1_;
+    r.energy_first_pass = energy(y0, s);
+    std::vector<Eigen::Vector2d> first_pass_gaps = gaps(y0);
+    Eigen::VectorXd y = rounded_pass(y0, s, rounding);
+    r.flipped_faces_before_stiffening = flipped_faces(wedge_values(y));
+    stiffening_rounds(y, r.flipped_faces_before_stiffening, rounds, s, rounding, r);
+    if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
+    r.timings.emplace_back("rounding", clock.lap());
+    r.untangle.enabled = untangle;
+    int untangles = 0;
     for(;;)
     {
-      y0 = s * y1_;
-      r.energy_first_pass = energy(y0, s);
-      y = rounded_pass(y0, s, rounding);
-      r.flipped_faces_before_stiffening = flipped_faces(wedge_values(y));
-      r.stiffening_rounds = 0;
-      r.stiffening_stopped = false;
-      stiffening_rounds(y, r.flipped_faces_before_stiffening, rounds, s, rounding, r);
-      if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
-      r.timings.emplace_back("rounding", clock.lap());
-
-      r.untangle = Untangle_report();
-      r.untangle.enabled = untangle;
+      // Feature release (while rounds are left): the curves that the untangled map still folds
+      // next to are taken off their iso-lines, and the map is untangled again. Until the last
+      // round the untangle tries only its first two regions: the wider ones seldom undo a fold
+      // next to a curve that the release then takes.
+      const bool releasable = r.feature_release_rounds < release_rounds && !features_.empty();
       if(untangle)
       {
-        untangle_unknowns(y, s, extension, r.untangle);
+        untangle_unknowns(y, s, extension, r.untangle, untangles++ == 0, releasable ? 2 : 0);
         r.timings.emplace_back("untangle", clock.lap());
       }
-      // Feature release: the curves that the map folds next to are taken off their iso-lines.
-      if(r.feature_release_rounds == release_rounds || features_.empty()) break;
-      const std::size_t released = release_features_near(flipped_face_list(wedge_values(y)), s);
-      if(released == 0) break;
+      if(!releasable) break;
+      const std::vector<Eigen::Vector2d> w = wedge_values(y);
+      const std::size_t released = release_features_near(flipped_face_list(w), s);
+      if(released == 0)
+      {
+        if(untangles > 0 && r.untangle.positive_index_vertices == 0 && r.untangle.inverted_after > 0) // nothing to release: the wider regions
+        {
+          untangle_unknowns(y, s, extension, r.untangle, false);
+          r.timings.emplace_back("untangle", clock.lap());
+        }
+        break;
+      }
       r.released_feature_edges += released;
       ++r.feature_release_rounds;
       weight_ = base_weight_;
-      renumber();
+      number_unknowns();
+      system_stale_ = true; // H, its factor and the first pass are those of the layout before the release
+      // The new layout has fewer constraints (the released curves'): the untangled map is one of
+      // its maps, and the next untangle goes on from it, with the released curves free; its
+      // gaps, cones and untangled parts stay, and so does the first pass (with every feature
+      // on its iso-line). Without the untangle (not asked for, or not run for vertices of
+      // positive integral index), the new layout is solved and rounded again.
+      const bool warm = untangles > 0 && r.untangle.positive_index_vertices == 0 && unknowns_of(w, rounding != Rounding::none, y);
+      if(!warm)
+      {
+        refactorize_layout();
+        y0 = s * y1_;
+        r.energy_first_pass = energy(y0, s);
+        first_pass_gaps = gaps(y0);
+        y = rounded_pass(y0, s, rounding);
+        if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
+      }
       r.timings.emplace_back("feature_release", clock.lap());
     }
     r.energy = energy(y, s);
     y_ = y;
     s_ = s;
     rounded_ = rounding != Rounding::none;
-    write_map(uv, r, rounding != Rounding::none, y0);
+    write_map(uv, r, rounding != Rounding::none, first_pass_gaps);
     r.factorizations = factorizations_;
     r.timings.emplace_back("output", clock.lap());
     return r;
@@ -689,7 +725,7 @@ public:
     untangle_unknowns(y, s_, nullptr, r.untangle);
     r.energy = r.energy_first_pass = energy(y, s_);
     y_ = y;
-    write_map(uv, r, rounded_, y);
+    write_map(uv, r, rounded_, gaps(y));
     r.factorizations = factorizations_;
     r.timings.emplace_back("untangle", clock.lap());
     return r;
@@ -721,13 +757,23 @@ public:
   /// The number of scalar unknowns of the sparse system.
   std::size_t number_of_unknowns() const { return std::size_t(n_); }
 
+  // The gap d of every cut path (DESIGN §3.1) in the map y.
+  std::vector<Eigen::Vector2d> gaps(const Eigen::VectorXd& y) const
+  {
+    std::vector<Eigen::Vector2d> d(L_.paths.size());
+    for(std::size_t P = 0; P < d.size(); ++P)
+      d[P] = Eigen::Vector2d(internal::evaluate(interface_forms_[2 * P], y), internal::evaluate(interface_forms_[2 * P + 1], y));
+    return d;
+  }
+
 private:
   // The transitions, checks and corner values of the map y (y0: the first pass, for the gaps
   // before rounding), into the report and `uv`.
   template <class UVMap>
-  void write_map(UVMap& uv, Report& r, bool integral, const Eigen::VectorXd& y0) const
+  void write_map(UVMap& uv, Report& r, bool integral, const std::vector<Eigen::Vector2d>& first_pass_gaps) const
   {
     const std::vector<Eigen::Vector2d> w = wedge_values(y_);
+    const std::vector<Eigen::Vector2d> d = gaps(y_);
     for(std::size_t P = 0; P < L_.paths.size(); ++P)
     {
       Cut_path_transition<halfedge_descriptor> t;
@@ -735,8 +781,8 @@ private:
       t.matching = L_.paths[P].matching;
       for(int c = 0; c < 2; ++c)
       {
-        t.gap_first_pass[c] = internal::evaluate(interface_forms_[2 * P + c], y0);
-        t.gap[c] = internal::evaluate(interface_forms_[2 * P + c], y_);
+        t.gap_first_pass[c] = first_pass_gaps[P][c];
+        t.gap[c] = d[P][c];
       }
       r.cut_paths.push_back(t);
     }
@@ -830,47 +876,63 @@ private:
     return out;
   }
 
-  // The fold-over removal stage on the unknowns y: only the vertex unknowns move.
-  void untangle_unknowns(Eigen::VectorXd& y, double s, const internal::Untangle_extension* extension, Untangle_report& R) const
+  // The fold-over removal stage on the unknowns y: only the vertex unknowns move. It may run
+  // several times in one solve (feature release rounds): R then gathers them, with the inverted
+  // elements and det J before the first and after the last, and the work summed. `region_rounds`:
+  // at most so many free regions (0: Untangle_options::rounds).
+  void untangle_unknowns(Eigen::VectorXd& y, double s, const internal::Untangle_extension* extension, Untangle_report& R,
+                         bool first = true, int region_rounds = 0) const
   {
     internal::Stage_clock clock;
-    for(const auto& x : singularities_) R.positive_index_vertices += x.kind() == Singularity_class::positive_integer;
-    if(R.positive_index_vertices > 0)
-    {
-      R.inverted_before = R.inverted_after = flipped_faces(wedge_values(y));
-      return;
-    }
+    Untangle_report P; // this run
+    P.enabled = true;
+    for(const auto& x : singularities_) P.positive_index_vertices += x.kind() == Singularity_class::positive_integer;
     const std::vector<Eigen::Vector2d> w = wedge_values(y);
-    if(!extension && flipped_face_list(w).empty()) // nothing to do: no elements (most maps, and the largest meshes)
+    if(P.positive_index_vertices > 0) P.inverted_before = P.inverted_after = flipped_faces(w);
+    else if(!extension && flipped_face_list(w).empty()) // nothing to do: no elements (most maps, and the largest meshes)
+      P.min_det_before = P.min_det_after = min_frame_det(w, s);
+    else
     {
-      R.min_det_before = R.min_det_after = min_frame_det(w, s);
-      R.seconds = clock.lap();
+      const std::size_t faces_in = extension ? std::size_t(std::count(extension->skip_face.begin(), extension->skip_face.end(), 0))
+                                             : std::size_t(M_->nf);
+      std::vector<int> movable = vertex_of_unknown_; // the vertex of every unknown that may move
+      for(int j : springs_.held_unknowns()) movable[std::size_t(j)] = -1; // an anchor that fixes the translation
+      internal::Untangler U(untangle_elements(s, w, extension), std::move(movable), M_->nv);
+      internal::Untangle_options o;
+      o.cholmod = solver_cholmod_;
+      if(region_rounds > 0) o.rounds = region_rounds;
+      const internal::Untangle_result res = U.run(y, o);
+      P.inverted_before = res.inverted_before;
+      P.inverted_after = res.inverted_after;
+      P.min_det_before = res.min_det_before;
+      P.min_det_after = res.min_det_after;
+      P.rounds = res.rounds;
+      P.iterations = res.iterations;
+      P.newton_steps = res.newton_steps;
+      P.free_vertices = res.free_vertices;
+      P.budget_spent = res.budget_spent;
+      if(extension)
+      {
+        extension->inverted.clear();
+        for(std::size_t e : res.inverted)
+          if(e >= faces_in) extension->inverted.push_back(e - faces_in);
+      }
+    }
+    P.seconds = clock.lap();
+    if(first)
+    {
+      R = P;
       return;
     }
-    const std::size_t faces_in = extension ? std::size_t(std::count(extension->skip_face.begin(), extension->skip_face.end(), 0))
-                                           : std::size_t(M_->nf);
-    std::vector<int> movable = vertex_of_unknown_; // the vertex of every unknown that may move
-    for(int j : springs_.held_unknowns()) movable[std::size_t(j)] = -1; // an anchor that fixes the translation
-    internal::Untangler U(untangle_elements(s, w, extension), std::move(movable), M_->nv);
-    internal::Untangle_options o;
-    o.cholmod = solver_cholmod_;
-    const internal::Untangle_result res = U.run(y, o);
-    R.inverted_before = res.inverted_before;
-    R.inverted_after = res.inverted_after;
-    R.min_det_before = res.min_det_before;
-    R.min_det_after = res.min_det_after;
-    R.rounds = res.rounds;
-    R.iterations = res.iterations;
-    R.newton_steps = res.newton_steps;
-    R.free_vertices = res.free_vertices;
-    R.budget_spent = res.budget_spent;
-    if(extension)
-    {
-      extension->inverted.clear();
-      for(std::size_t e : res.inverted)
-        if(e >= faces_in) extension->inverted.push_back(e - faces_in);
-    }
-    R.seconds = clock.lap();
+    R.positive_index_vertices = P.positive_index_vertices;
+    R.inverted_after = P.inverted_after;
+    R.min_det_after = P.min_det_after;
+    R.rounds += P.rounds;
+    R.iterations += P.iterations;
+    R.newton_steps += P.newton_steps;
+    R.free_vertices = (std::max)(R.free_vertices, P.free_vertices);
+    R.budget_spent = R.budget_spent || P.budget_spent;
+    R.seconds += P.seconds;
   }
 
   int length_exponent_ = 0; // the mesh is solved in normalized coordinates: length = 2^length_exponent_ · normalized length
@@ -963,11 +1025,54 @@ private:
   void renumber()
   {
     number_unknowns();
+    refactorize_layout();
+  }
+
+  // The system of the layout of number_unknowns(): matrix, factorization (a new pattern), first
+  // pass.
+  void refactorize_layout()
+  {
     assemble();
     confirm_decoupled();
     factorize(false);
     precompute();
     stiffened_ = false;
+    system_stale_ = false;
+  }
+
+
+  // The unknowns y of the current layout whose wedge values are w (the map of a layout with more
+  // constraints: those of the released curves), by least squares on the wedge forms, with the
+  // integer unknowns rounded when `integral`. False when no such y reproduces w (to 1e-9 of the
+  // parameter range).
+  bool unknowns_of(const std::vector<Eigen::Vector2d>& w, bool integral, Eigen::VectorXd& y) const
+  {
+    std::vector<Eigen::Triplet<double>> T;
+    Eigen::VectorXd b(2 * Eigen::Index(w.size()));
+    for(std::size_t i = 0; i < w.size(); ++i)
+      for(int c = 0; c < 2; ++c)
+      {
+        b[2 * Eigen::Index(i) + c] = w[i][c];
+        for(const auto& t : forms_[2 * i + std::size_t(c)]) T.emplace_back(int(2 * i) + c, t.first, t.second);
+      }
+    Eigen::SparseMatrix<double> A(b.size(), n_);
+    A.setFromTriplets(T.begin(), T.end());
+    const Eigen::SparseMatrix<double> At = A.transpose();
+    Eigen::SparseMatrix<double> N = At * A;
+    const double delta = 1e-13 * (std::max)(N.diagonal().maxCoeff(), 1e-300); // unknowns in no wedge stay 0
+    for(int j = 0; j < n_; ++j) N.coeffRef(j, j) += delta;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(N);
+    if(ldlt.info() != Eigen::Success) return false;
+    Eigen::VectorXd z = ldlt.solve(At * b);
+    z += ldlt.solve(At * (b - A * z)); // one step of refinement
+    if(integral)
+      for(int j : fixed_) z[j] = std::round(z[j]);
+    double lo = std::numeric_limits<double>::max(), hi = -lo;
+    for(Eigen::Index i = 0; i < b.size(); ++i) { lo = (std::min)(lo, b[i]); hi = (std::max)(hi, b[i]); }
+    const double range = (std::max)(1.0, hi - lo);
+    if(!z.allFinite() || (A * z - b).cwiseAbs().maxCoeff() > 1e-9 * range) return false;
+    y = std::move(z);
+    return true;
   }
 
   // Releases the feature curves (chains of aligned feature edges between vertices where other
@@ -1493,6 +1598,7 @@ private:
   Eigen::MatrixXd S_;
   internal::Spd_solver solver_;
   std::size_t factorizations_ = 0;
+  bool system_stale_ = false; // after a feature release: H_, solver_ and y1_ belong to the layout before it
   std::vector<std::pair<std::string, double>> timings_;
 };
 
@@ -1665,9 +1771,10 @@ private:
 ///                     (`Invalid_input`)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::feature_release_rounds}
-///     \cgalParamDescription{with features: the rounds of feature release, each solving again (a new
-///                           factorization) after taking the feature curves within one grid cell
-///                           of a flipped triangle off their iso-lines}
+///     \cgalParamDescription{with features: the rounds of feature release, each taking the feature
+///                           curves within one grid cell of a flipped triangle off their iso-lines
+///                           and removing fold-overs again from the map of the last round (without
+///                           the fold-over removal: solving again, with a new factorization)}
 ///     \cgalParamType{`int`, `≥ 0`}
 ///     \cgalParamDefault{3}
 ///     \cgalParamExtra{0 keeps every feature aligned; a negative number is refused (`Invalid_input`);

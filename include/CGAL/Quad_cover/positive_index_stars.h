@@ -238,9 +238,10 @@ std::vector<std::pair<std::size_t, Eigen::Vector2d>> working_corners(const S& so
 ///                     (`Invalid_input`)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::feature_release_rounds}
-///     \cgalParamDescription{with features: the rounds of feature release, each solving again (a new
-///                           factorization) after taking the feature curves within one grid cell
-///                           of a flipped triangle off their iso-lines}
+///     \cgalParamDescription{with features: the rounds of feature release, each taking the feature
+///                           curves within one grid cell of a flipped triangle off their iso-lines
+///                           and removing fold-overs again from the map of the last round (without
+///                           the fold-over removal: solving again, with a new factorization)}
 ///     \cgalParamType{`int`, `≥ 0`}
 ///     \cgalParamDefault{3}
 ///     \cgalParamExtra{0 keeps every feature aligned; a negative number is refused (`Invalid_input`);

@@ -78,7 +78,8 @@ struct Cut_path_transition
 /// (exact predicate). `det J` is measured in the metric of the frame field: `J = I` where the
 /// map's gradients equal `s·K0`, `s·K1`. With feature release rounds the stage runs once per
 /// round, each time from the map of the last: "before" is before the first run, "after" after
-/// the last, and the work (rounds, iterations, Newton steps, seconds) is summed.
+/// the last (or, when it folds less, after the run on the last layout solved anew), and the
+/// work (rounds, iterations, Newton steps, seconds) is summed.
 struct Untangle_report
 {
   bool enabled = false;             ///< whether the stage was asked for
@@ -141,8 +142,9 @@ struct Parameterization_report
   /// feature edges taken off their iso-lines because the map folded within one grid cell of their
   /// curve (`parameters::feature_release_rounds()`)
   std::size_t released_feature_edges = 0;
-  /// rounds of fold-over removal after a release (each goes on from the map of the last; only
-  /// without the fold-over removal does a round solve again, with a new factorization)
+  /// rounds of fold-over removal after a release (each goes on from the map of the last; without
+  /// the fold-over removal, or when the map still folds after the last, the layout is solved
+  /// again, with a new factorization)
   int feature_release_rounds = 0;
   /// the largest difference of the constant coordinate between the ends of an aligned feature edge
   /// (and, when rounded, its distance to an integer), divided by max(1, parameter range); checked
@@ -161,8 +163,9 @@ struct Parameterization_report
   std::vector<VertexDescriptor> singularities_near_flips;
   /// seconds per stage: matching, singularities, cone_cancellation, cut_graph, layout, assembly, factorization,
   /// solve (of the constructor), rounding, untangle, feature_release, output (of this solve);
-  /// untangle and feature_release appear once per feature release round (and untangle once more
-  /// when its wider regions are tried after the last)
+  /// untangle and feature_release appear once per feature release round, untangle once more
+  /// when its wider regions are tried after the last, and rounding and untangle once more when
+  /// the last layout is solved anew (a map that still folds)
   std::vector<std::pair<std::string, double>> timings;
 };
 
@@ -632,7 +635,7 @@ public:
     if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
     r.timings.emplace_back("rounding", clock.lap());
     r.untangle.enabled = untangle;
-    int untangles = 0;
+    int untangles = 0, warm_rounds = 0;
     for(;;)
     {
       // Feature release (while rounds are left): the curves that the untangled map still folds
@@ -678,6 +681,31 @@ public:
         if(!y.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
       }
       r.timings.emplace_back("feature_release", clock.lap());
+      warm_rounds += warm;
+    }
+    // A map that still folds after rounds that went on from the untangled map: the last layout
+    // solved and rounded anew may fold less (where most curves were released, it is closer to
+    // the solve without them); the map with fewer inverted elements is kept.
+    if(warm_rounds > 0 && r.untangle.inverted_after > 0)
+    {
+      const std::vector<std::size_t> inverted = extension ? extension->inverted : std::vector<std::size_t>();
+      refactorize_layout();
+      const Eigen::VectorXd y0_anew = s * y1_;
+      Eigen::VectorXd y_anew = rounded_pass(y0_anew, s, rounding);
+      if(!y_anew.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
+      r.timings.emplace_back("rounding", clock.lap());
+      Untangle_report anew;
+      untangle_unknowns(y_anew, s, extension, anew);
+      r.timings.emplace_back("untangle", clock.lap());
+      const bool better = anew.inverted_after < r.untangle.inverted_after;
+      gather(r.untangle, anew, better);
+      if(better)
+      {
+        y = y_anew;
+        r.energy_first_pass = energy(y0_anew, s);
+        first_pass_gaps = gaps(y0_anew);
+      }
+      else if(extension) extension->inverted = inverted;
     }
     r.energy = energy(y, s);
     y_ = y;
@@ -919,14 +947,20 @@ private:
       }
     }
     P.seconds = clock.lap();
-    if(first)
+    if(first) R = P;
+    else gather(R, P, true);
+  }
+
+  // R and a later run P of the stage in one report: the work summed, and the result ("after")
+  // of P when `take`, else R's.
+  static void gather(Untangle_report& R, const Untangle_report& P, bool take)
+  {
+    if(take)
     {
-      R = P;
-      return;
+      R.positive_index_vertices = P.positive_index_vertices;
+      R.inverted_after = P.inverted_after;
+      R.min_det_after = P.min_det_after;
     }
-    R.positive_index_vertices = P.positive_index_vertices;
-    R.inverted_after = P.inverted_after;
-    R.min_det_after = P.min_det_after;
     R.rounds += P.rounds;
     R.iterations += P.iterations;
     R.newton_steps += P.newton_steps;

@@ -830,7 +830,8 @@ BOOST_AUTO_TEST_CASE(feature_curves_next_to_fold_overs_are_released)
   BOOST_TEST_MESSAGE("plane_holes borders: " << r0.flipped_faces << " flips strictly aligned, " << r.flipped_faces << " after releasing "
                      << r.released_feature_edges << " edges in " << r.feature_release_rounds << " rounds");
   // The release rounds go on from the untangled map: the rounded pass (its gaps) and the first
-  // pass are those of the strict solve, and no new factorization is made.
+  // pass are those of the strict solve, and no new factorization is made for them (one, when the
+  // map still folds, for the last layout solved anew, here not kept).
   BOOST_REQUIRE_EQUAL(r.cut_paths.size(), r0.cut_paths.size());
   for(std::size_t i = 0; i < r.cut_paths.size(); ++i)
     for(int c = 0; c < 2; ++c)
@@ -841,7 +842,7 @@ BOOST_AUTO_TEST_CASE(feature_curves_next_to_fold_overs_are_released)
   BOOST_CHECK_EQUAL(r.energy_first_pass, r0.energy_first_pass);
   BOOST_CHECK_EQUAL(r.untangle.inverted_before, r0.untangle.inverted_before);
   BOOST_CHECK_LE(r.untangle.inverted_after, r0.untangle.inverted_after);
-  BOOST_CHECK_EQUAL(r.factorizations, r0.factorizations);
+  BOOST_CHECK_LE(r.factorizations, r0.factorizations + (r.flipped_faces > 0 ? 1 : 0));
   // Without the untangle each release round solves the new layout again (a new factorization).
   const UV plain = m.add_property_map<halfedge_descriptor, K::Point_2>("h:plain", K::Point_2(0, 0)).first;
   const Report rp = p.solve(plain, QC::parameters::combine(density, QC::parameters::untangle(false)));

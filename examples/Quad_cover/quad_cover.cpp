@@ -714,7 +714,8 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
         << R.short_curve_edges << " sharp ones in short curves left out), " << R.curves << " curves, " << R.corners
         << " corners; on iso-lines: " << solved.feature_edges << " edges, " << solved.unaligned_feature_edges
         << " left off (the less aligned of two in one face), " << solved.released_feature_edges << " released ("
-        << solved.feature_release_rounds << " rounds: curves next to fold-overs), alignment error " << solved.feature_max_error << "\n";
+        << solved.feature_release_rounds << (solved.feature_release_rounds == 1 ? " round" : " rounds")
+        << ": curves next to fold-overs), alignment error " << solved.feature_max_error << "\n";
     if(F.followed)
       out << "features: the field solved without them kept; the map of the field that follows them had "
           << F.followed->flipped_faces << " flipped triangles, " << F.followed->aligned_edges << " edges on iso-lines, "
@@ -782,7 +783,7 @@ void write_untangle_json(std::ostream& out, const QC::Untangle_report& U)
 }
 
 // {"stage": seconds, ...}, in the order of first appearance; a stage run several times (the
-// rounding and the fold-over removal, once per feature release round) is summed
+// fold-over removal, once per feature release round) is summed
 void write_timings_json(std::ostream& out, const std::vector<std::pair<std::string, double>>& timings)
 {
   std::vector<std::pair<std::string, double>> sum;

@@ -785,6 +785,7 @@ public:
   /// The number of scalar unknowns of the sparse system.
   std::size_t number_of_unknowns() const { return std::size_t(n_); }
 
+private:
   // The gap d of every cut path (DESIGN §3.1) in the map y.
   std::vector<Eigen::Vector2d> gaps(const Eigen::VectorXd& y) const
   {
@@ -794,8 +795,7 @@ public:
     return d;
   }
 
-private:
-  // The transitions, checks and corner values of the map y (y0: the first pass, for the gaps
+  // The transitions, checks and corner values of the map y_ (with the gaps of the first pass,
   // before rounding), into the report and `uv`.
   template <class UVMap>
   void write_map(UVMap& uv, Report& r, bool integral, const std::vector<Eigen::Vector2d>& first_pass_gaps) const
@@ -1073,7 +1073,6 @@ private:
     stiffened_ = false;
     system_stale_ = false;
   }
-
 
   // The unknowns y of the current layout whose wedge values are w (the map of a layout with more
   // constraints: those of the released curves), by least squares on the wedge forms, with the

@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 
 using UV = Mesh::Property_map<halfedge_descriptor, K::Point_2>;
@@ -490,6 +491,59 @@ BOOST_AUTO_TEST_CASE(close_cones_of_noisy_fields_are_cancelled_in_the_solve)
       BOOST_CHECK_CLOSE(rb.energy, r.energy, 1e-6);
       BOOST_CHECK_THROW(QC::Seamless_parameterizer<Mesh>(m, frames, QC::parameters::cone_cancellation_distance(-1.0)), QC::Invalid_input);
     }
+}
+
+// The fold-over removal's element energy f_ε(J) (internal/untangle.h): its gradient against
+// central differences of f, and its closed-form projected Hessian against the central differences
+// of the gradient projected on the positive semi-definite matrices by a 4×4 eigensolver, on
+// Jacobians of both orientations and on the special ones where the closed form takes another
+// branch (conformal, anti-conformal, zero).
+BOOST_AUTO_TEST_CASE(untangle_energy_projected_hessian)
+{
+  using Vec4 = Eigen::Matrix<double, 4, 1>;
+  using Mat4 = Eigen::Matrix<double, 4, 4>;
+  const double theta = 1.0 / 128;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  double worst_g = 0, worst_h = 0, worst_psd = 0;
+  int inverted = 0;
+  for(double eps : {0.5, 0.1, 0.01})
+    for(int k = 0; k < 400; ++k)
+    {
+      Vec4 x(normal(rng), normal(rng), normal(rng), normal(rng));
+      if(k % 5 == 1) x = Vec4(x[0], x[1], -x[1], x[0]); // conformal
+      if(k % 5 == 2) x = Vec4(x[0], x[1], x[1], -x[0]); // anti-conformal
+      if(k == 3) x.setZero();
+      inverted += x[0] * x[3] - x[1] * x[2] < 0;
+      Vec4 g;
+      Mat4 H;
+      const double f = QC::internal::untangle_energy(x, eps, theta, &g, &H);
+      const double h = 1e-6 * eps;
+      Vec4 g_fd;
+      Mat4 H_fd;
+      for(int i = 0; i < 4; ++i)
+      {
+        Vec4 a = x, b = x, ga, gb;
+        a[i] += h;
+        b[i] -= h;
+        Mat4 unused;
+        g_fd[i] = (QC::internal::untangle_energy(a, eps, theta, &ga, &unused) - QC::internal::untangle_energy(b, eps, theta, &gb, &unused)) / (2 * h);
+        H_fd.col(i) = (ga - gb) / (2 * h);
+      }
+      H_fd = 0.5 * (H_fd + H_fd.transpose()).eval();
+      Eigen::SelfAdjointEigenSolver<Mat4> es(H_fd);
+      const Mat4 P = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() * es.eigenvectors().transpose();
+      BOOST_REQUIRE(std::isfinite(f));
+      worst_g = (std::max)(worst_g, (g - g_fd).norm() / (1 + g.norm()));
+      worst_h = (std::max)(worst_h, (H - P).norm() / (1 + P.norm()));
+      worst_psd = (std::max)(worst_psd, -Eigen::SelfAdjointEigenSolver<Mat4>(H).eigenvalues().minCoeff() / (1 + H.norm()));
+      worst_psd = (std::max)(worst_psd, (H - H.transpose()).norm() / (1 + H.norm()));
+    }
+  BOOST_TEST_MESSAGE("untangle energy: gradient " << worst_g << ", projected Hessian " << worst_h << ", " << inverted << " inverted");
+  BOOST_CHECK_GT(inverted, 300);
+  BOOST_CHECK_LT(worst_g, 1e-6);
+  BOOST_CHECK_LT(worst_h, 1e-5);
+  BOOST_CHECK_LT(worst_psd, 1e-12);
 }
 
 // Flips put into a good map by hand are removed by Seamless_parameterizer::untangle(), with the

@@ -636,16 +636,18 @@ public:
     r.timings.emplace_back("rounding", clock.lap());
     r.untangle.enabled = untangle;
     int untangles = 0, warm_rounds = 0;
+    std::vector<int> relief_centres; // of the untangle runs before a release (their relief is left to the last run)
     for(;;)
     {
       // Feature release (while rounds are left): the curves that the untangled map still folds
       // next to are taken off their iso-lines, and the map is untangled again. Until the last
-      // round the untangle tries only its first two regions: the wider ones seldom undo a fold
-      // next to a curve that the release then takes.
+      // round the untangle tries only its first two regions (the wider ones seldom undo a fold
+      // next to a curve that the release then takes), and its distortion relief waits for the
+      // map of the last round.
       const bool releasable = r.feature_release_rounds < release_rounds && !features_.empty();
       if(untangle)
       {
-        untangle_unknowns(y, s, extension, r.untangle, untangles++ == 0, releasable ? 2 : 0);
+        untangle_unknowns(y, s, extension, r.untangle, untangles++ == 0, &relief_centres, releasable);
         r.timings.emplace_back("untangle", clock.lap());
       }
       if(!releasable) break;
@@ -653,9 +655,10 @@ public:
       const std::size_t released = release_features_near(flipped_face_list(w), s);
       if(released == 0)
       {
-        if(untangles > 0 && r.untangle.positive_index_vertices == 0 && r.untangle.inverted_after > 0) // nothing to release: the wider regions
+        // nothing to release: the wider regions, and the relief
+        if(untangles > 0 && r.untangle.positive_index_vertices == 0 && (r.untangle.inverted_after > 0 || !relief_centres.empty()))
         {
-          untangle_unknowns(y, s, extension, r.untangle, false);
+          untangle_unknowns(y, s, extension, r.untangle, false, &relief_centres);
           r.timings.emplace_back("untangle", clock.lap());
         }
         break;
@@ -906,10 +909,12 @@ private:
 
   // The fold-over removal stage on the unknowns y: only the vertex unknowns move. It may run
   // several times in one solve (feature release rounds): R then gathers them, with the inverted
-  // elements and det J before the first and after the last, and the work summed. `region_rounds`:
-  // at most so many free regions (0: Untangle_options::rounds).
+  // elements and det J before the first and after the last, and the work summed. A run
+  // `before_release` (of features) tries only the first two free regions, and when elements
+  // stay inverted it leaves the distortion relief to a later run, in `relief_centres` (the
+  // vertices to relieve around; a run given them relieves around them too, and empties them).
   void untangle_unknowns(Eigen::VectorXd& y, double s, const internal::Untangle_extension* extension, Untangle_report& R,
-                         bool first = true, int region_rounds = 0) const
+                         bool first = true, std::vector<int>* relief_centres = nullptr, bool before_release = false) const
   {
     internal::Stage_clock clock;
     Untangle_report P; // this run
@@ -917,7 +922,8 @@ private:
     for(const auto& x : singularities_) P.positive_index_vertices += x.kind() == Singularity_class::positive_integer;
     const std::vector<Eigen::Vector2d> w = wedge_values(y);
     if(P.positive_index_vertices > 0) P.inverted_before = P.inverted_after = flipped_faces(w);
-    else if(!extension && flipped_face_list(w).empty()) // nothing to do: no elements (most maps, and the largest meshes)
+    else if(!extension && flipped_face_list(w).empty() && (!relief_centres || relief_centres->empty()))
+      // nothing to do: no elements (most maps, and the largest meshes)
       P.min_det_before = P.min_det_after = min_frame_det(w, s);
     else
     {
@@ -928,8 +934,14 @@ private:
       internal::Untangler U(untangle_elements(s, w, extension), std::move(movable), M_->nv);
       internal::Untangle_options o;
       o.cholmod = solver_cholmod_;
-      if(region_rounds > 0) o.rounds = region_rounds;
-      const internal::Untangle_result res = U.run(y, o);
+      if(before_release)
+      {
+        o.rounds = 2;
+        o.defer_relief = true;
+      }
+      if(relief_centres) o.relief_vertices = std::move(*relief_centres);
+      internal::Untangle_result res = U.run(y, o);
+      if(relief_centres) *relief_centres = std::move(res.deferred_relief);
       P.inverted_before = res.inverted_before;
       P.inverted_after = res.inverted_after;
       P.min_det_before = res.min_det_before;

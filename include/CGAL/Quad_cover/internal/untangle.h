@@ -72,6 +72,55 @@ inline std::pair<Eigen::Matrix<double, 3, 2>, double> reference_triangle(const E
   return {E * R.inverse(), 0.5 * R.determinant()};
 }
 
+/// f_ε at vec(J) = x (row-major J), and optionally its gradient and its Hessian projected on the
+/// positive semi-definite matrices (the projected Newton step), all in vec(J).
+///
+/// f_ε depends on J through I = |J|² and D = det J only: f = A q with A = (1 − θ) I + θ (D² + 1)
+/// and q = 1 / χ(D, ε) = 2 (r − D) / ε², r = √(ε² + D²), so that q' = −q / r and q'' = 2 / r³. With
+/// g = ∂D/∂x (the cofactor of J) and H_D = ∂²D/∂x²,
+///   ∇f = 2 f_I x + f_D g,
+///   ∇²f = 2 f_I Id + f_D H_D + 2 f_ID (x gᵀ + g xᵀ) + f_DD g gᵀ   (f_II = 0).
+/// H_D is +1 on the conformal Jacobians S⁺ = {(a, b, −b, a)} and −1 on S⁻ = {(a, b, b, −a)}; with
+/// x = p + m (p ∈ S⁺, m ∈ S⁻), g = p − m. So the directions of S⁺ orthogonal to p and of S⁻
+/// orthogonal to m are eigenvectors (eigenvalues 2 f_I ± f_D), and on span(p, m) the Hessian is a
+/// 2×2 matrix: the projection is exact, in closed form (the invariant form of Smith, de Goes and
+/// Kim, "Analytic eigensystems for isotropic distortion energies", ACM TOG 38(1), 2019).
+template <typename Vec4, typename Mat4>
+double untangle_energy(const Vec4& x, double eps, double theta, Vec4* grad, Mat4* hess)
+{
+  const double d = x[0] * x[3] - x[1] * x[2];
+  const double r = std::sqrt(eps * eps + d * d);
+  const double q = d > 0 ? 2 / (d + r) : 2 * (r - d) / (eps * eps); // 1 / χ, no cancellation
+  const double A = (1 - theta) * x.squaredNorm() + theta * (1 + d * d);
+  const double f = A * q;
+  if(!grad) return f;
+  const double q1 = -q / r, q2 = 2 / (r * r * r);
+  const double f_I = (1 - theta) * q, f_D = 2 * theta * d * q + A * q1;
+  const Vec4 g(x[3], -x[2], -x[1], x[0]);
+  *grad = 2 * f_I * x + f_D * g;
+  if(!hess) return f;
+  const double f_ID = (1 - theta) * q1, f_DD = 2 * theta * q + 4 * theta * d * q1 + A * q2;
+  // orthonormal bases (s1, s2) of S⁺ and (t1, t2) of S⁻, turned so that p ∥ s1 and m ∥ t1
+  const double h = std::sqrt(0.5);
+  double pa = h * (x[0] + x[3]), pb = h * (x[1] - x[2]), ma = h * (x[0] - x[3]), mb = h * (x[1] + x[2]);
+  const double np = std::hypot(pa, pb), nm = std::hypot(ma, mb);
+  if(np > 0) { pa /= np; pb /= np; } else { pa = 1; pb = 0; }
+  if(nm > 0) { ma /= nm; mb /= nm; } else { ma = 1; mb = 0; }
+  const Vec4 s1 = h * Vec4(pa, pb, -pb, pa), s2 = h * Vec4(-pb, pa, -pa, -pb);
+  const Vec4 t1 = h * Vec4(ma, mb, mb, -ma), t2 = h * Vec4(-mb, ma, ma, mb);
+  // x = np s1 + nm t1, g = np s1 − nm t1: the Hessian on span(s1, t1)
+  const double h11 = 2 * f_I + f_D + np * np * (4 * f_ID + f_DD);
+  const double h22 = 2 * f_I - f_D + nm * nm * (f_DD - 4 * f_ID);
+  const double h12 = -np * nm * f_DD;
+  const double mean = 0.5 * (h11 + h22), half = 0.5 * (h11 - h22), rad = std::hypot(half, h12);
+  const double phi = 0.5 * std::atan2(h12, half), c = std::cos(phi), s = std::sin(phi);
+  const Vec4 v1 = c * s1 + s * t1, v2 = c * t1 - s * s1;
+  const double l1 = (std::max)(mean + rad, 0.0), l2 = (std::max)(mean - rad, 0.0);
+  const double l3 = (std::max)(2 * f_I + f_D, 0.0), l4 = (std::max)(2 * f_I - f_D, 0.0);
+  *hess = l1 * v1 * v1.transpose() + l2 * v2 * v2.transpose() + l3 * s2 * s2.transpose() + l4 * t2 * t2.transpose();
+  return f;
+}
+
 struct Untangle_options
 {
   double theta = 1.0 / 128; // weight of the area term (the reference code's value)
@@ -83,7 +132,9 @@ struct Untangle_options
   double sigma_floor = 0.3; // the least relative decrease of ε per step
   int distortion_steps = 4; // ε steps once nothing is inverted, for distortion
   double relief_radius = 8; // extent of the distortion relief around the first inverted elements (0: none)
-  int relief_steps = 6;     // its barrier steps
+  int relief_steps = 2;     // its barrier steps (6 gave 1 % lower distortion at three times the cost)
+  std::vector<int> relief_vertices; // more centres of the relief (those left by earlier runs)
+  bool defer_relief = false;        // no relief when elements stay inverted: Untangle_result::deferred_relief
   int patience = 12;        // steps without fewer inverted elements before a region is given up
   double work_budget = 40;  // Newton steps over all movable unknowns, at most (the relief pass apart),
   double least_work = 2e6;  // but never less than this many unknowns over all Newton steps (small meshes)
@@ -102,6 +153,8 @@ struct Untangle_result
   std::size_t free_vertices = 0; // in the widest region
   bool budget_spent = false;     // stopped by Untangle_options::work_budget
   std::vector<std::size_t> inverted; // the elements still inverted
+  std::vector<int> first_inverted_vertices; // the vertices of the elements inverted at the start
+  std::vector<int> deferred_relief; // the relief's centres, when it was left to a later run
 };
 
 class Untangler
@@ -146,20 +199,21 @@ public:
     return d;
   }
 
-  /// Moves the free unknowns of y until no element is inverted, or the rounds are spent.
+  /// Moves the free unknowns of y until no element is inverted, or the rounds are spent, then
+  /// relieves the distortion around the first inverted vertices and `options.relief_vertices`.
   Untangle_result run(Eigen::VectorXd& y, const Untangle_options& options)
   {
     Untangle_result R;
     std::vector<std::size_t> bad = inverted_elements(y);
     R.inverted_before = bad.size();
     R.min_det_before = elements_.empty() ? 1 : min_det(y);
-    if(bad.empty()) // nothing to do: no set-up (most maps, and the largest meshes)
+    if(bad.empty() && options.relief_vertices.empty()) // nothing to do: no set-up (most maps, and the largest meshes)
     {
       R.min_det_after = R.min_det_before;
       return R;
     }
     prepare();
-    const std::vector<std::size_t> first_bad = bad;
+    R.first_inverted_vertices = vertices_of(bad);
     // Rounds of wider regions while they lower the number of inverted elements; the best map
     // of all is kept (a round may pass through a worse one on its way).
     double radius = options.first_radius;
@@ -169,7 +223,7 @@ public:
     work_left_ = (std::max)(options.least_work, options.work_budget * movable_);
     for(int round = 0; round < options.rounds && !bad.empty(); ++round, radius *= 2)
     {
-      const std::vector<int> region = grow(bad, radius);
+      const std::vector<int> region = grow(vertices_of(bad), radius);
       R.free_vertices = (std::max)(R.free_vertices, region.size());
       ++R.rounds;
       for(const std::vector<int>& part : components(region)) minimize(y, part, options, R);
@@ -184,7 +238,13 @@ public:
     }
     y = best;
     work_left_ = std::numeric_limits<double>::infinity(); // the relief pass is bounded by its steps and region (relieve())
-    if(options.relief_radius > 0 && R.inverted_before > 0) relieve(y, first_bad, options, R);
+    std::vector<int> centres = R.first_inverted_vertices;
+    centres.insert(centres.end(), options.relief_vertices.begin(), options.relief_vertices.end());
+    if(options.relief_radius > 0 && !centres.empty())
+    {
+      if(options.defer_relief && fewest > 0) R.deferred_relief = std::move(centres);
+      else relieve(y, centres, options, R);
+    }
     R.inverted = inverted_elements(y);
     R.inverted_after = R.inverted.size();
     R.min_det_after = elements_.empty() ? 1 : min_det(y);
@@ -250,32 +310,9 @@ private:
     const double r = std::sqrt(eps * eps + d * d);
     return d > 0 ? 0.5 * (d + r) : 0.5 * eps * eps / (r - d); // no cancellation for d < 0
   }
-
-  // f_ε, and optionally its gradient and (projected) Hessian with respect to vec(J).
-  double energy(const Vec4& x, double eps, double theta, Vec4* grad, Mat4* hess) const
+  static double energy(const Vec4& x, double eps, double theta, Vec4* grad, Mat4* hess)
   {
-    const double d = x[0] * x[3] - x[1] * x[2];
-    const double r = std::sqrt(eps * eps + d * d);
-    const double c = chi(d, eps);
-    const double A = (1 - theta) * x.squaredNorm() + theta * (1 + d * d);
-    const double f = A / c;
-    if(!grad) return f;
-    const Vec4 g(x[3], -x[2], -x[1], x[0]); // ∂ det / ∂ vec(J)
-    const double c1 = 0.5 * (1 + d / r), c2 = 0.5 * eps * eps / (r * r * r);
-    const Vec4 dA = 2 * (1 - theta) * x + 2 * theta * d * g;
-    *grad = dA / c - A * c1 / (c * c) * g;
-    if(!hess) return f;
-    Mat4 Hd = Mat4::Zero();
-    Hd(0, 3) = Hd(3, 0) = 1;
-    Hd(1, 2) = Hd(2, 1) = -1;
-    const Mat4 ggT = g * g.transpose();
-    const Mat4 HA = 2 * (1 - theta) * Mat4::Identity() + 2 * theta * (ggT + d * Hd);
-    Mat4 H = HA / c - (dA * g.transpose() + g * dA.transpose()) * (c1 / (c * c)) +
-             A * (2 * c1 * c1 / (c * c * c) - c2 / (c * c)) * ggT - A * c1 / (c * c) * Hd;
-    Eigen::SelfAdjointEigenSolver<Mat4> es(H);
-    const Vec4 lambda = es.eigenvalues().cwiseMax(0.0);
-    *hess = es.eigenvectors() * lambda.asDiagonal() * es.eigenvectors().transpose();
-    return f;
+    return untangle_energy(x, eps, theta, grad, hess);
   }
 
   Vec4 vec_jacobian(std::size_t e, const Eigen::VectorXd& y) const
@@ -289,7 +326,7 @@ private:
   // map is squeezed there. A few barrier steps (ε tiny, nothing inverted in the energy, so that
   // nothing inverts) over a wider region around the first inverted elements spread that out.
   // The vertices of elements still inverted stay where they are.
-  void relieve(Eigen::VectorXd& y, const std::vector<std::size_t>& seeds, const Untangle_options& o, Untangle_result& R) const
+  void relieve(Eigen::VectorXd& y, const std::vector<int>& seeds, const Untangle_options& o, Untangle_result& R) const
   {
     std::vector<char> stuck(std::size_t(nv_), 0);
     for(std::size_t e : inverted_elements(y))
@@ -312,18 +349,27 @@ private:
     for(const std::vector<int>& part : components(region)) minimize(y, part, relief, R);
   }
 
+  // The vertices of the elements `E`, each once.
+  std::vector<int> vertices_of(const std::vector<std::size_t>& E) const
+  {
+    std::vector<int> out;
+    for(std::size_t e : E) out.insert(out.end(), elements_[e].vertices.begin(), elements_[e].vertices.end());
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
   // The vertices within `radius` (in the frame metric: about `radius` grid cells) of the
-  // inverted elements, and at least two element-rings; each element is crossed in
+  // vertices `seeds`, and at least two element-rings; each element is crossed in
   // √(2 · its reference area).
-  std::vector<int> grow(const std::vector<std::size_t>& seeds, double radius) const
+  std::vector<int> grow(const std::vector<int>& seeds, double radius) const
   {
     std::vector<double> dist(std::size_t(nv_), std::numeric_limits<double>::infinity());
     std::vector<int> ring(std::size_t(nv_), 0), out;
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    for(std::size_t e : seeds)
-      for(int v : elements_[e].vertices)
-        if(dist[std::size_t(v)] > 0) { dist[std::size_t(v)] = 0; queue.emplace(0.0, v); }
+    for(int v : seeds)
+      if(dist[std::size_t(v)] > 0) { dist[std::size_t(v)] = 0; queue.emplace(0.0, v); }
     while(!queue.empty())
     {
       const auto [d, v] = queue.top();

@@ -164,8 +164,9 @@ struct Parameterization_report
   /// seconds per stage: matching, singularities, cone_cancellation, cut_graph, layout, assembly, factorization,
   /// solve (of the constructor), rounding, untangle, feature_release, output (of this solve);
   /// untangle and feature_release appear once per feature release round, untangle once more
-  /// when its wider regions are tried after the last, and rounding and untangle once more when
-  /// the last layout is solved anew (a map that still folds)
+  /// when its wider regions or its distortion relief (left to the last round) run after the
+  /// last, and rounding and untangle once more when the last layout is solved anew (a map that
+  /// still folds)
   std::vector<std::pair<std::string, double>> timings;
 };
 

@@ -425,7 +425,8 @@ private:
     std::vector<int> unknown;             // local -> global unknown
     std::vector<int> local;               // global -> local, or -1
     std::vector<std::size_t> active;      // elements with a free unknown
-    std::vector<std::vector<int>> slots;  // per active element: value positions of its (a, b) pairs
+    std::vector<std::size_t> slot_begin;  // per active element: where its slots start (and the end)
+    std::vector<int> slots;               // the value positions of its (a, b) term pairs in H, or -1
     Sparse_matrix H;
   };
 
@@ -455,31 +456,75 @@ private:
           if(P.local[std::size_t(t.first)] >= 0) { P.active.push_back(e); break; }
       }
     std::sort(P.active.begin(), P.active.end());
-    const int m = int(P.unknown.size());
-    std::vector<Eigen::Triplet<double>> T;
-    for(std::size_t e : P.active)
-      for(const Term& a : terms_[e])
-        for(const Term& b : terms_[e])
-        {
-          const int i = P.local[std::size_t(a.first)], j = P.local[std::size_t(b.first)];
-          if(i >= 0 && j >= 0) T.emplace_back(i, j, 0.0);
-        }
-    for(int i = 0; i < m; ++i) T.emplace_back(i, i, 0.0);
-    P.H.resize(m, m);
-    P.H.setFromTriplets(T.begin(), T.end());
-    P.H.makeCompressed();
-    P.slots.resize(P.active.size());
+    pattern(P);
+    P.slot_begin.resize(P.active.size() + 1, 0);
+    for(std::size_t k = 0; k < P.active.size(); ++k)
+      P.slot_begin[k + 1] = P.slot_begin[k] + terms_[P.active[k]].size() * terms_[P.active[k]].size();
+    P.slots.resize(P.slot_begin.back());
     for(std::size_t k = 0; k < P.active.size(); ++k)
     {
+      int* out = P.slots.data() + P.slot_begin[k];
       const auto& terms = terms_[P.active[k]];
       for(const Term& a : terms)
         for(const Term& b : terms)
         {
           const int i = P.local[std::size_t(a.first)], j = P.local[std::size_t(b.first)];
-          P.slots[k].push_back(i >= 0 && j >= 0 ? slot(P.H, i, j) : -1);
+          *out++ = i >= 0 && j >= 0 ? slot(P.H, i, j) : -1;
         }
     }
     return P;
+  }
+
+  // The sparsity of P.H (zeros): column j holds j and the free unknowns that share an active
+  // element with it. Built column by column, in two passes (count, fill), without a list of all
+  // element pairs (several times the size of H, whose allocation dominated on small regions).
+  void pattern(Problem& P) const
+  {
+    const int m = int(P.unknown.size());
+    std::vector<int> start(std::size_t(m) + 1, 0), of; // free unknown -> its active elements
+    for(std::size_t k = 0; k < P.active.size(); ++k)
+      for(const Term& t : terms_[P.active[k]])
+        if(P.local[std::size_t(t.first)] >= 0) ++start[std::size_t(P.local[std::size_t(t.first)]) + 1];
+    for(int i = 0; i < m; ++i) start[std::size_t(i) + 1] += start[std::size_t(i)];
+    of.resize(std::size_t(start.back()));
+    std::vector<int> fill(start.begin(), start.end() - 1), mark(std::size_t(m), -1);
+    for(std::size_t k = 0; k < P.active.size(); ++k)
+      for(const Term& t : terms_[P.active[k]])
+        if(P.local[std::size_t(t.first)] >= 0) of[std::size_t(fill[std::size_t(P.local[std::size_t(t.first)])]++)] = int(k);
+    // visits the rows of column j, each once
+    auto rows = [&](int j, auto&& out) {
+      mark[std::size_t(j)] = j;
+      out(j);
+      for(int q = start[std::size_t(j)]; q < start[std::size_t(j) + 1]; ++q)
+        for(const Term& t : terms_[P.active[std::size_t(of[std::size_t(q)])]])
+        {
+          const int i = P.local[std::size_t(t.first)];
+          if(i >= 0 && mark[std::size_t(i)] != j)
+          {
+            mark[std::size_t(i)] = j;
+            out(i);
+          }
+        }
+    };
+    P.H.resize(m, m);
+    int* outer = P.H.outerIndexPtr();
+    outer[0] = 0;
+    for(int j = 0; j < m; ++j)
+    {
+      int count = 0;
+      rows(j, [&](int) { ++count; });
+      outer[j + 1] = outer[j] + count;
+    }
+    std::fill(mark.begin(), mark.end(), -1);
+    P.H.resizeNonZeros(outer[m]);
+    int* inner = P.H.innerIndexPtr();
+    for(int j = 0; j < m; ++j)
+    {
+      int* pos = inner + outer[j];
+      rows(j, [&](int i) { *pos++ = i; });
+      std::sort(inner + outer[j], pos);
+    }
+    std::fill(P.H.valuePtr(), P.H.valuePtr() + outer[m], 0.0);
   }
 
   static int slot(const Sparse_matrix& H, int row, int col)
@@ -531,7 +576,7 @@ private:
         const Vec4 Ha = hess * terms[a].second;
         for(std::size_t b = 0; b < n; ++b)
         {
-          const int s = P.slots[k][a * n + b];
+          const int s = P.slots[P.slot_begin[k] + a * n + b];
           if(s >= 0) values[s] += w * terms[b].second.dot(Ha);
         }
       }

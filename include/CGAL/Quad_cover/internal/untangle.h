@@ -85,8 +85,8 @@ inline std::pair<Eigen::Matrix<double, 3, 2>, double> reference_triangle(const E
 /// orthogonal to m are eigenvectors (eigenvalues 2 f_I ± f_D), and on span(p, m) the Hessian is a
 /// 2×2 matrix: the projection is exact, in closed form (the invariant form of Smith, de Goes and
 /// Kim, "Analytic eigensystems for isotropic distortion energies", ACM TOG 38(1), 2019).
-template <typename Vec4, typename Mat4>
-double untangle_energy(const Vec4& x, double eps, double theta, Vec4* grad, Mat4* hess)
+template <typename Vec4, typename Mat4 = Eigen::Matrix<double, 4, 4>>
+double untangle_energy(const Vec4& x, double eps, double theta, Vec4* grad = nullptr, Mat4* hess = nullptr)
 {
   const double d = x[0] * x[3] - x[1] * x[2];
   const double r = std::sqrt(eps * eps + d * d);
@@ -153,7 +153,6 @@ struct Untangle_result
   std::size_t free_vertices = 0; // in the widest region
   bool budget_spent = false;     // stopped by Untangle_options::work_budget
   std::vector<std::size_t> inverted; // the elements still inverted
-  std::vector<int> first_inverted_vertices; // the vertices of the elements inverted at the start
   std::vector<int> deferred_relief; // the relief's centres, when it was left to a later run
 };
 
@@ -213,7 +212,8 @@ public:
       return R;
     }
     prepare();
-    R.first_inverted_vertices = vertices_of(bad);
+    std::vector<int> centres = vertices_of(bad); // of the relief: the first inverted vertices, and those given
+    centres.insert(centres.end(), options.relief_vertices.begin(), options.relief_vertices.end());
     // Rounds of wider regions while they lower the number of inverted elements; the best map
     // of all is kept (a round may pass through a worse one on its way).
     double radius = options.first_radius;
@@ -238,8 +238,6 @@ public:
     }
     y = best;
     work_left_ = std::numeric_limits<double>::infinity(); // the relief pass is bounded by its steps and region (relieve())
-    std::vector<int> centres = R.first_inverted_vertices;
-    centres.insert(centres.end(), options.relief_vertices.begin(), options.relief_vertices.end());
     if(options.relief_radius > 0 && !centres.empty())
     {
       if(options.defer_relief && fewest > 0) R.deferred_relief = std::move(centres);
@@ -296,23 +294,10 @@ private:
     return T;
   }
 
-  Eigen::Matrix2d jacobian(std::size_t e, const Eigen::VectorXd& y) const
-  {
-    Vec4 j = Vec4::Zero();
-    for(const Term& t : terms_[e]) j += y[t.first] * t.second;
-    Eigen::Matrix2d J;
-    J << j[0], j[1], j[2], j[3];
-    return J;
-  }
-
   static double chi(double d, double eps)
   {
     const double r = std::sqrt(eps * eps + d * d);
     return d > 0 ? 0.5 * (d + r) : 0.5 * eps * eps / (r - d); // no cancellation for d < 0
-  }
-  static double energy(const Vec4& x, double eps, double theta, Vec4* grad, Mat4* hess)
-  {
-    return untangle_energy(x, eps, theta, grad, hess);
   }
 
   Vec4 vec_jacobian(std::size_t e, const Eigen::VectorXd& y) const
@@ -546,7 +531,7 @@ private:
     {
       const std::size_t e = P.active[k];
       const Vec4 x = vec_jacobian(e, y);
-      S.F += elements_[e].weight * energy(x, eps, theta, nullptr, nullptr);
+      S.F += elements_[e].weight * untangle_energy(x, eps, theta);
       S.det_min = (std::min)(S.det_min, x[0] * x[3] - x[1] * x[2]);
     }
     return S;
@@ -565,7 +550,7 @@ private:
     {
       const std::size_t e = P.active[k];
       const double w = elements_[e].weight;
-      energy(vec_jacobian(e, y), eps, theta, &grad, &hess);
+      untangle_energy(vec_jacobian(e, y), eps, theta, &grad, &hess);
       const auto& terms = terms_[e];
       const std::size_t n = terms.size();
       for(std::size_t a = 0; a < n; ++a)

@@ -211,7 +211,9 @@ void run_quad_stars(const std::string& name, const std::string& field_kind, Mesh
   std::cout << line.str() << std::endl;
 }
 
-// Features: the field and the solve with the sharp features of the mesh, and without.
+// Features: the field and the solve with the sharp features of the mesh, and without. Both
+// run once untimed first: in one process a solve reuses the memory the one before it freed, with
+// fewer page faults, which made whichever of the two ran second up to 30 % faster.
 void run_features(const std::string& name, Mesh& mesh)
 {
   auto fe = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
@@ -226,29 +228,31 @@ void run_features(const std::string& name, Mesh& mesh)
        << ", \"feature_edges\": " << F.feature_edges << ", \"curves\": " << F.curves << ", \"corners\": " << F.corners
        << ", \"detect_s\": " << t_detect;
   double field_s[2], solve_s[2];
-  for(int with = 1; with >= 0; --with)
-  {
-    const auto features = QC::parameters::feature_edge_map(with ? fe : none);
-    t = std::chrono::steady_clock::now();
-    QC::smoothest_frame_field(mesh, frames, features);
-    field_s[with] = seconds_since(t);
-    t = std::chrono::steady_clock::now();
-    const auto r = QC::parameterize(mesh, frames, uv, features);
-    solve_s[with] = seconds_since(t);
-    const char* tag = with ? "with" : "without";
-    line << ", \"" << tag << "_field_s\": " << field_s[with] << ", \"" << tag << "_solve_s\": " << solve_s[with] << ", \"" << tag
-         << "_flipped_faces\": " << r.flipped_faces << ", \"" << tag << "_singularities\": " << r.singularities.size();
-    if(with)
-      line << ", \"aligned_edges\": " << r.feature_edges << ", \"unaligned_edges\": " << r.unaligned_feature_edges
-           << ", \"released_edges\": " << r.released_feature_edges << ", \"release_rounds\": " << r.feature_release_rounds
-           << ", \"feature_max_error\": " << r.feature_max_error;
-    std::map<std::string, int> seen; // a stage run again (a release round) gets _2, _3, ...
-    for(const auto& st : r.timings)
+  for(int pass = 0; pass < 2; ++pass)
+    for(int with = 1; with >= 0; --with)
     {
-      const int k = ++seen[st.first];
-      line << ", \"" << tag << "_stage_" << st.first << (k > 1 ? "_" + std::to_string(k) : std::string()) << "_s\": " << st.second;
+      const auto features = QC::parameters::feature_edge_map(with ? fe : none);
+      t = std::chrono::steady_clock::now();
+      QC::smoothest_frame_field(mesh, frames, features);
+      field_s[with] = seconds_since(t);
+      t = std::chrono::steady_clock::now();
+      const auto r = QC::parameterize(mesh, frames, uv, features);
+      solve_s[with] = seconds_since(t);
+      if(pass == 0) continue; // the untimed first pass
+      const char* tag = with ? "with" : "without";
+      line << ", \"" << tag << "_field_s\": " << field_s[with] << ", \"" << tag << "_solve_s\": " << solve_s[with] << ", \"" << tag
+           << "_flipped_faces\": " << r.flipped_faces << ", \"" << tag << "_singularities\": " << r.singularities.size();
+      if(with)
+        line << ", \"aligned_edges\": " << r.feature_edges << ", \"unaligned_edges\": " << r.unaligned_feature_edges
+             << ", \"released_edges\": " << r.released_feature_edges << ", \"release_rounds\": " << r.feature_release_rounds
+             << ", \"feature_max_error\": " << r.feature_max_error;
+      std::map<std::string, int> seen; // a stage run again (a release round) gets _2, _3, ...
+      for(const auto& st : r.timings)
+      {
+        const int k = ++seen[st.first];
+        line << ", \"" << tag << "_stage_" << st.first << (k > 1 ? "_" + std::to_string(k) : std::string()) << "_s\": " << st.second;
+      }
     }
-  }
   line << ", \"solve_ratio\": " << solve_s[1] / solve_s[0] << ", \"field_ratio\": " << field_s[1] / field_s[0]
        << ", \"peak_rss_mib\": " << peak_rss_mib() << "}";
   std::cout << line.str() << std::endl;

@@ -13,7 +13,8 @@
 //   counts, and the peak memory before and after it; --density S sets the grid density of that
 //   solve (default: 50 cells along the bounding-box diagonal), for grids as fine as the mesh.
 //   --features: detect the sharp features (35°), then the smoothest field and the solve with and
-//   without them: the seconds of each, the ratio with / without, the edges aligned and the flips,
+//   without them (both run once untimed first, so that both find the memory the other freed):
+//   the seconds of each, the ratio with / without, the edges aligned and the flips,
 //   and the seconds of every solve stage ("with_stage_NAME_s", "without_stage_NAME_s"; rounding,
 //   untangle and feature_release again in every release round, as NAME_2, NAME_3, ...)
 //   (generated case: box, the cube of make_cube(), 12 n² faces).

@@ -911,9 +911,11 @@ private:
   // The fold-over removal stage on the unknowns y: only the vertex unknowns move. It may run
   // several times in one solve (feature release rounds): R then gathers them, with the inverted
   // elements and det J before the first and after the last, and the work summed. A run
-  // `before_release` (of features) tries only the first two free regions, and when elements
-  // stay inverted it leaves the distortion relief to a later run, in `relief_centres` (the
-  // vertices to relieve around; a run given them relieves around them too, and empties them).
+  // `before_release` (of features) tries only the first two free regions, gives a region up
+  // after half as many steps without fewer inverted elements (those left are next to curves that
+  // the release then frees), and when elements stay inverted it leaves the distortion relief to
+  // a later run, in `relief_centres` (the vertices to relieve around; a run given them relieves
+  // around them too, and empties them).
   void untangle_unknowns(Eigen::VectorXd& y, double s, const internal::Untangle_extension* extension, Untangle_report& R,
                          bool first = true, std::vector<int>* relief_centres = nullptr, bool before_release = false) const
   {
@@ -939,6 +941,7 @@ private:
       {
         o.rounds = 2;
         o.defer_relief = true;
+        o.patience /= 2;
       }
       if(relief_centres) o.relief_vertices = std::move(*relief_centres);
       internal::Untangle_result res = U.run(y, o);

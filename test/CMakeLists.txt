@@ -146,6 +146,21 @@ if(TARGET quad_cover)
            ARGS --demo torus --quads ${rep}/cli_quads_torus.obj FILES ${rep}/cli_quads_torus.obj)
   cli_test(quads_genus_three 0 "quad mesh: .* 0 other polygons\\).*Euler characteristic -4, 0 boundary loop"
            ARGS ${data}/3holes.off --field smooth --quads ${rep}/cli_quads_3holes.obj)
+  # cones closer than a cell: no two rounded onto one point, the quad mesh complete (a check
+  # failing would exit 5)
+  foreach(d 0.6 0.7 0.9)
+    cli_test(quads_coarse_sphere_${d} 0 "quad mesh: .*interior valences 3:8 4:[0-9]+, Euler characteristic 2, 0 boundary loop"
+             ARGS --field smooth --density ${d} --quads ${rep}/cli_quads_coarse_${d}.obj)
+  endforeach()
+  # real meshes whose cones crowd: complete quad meshes with the input's Euler characteristic
+  cli_test(quads_spot_complete 0 "quad mesh: .*Euler characteristic 2, 0 boundary loop"
+           ARGS ${data}/spot.off --field smooth --quads ${rep}/cli_quads_spot.obj)
+  cli_test(quads_skull_complete 0 "quad mesh: .*Euler characteristic -2, 0 boundary loop"
+           ARGS ${data}/skull_lowres.off --field smooth --quads ${rep}/cli_quads_skull.obj)
+  cli_test(quad_count 0 "parameterization: density [0-9.]+.*quad mesh: [0-9]+ vertices, 1[3-6][0-9][0-9] faces"
+           ARGS ${data}/fandisk.off --field smooth --quad-count 1500 --quads ${rep}/cli_quad_count.obj)
+  cli_test(quad_count_zero 2 "--quad-count takes a positive whole number" ARGS --quad-count 0)
+  cli_test(quad_count_and_density 2 "give one of --density, --edge-length and --quad-count" ARGS --quad-count 100 --density 2)
   cli_test(quads_bad_extension 2 "--quads writes OBJ or OFF" ARGS --quads ${rep}/cli_quads.ply)
   # sharp features on integer iso-lines (bamboo_pen: a CAD-like part with creases)
   cli_test(features_bamboo_pen 0 "features: [0-9]+ edges .*on iso-lines: [0-9]+ edges, [0-9]+ left off .*alignment error 0"

@@ -916,3 +916,63 @@ BOOST_AUTO_TEST_CASE(feature_curves_next_to_fold_overs_are_released)
   BOOST_CHECK_EQUAL(differ, 0u);
   BOOST_CHECK_THROW(p.solve(again, QC::parameters::feature_release_rounds(-1)), QC::Invalid_input);
 }
+
+// parameters::quad_count(): the density at which the first pass covers N cells; the quad mesh of
+// the integer-grid map then has N faces within 10 %, on a torus and on a real mesh.
+BOOST_AUTO_TEST_CASE(quad_count_gives_the_number_of_quads)
+{
+  for(const std::string name : {"torus.off", "fandisk.off"})
+    for(std::size_t n : {300u, 2000u})
+    {
+      BOOST_TEST_CONTEXT(name << ", " << n << " quads asked for")
+      {
+        Mesh m = read_mesh(name);
+        auto frames = frame_map(m);
+        QC::smoothest_frame_field(m, frames);
+        UV uv = uv_map(m);
+        const Report r = QC::parameterize(m, frames, uv, QC::parameters::combine(QC::parameters::quad_count(n),
+                                                                                 QC::parameters::integer_singularities(true)));
+        check_map(m, uv, r, true, name);
+        // the same density from the class (within 1 %: parameterize() also cancels close cone pairs)
+        QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::integer_singularities(true));
+        BOOST_CHECK_CLOSE(r.density, p.density_for_quad_count(n), 1.0);
+        BOOST_CHECK(r.rounding == QC::Rounding::greedy); // the default with integer singularities
+        Mesh q;
+        const QC::Quad_mesh_extraction_report X = QC::extract_quad_mesh(m, uv, q);
+        BOOST_CHECK_LE(std::abs(double(X.faces) - double(n)), 0.1 * double(n));
+      }
+    }
+  Mesh m = read_mesh("torus.off");
+  auto frames = frame_map(m);
+  QC::smoothest_frame_field(m, frames);
+  UV uv = uv_map(m);
+  BOOST_CHECK_THROW(QC::parameterize(m, frames, uv, QC::parameters::quad_count(0)), QC::Invalid_input);
+}
+
+// Cones closer than a cell: rounding each on its own puts two on one integer point, where no
+// fold-free map exists between them. On the sphere with the cube field at densities where the
+// eight cones are about 0.7 to 1.2 cells apart, no two cones share a point (no valence-2 vertex),
+// the map is fold-free and the quad mesh is complete, with the eight cones as vertices of
+// valence 3.
+BOOST_AUTO_TEST_CASE(cones_closer_than_a_cell_are_not_rounded_onto_one_point)
+{
+  Mesh m;
+  const auto frames = cube_sphere(m);
+  for(double s : {0.6, 0.7, 0.8, 0.9, 1.0})
+  {
+    BOOST_TEST_CONTEXT("density " << s)
+    {
+      UV uv = uv_map(m);
+      const Report r = QC::parameterize(m, frames, uv, QC::parameters::combine(QC::parameters::density(s),
+                                                                               QC::parameters::integer_singularities(true)));
+      check_map(m, uv, r, true, "cube field");
+      BOOST_CHECK_EQUAL(r.flipped_faces, 0u);
+      Mesh q;
+      const QC::Quad_mesh_extraction_report X = QC::extract_quad_mesh(m, uv, q);
+      BOOST_CHECK(X.complete());
+      BOOST_CHECK_EQUAL(X.euler_characteristic, 2);
+      BOOST_CHECK_EQUAL(X.interior_valences.count(2), 0u); // no two cones merged
+      BOOST_CHECK_EQUAL(X.interior_valences.count(3) ? X.interior_valences.at(3) : 0u, 8u);
+    }
+  }
+}

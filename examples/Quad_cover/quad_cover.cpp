@@ -7,6 +7,7 @@
 // sphere into the folder quad_cover_output. Exit codes: 0 success, 2 bad usage, 3 invalid input,
 // 4 numerical failure, 5 result written but failing a check (flipped triangles, star checks,
 // seams, an incomplete quad mesh), which stderr and the report name.
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Quad_cover.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -40,7 +41,7 @@ namespace {
 
 const char* const usage =
   "usage: quad_cover [MESH] [--repair] [--demo sphere|torus|graph] [--field SPEC] [--symmetry N] [--report FILE.json]\n"
-  "                  [--out FILE.obj] [--density S | --edge-length H] [--rounding none|direct|greedy]\n"
+  "                  [--out FILE.obj] [--density S | --edge-length H | --quad-count N] [--rounding none|direct|greedy]\n"
   "                  [--integer-singularities] [--cancel-cones CELLS|none] [--stiffening ROUNDS]\n"
   "                  [--no-untangle] [--classic]\n"
   "                  [--tessellated FILE.obj] [--tessellation K] [--svg FILE.svg]\n"
@@ -70,7 +71,10 @@ const char* const usage =
   "                   coordinates (v, vt, f v/vt)\n"
   "  --density S      grid density: parameter units per length unit (default 50 / bbox diagonal)\n"
   "  --edge-length H  target quad edge length (the same as --density 1/H)\n"
-  "  --rounding MODE  none (first pass only), direct (default), greedy\n"
+  "  --quad-count N   the density at which the map covers about N grid cells, so that the quad\n"
+  "                   mesh has about N faces\n"
+  "  --rounding MODE  none (first pass only), direct (default), greedy (the default with\n"
+  "                   --integer-singularities, --quads and --quads-png)\n"
   "  --integer-singularities  also put every cone on an integer point\n"
   "  --cancel-cones C cancel the pairs of cones of index +1/4 and -1/4 closer than C grid cells\n"
   "                   (along edges) by a change of matching; none keeps every cone (default 1)\n"
@@ -125,7 +129,9 @@ struct Options
   std::string output_folder; // set when run without arguments
   int symmetry = 0; // 0: the field's own
   double density = 0, edge_length = 0;
+  std::size_t quad_count = 0; // --quad-count (0: not given)
   QC::Rounding rounding = QC::Rounding::direct;
+  bool rounding_given = false; // else greedy with integer singularities (the library's default)
   bool integer_singularities = false, classic = false, untangle = true, repair = false;
   double cancel_cones = 1; // --cancel-cones, in grid cells
   int stiffening = 0;
@@ -239,6 +245,11 @@ double parse_positive(const std::string& option, const std::string& v)
   return x;
 }
 
+const char* rounding_name(QC::Rounding r)
+{
+  return r == QC::Rounding::none ? "none" : r == QC::Rounding::direct ? "direct" : "greedy";
+}
+
 QC::Rounding parse_rounding(const std::string& v)
 {
   if(v == "none") return QC::Rounding::none;
@@ -299,7 +310,11 @@ const Option_rule option_rules[] = {
   // the solve
   {"--density", true, [](Options& o, const std::string& v) { o.density = parse_positive("--density", v); }},
   {"--edge-length", true, [](Options& o, const std::string& v) { o.edge_length = parse_positive("--edge-length", v); }},
-  {"--rounding", true, [](Options& o, const std::string& v) { o.rounding = parse_rounding(v); }},
+  {"--quad-count", true, [](Options& o, const std::string& v) {
+     if(!is_whole_number(v, 10) || std::stoull(v) == 0) throw Usage_error("--quad-count takes a positive whole number (at most 10 digits), not '" + v + "'");
+     o.quad_count = std::size_t(std::stoull(v));
+   }},
+  {"--rounding", true, [](Options& o, const std::string& v) { o.rounding = parse_rounding(v); o.rounding_given = true; }},
   {"--integer-singularities", false, [](Options& o, const std::string&) { o.integer_singularities = true; }},
   {"--cancel-cones", true, [](Options& o, const std::string& v) { o.cancel_cones = parse_cancel_cones(v); }},
   {"--stiffening", true, [](Options& o, const std::string& v) { o.stiffening = parse_stiffening(v); }},
@@ -352,7 +367,8 @@ void check_choices(const Options& o)
   if(o.demo != "sphere" && o.demo != "torus" && o.demo != "graph")
     throw Usage_error("--demo takes sphere, torus or graph, not '" + o.demo + "'");
   if(o.demo_given && !o.mesh.empty()) throw Usage_error("give either a mesh or --demo, not both");
-  if(o.density > 0 && o.edge_length > 0) throw Usage_error("give either --density or --edge-length, not both");
+  if(int(o.density > 0) + int(o.edge_length > 0) + int(o.quad_count > 0) > 1)
+    throw Usage_error("give one of --density, --edge-length and --quad-count, not several");
   const std::string ext = o.quads.size() >= 4 ? o.quads.substr(o.quads.size() - 4) : "";
   if(!o.quads.empty() && ext != ".obj" && ext != ".off" && ext != ".OBJ" && ext != ".OFF")
     throw Usage_error("--quads writes OBJ or OFF: the file name must end in .obj or .off, not '" + o.quads + "'");
@@ -413,6 +429,8 @@ Options parse(int argc, char** argv)
   check_field(o);
   check_distinct_outputs(o);
   if(!o.quads.empty() || !o.quads_png.empty()) o.integer_singularities = true; // every cone on an integer point
+  // each cone rounded after the gaps and cones before it: close cones keep their offsets
+  if(o.integer_singularities && !o.rounding_given) o.rounding = QC::Rounding::greedy;
   return o;
 }
 
@@ -701,7 +719,7 @@ void print_summary(std::ostream& out, const Options& o, const std::string& sourc
     out << "fold-over removal: " << U.inverted_before << " -> " << U.inverted_after << " inverted elements (min det J "
         << number(U.min_det_before) << " -> " << number(U.min_det_after) << "), " << U.newton_steps << " Newton steps, "
         << U.free_vertices << " free vertices, " << number(U.seconds) << " s" << (U.budget_spent ? " (work limit reached)" : "") << "\n";
-  out << "parameterization: density " << solved.density << ", energy " << solved.energy_first_pass << " (first pass) "
+  out << "parameterization: density " << solved.density << ", rounding " << rounding_name(solved.rounding) << ", energy " << solved.energy_first_pass << " (first pass) "
       << solved.energy << " (returned), " << solved.flipped_faces << " flipped triangles";
   if(solved.stiffening_rounds > 0)
     out << " (" << solved.flipped_faces_before_stiffening << " before " << solved.stiffening_rounds << " stiffening rounds"
@@ -854,7 +872,7 @@ void write_report(const Options& o, const std::string& source, const Field& F, c
       << ",\n  \"quad_star_checks\": {\"stars\": " << result.check.stars << ", \"quads\": " << result.check.quads << ", \"failures\": ";
   json_list(out, result.check.failures, [&](const QC::Quad_star_failure& f) { out << json_string(f.message); }, " ");
   out << "},\n  \"output_vertices\": " << S.output_vertices << ",\n  \"output_faces\": " << S.output_faces
-      << ",\n  \"cut_edges\": " << result.cut_graph.cut_edges << ",\n  \"density\": " << number(solved.density)
+      << ",\n  \"cut_edges\": " << result.cut_graph.cut_edges << ",\n  \"density\": " << number(solved.density) << ",\n  \"rounding\": \"" << rounding_name(solved.rounding) << "\""
       << ",\n  \"energy_first_pass\": " << number(solved.energy_first_pass) << ",\n  \"energy\": " << number(solved.energy)
       << ",\n  \"flipped_faces\": " << solved.flipped_faces << ",\n  \"flipped_face_list\": ";
   json_list(out, solved.flipped_face_indices, [&](std::size_t f) { out << f; }, " ");
@@ -1010,7 +1028,12 @@ Result parameterize(const Options& o, const Field& field, Mesh& mesh, Uv_map uv,
 {
   const double density = o.edge_length > 0 ? 1 / o.edge_length : o.density; // 0: default
   double cell = density > 0 ? 1 / density : 0; // of --cancel-cones; the default density is 50 / bbox diagonal
-  if(density == 0)
+  if(o.quad_count > 0) // the cell of unit frames: N cells cover the surface
+  {
+    const double area = CGAL::Polygon_mesh_processing::area(mesh);
+    cell = area > 0 && std::isfinite(area) ? std::sqrt(area / double(o.quad_count)) : 0;
+  }
+  else if(density == 0)
   {
     CGAL::Bbox_3 box;
     for(Mesh::Vertex_index v : mesh.vertices())
@@ -1028,7 +1051,8 @@ Result parameterize(const Options& o, const Field& field, Mesh& mesh, Uv_map uv,
                                                QC::parameters::positive_index_stars(!o.classic),
                                                QC::parameters::feature_edge_map(field.features));
   progress.begin("parameterizing " + std::to_string(num_faces(mesh)) + " faces");
-  Result result = density > 0 ? QC::parameterize_with_quad_stars(mesh, field.frames, uv, QC::parameters::combine(options, QC::parameters::density(density)))
+  Result result = o.quad_count > 0 ? QC::parameterize_with_quad_stars(mesh, field.frames, uv, QC::parameters::combine(options, QC::parameters::quad_count(o.quad_count)))
+                : density > 0 ? QC::parameterize_with_quad_stars(mesh, field.frames, uv, QC::parameters::combine(options, QC::parameters::density(density)))
                               : QC::parameterize_with_quad_stars(mesh, field.frames, uv, options);
   progress.end();
   return result;

@@ -27,6 +27,7 @@
 #include <CGAL/Quad_cover/internal/untangle.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <boost/property_map/property_map.hpp>
 
 #include <Eigen/Sparse>
@@ -108,6 +109,9 @@ template <class VertexDescriptor, class HalfedgeDescriptor>
 struct Parameterization_report
 {
   double density = 0;           ///< grid density `s` used
+  /// the rounding done: the one asked for, but `Rounding::direct` for `Rounding::greedy` with more
+  /// than `greedy_rounding_limit` integer unknowns
+  Rounding rounding = Rounding::none;
   /// `E` of the continuous minimizer (gaps free), with every feature edge on its iso-line (the
   /// feature release rounds go on from the untangled map, they do not solve again)
   double energy_first_pass = 0;
@@ -227,6 +231,16 @@ double density_of(const NP& np, double diagonal)
   return s;
 }
 
+/// `parameters::quad_count()`, checked (0 without it).
+template <class NP>
+std::size_t quad_count_of(const NP& np)
+{
+  const std::size_t n = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::quad_count), std::size_t(0));
+  if(!CGAL::parameters::is_default_parameter<NP, internal_np::quad_count_t>::value && n == 0)
+    throw Invalid_input("the quad count must be positive");
+  return n;
+}
+
 /// `parameters::cone_cancellation_distance()` for the functions that know the density: the
 /// caller's, else one grid cell `1/s`. 0 on a mesh without extent, which the mesh checks name.
 template <class TM, class NP>
@@ -236,6 +250,12 @@ double cone_cancellation_distance_of(const TM& tm, const NP& np)
   using CGAL::parameters::get_parameter;
   if constexpr(!CGAL::parameters::is_default_parameter<NP, internal_np::cone_cancellation_distance_t>::value)
     return choose_parameter(get_parameter(np, internal_np::cone_cancellation_distance), 0.0);
+  else if constexpr(!CGAL::parameters::is_default_parameter<NP, internal_np::quad_count_t>::value)
+  { // the cell of unit frames: n cells cover the surface's area
+    const double n = double(quad_count_of(np));
+    const double area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(tm, np));
+    return area > 0 && std::isfinite(area) ? std::sqrt(area / n) : 0.0;
+  }
   else
   {
     const double diagonal = bounding_box_diagonal(
@@ -553,11 +573,24 @@ public:
   ///     \cgalParamType{`double`, positive and finite}
   ///     \cgalParamDefault{unused: the density is used}
   ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{Quad_cover::parameters::quad_count}
+  ///     \cgalParamDescription{the number of unit cells the first pass's map is to cover: the density is
+  ///                           chosen so (see `Seamless_parameterizer::density_for_quad_count()`), and
+  ///                           the quad mesh of the integer-grid map has about as many faces}
+  ///     \cgalParamType{`std::size_t`, positive}
+  ///     \cgalParamDefault{unused: the density is used}
+  ///     \cgalParamExtra{takes precedence over the density and the target edge length}
+  ///   \cgalParamNEnd
   ///   \cgalParamNBegin{Quad_cover::parameters::rounding}
   ///     \cgalParamDescription{how the gaps (and the cone positions with integer singularities) are
   ///                           made integral}
   ///     \cgalParamType{`Rounding`}
-  ///     \cgalParamDefault{`Rounding::direct`}
+  ///     \cgalParamDefault{`Rounding::greedy` with `Quad_cover::parameters::integer_singularities(true)`
+  ///                      (each cone then follows the gaps and cones rounded before it, so that close
+  ///                      cones keep their offsets), else `Rounding::direct`}
+  ///     \cgalParamExtra{greedy rounding of more than 2,000 integer unknowns is done directly (its work
+  ///                     grows with their cube and its memory with their square);
+  ///                     `Parameterization_report::rounding` tells which was done}
   ///   \cgalParamNEnd
   ///   \cgalParamNBegin{Quad_cover::parameters::stiffening_rounds}
   ///     \cgalParamDescription{the rounds of stiffening against fold-overs: after a solve, the flipped
@@ -599,9 +632,12 @@ public:
     using CGAL::parameters::get_parameter;
     internal::Stage_clock clock;
     // the density per unit of the mesh, and per normalized unit (E is the same with both)
-    const double density = internal::density_of(np, std::ldexp(bbox_diagonal(), length_exponent_));
+    const std::size_t quads = internal::quad_count_of(np);
+    const double density = quads > 0 ? density_for_quad_count(quads) : internal::density_of(np, std::ldexp(bbox_diagonal(), length_exponent_));
     const double s = std::ldexp(density, length_exponent_);
-    const Rounding rounding = choose_parameter(get_parameter(np, internal_np::rounding), Rounding::direct);
+    Rounding rounding = choose_parameter(get_parameter(np, internal_np::rounding),
+                                         integer_singularities_ ? Rounding::greedy : Rounding::direct);
+    if(rounding == Rounding::greedy && fixed_.size() > greedy_rounding_limit) rounding = Rounding::direct;
     const int rounds = choose_parameter(get_parameter(np, internal_np::stiffening_rounds), 0);
     if(rounds < 0) throw Invalid_input("the number of stiffening rounds must not be negative");
     const int release_rounds = choose_parameter(get_parameter(np, internal_np::feature_release_rounds), 3);
@@ -612,6 +648,7 @@ public:
 
     Report r;
     r.density = density;
+    r.rounding = fixed_.empty() ? Rounding::none : rounding;
     r.singularities = singularities_;
     r.cancelled_cone_pairs = cancelled_cone_pairs_;
     r.index_sums = index_sums_;
@@ -772,6 +809,22 @@ public:
   {
     CGAL_precondition(!is_border(h, tm_));
     return L_.wedges[L_.wedge_of[halfedge_index_(h)]].rho;
+  }
+
+  /// Greedy rounding keeps `(H^-1)` restricted to the integer unknowns, dense, and its steps cost
+  /// the square of their number: above this many it rounds directly.
+  static constexpr std::size_t greedy_rounding_limit = 2000;
+
+  /// The density (parameter units per length unit of the mesh) at which the first pass's map
+  /// covers `n` unit cells of the `(u, v)` plane (`parameters::quad_count()`): its area grows
+  /// with the square of the density, and rounding changes it little.
+  /// \throws Invalid_input if `n` is 0 or the first pass has no positive area
+  double density_for_quad_count(std::size_t n) const
+  {
+    if(n == 0) throw Invalid_input("the quad count must be positive");
+    if(!(first_pass_area_ > 0) || !std::isfinite(first_pass_area_))
+      throw Invalid_input("the quad count cannot be met: the first pass's map has no positive area");
+    return std::ldexp(std::sqrt(double(n) / first_pass_area_), -length_exponent_);
   }
 
   /// The singular vertices of the field.
@@ -986,6 +1039,7 @@ private:
   }
 
   int length_exponent_ = 0; // the mesh is solved in normalized coordinates: length = 2^length_exponent_ · normalized length
+  double first_pass_area_ = 0; // the (u, v) area of the first pass at density 1 per normalized unit
 
   double bbox_diagonal() const
   {
@@ -1397,6 +1451,14 @@ private:
   {
     y1_ = solver_.solve(g1_);
     if(!y1_.allFinite()) throw Numerical_failure("the QuadCover solve gave non-finite values");
+    const std::vector<Eigen::Vector2d> w = wedge_values(y1_);
+    first_pass_area_ = 0; // of the map at density 1 (per normalized unit)
+    for(int f = 0; f < M_->nf; ++f)
+    {
+      const Face_data& F = face_[f];
+      const Eigen::Vector2d a = w[F.wedge[1]] - w[F.wedge[0]], b = w[F.wedge[2]] - w[F.wedge[0]];
+      first_pass_area_ += (a.x() * b.y() - a.y() * b.x()) / 2;
+    }
     S_.resize(0, 0); // (H^-1)_FF, computed when greedy rounding needs it
     springs_.prepare(H_, fixed_, [this](const Eigen::VectorXd& e) { return solver_.solve_leading(e); });
   }
@@ -1532,17 +1594,17 @@ private:
         for(int a = 0; a <= m; ++a) cur += S_.col(set[a]) * lambda[a];
       }
     }
-    separate_fixed_corners(c, yF);
+    separate_fixed_corners(c, yF, s);
     return solve_fixed(c, s);
   }
 
   // Rounding choices that put fixed corners (cones) where no fold-free map can
   // reach them are undone (see internal/fixed_corners.h).
-  void separate_fixed_corners(Eigen::VectorXd& c, const Eigen::VectorXd& yF) const
+  void separate_fixed_corners(Eigen::VectorXd& c, const Eigen::VectorXd& yF, double s) const
   {
     std::vector<int> quarter(std::size_t(M_->nv), 0);
     for(std::size_t i = 0; i < singularities_.size(); ++i) quarter[std::size_t(singular_index_[i])] = singularities_[i].quarter_index;
-    const internal::Fixed_corner_checks checks(*M_, L_, forms_, vertex_of_unknown_, fixed_, quarter, yF);
+    const internal::Fixed_corner_checks checks(*M_, L_, forms_, vertex_of_unknown_, fixed_, quarter, yF, s);
     checks.separate(c);
   }
 
@@ -1804,11 +1866,24 @@ private:
 ///     \cgalParamType{`double`, positive and finite}
 ///     \cgalParamDefault{unused: the density is used}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::quad_count}
+///     \cgalParamDescription{the number of unit cells the first pass's map is to cover: the density is
+///                           chosen so (see `Seamless_parameterizer::density_for_quad_count()`), and
+///                           the quad mesh of the integer-grid map has about as many faces}
+///     \cgalParamType{`std::size_t`, positive}
+///     \cgalParamDefault{unused: the density is used}
+///     \cgalParamExtra{takes precedence over the density and the target edge length}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::rounding}
 ///     \cgalParamDescription{how the gaps (and the cone positions with integer singularities) are
 ///                           made integral}
 ///     \cgalParamType{`Rounding`}
-///     \cgalParamDefault{`Rounding::direct`}
+///     \cgalParamDefault{`Rounding::greedy` with `Quad_cover::parameters::integer_singularities(true)`
+///                      (each cone then follows the gaps and cones rounded before it, so that close
+///                      cones keep their offsets), else `Rounding::direct`}
+///     \cgalParamExtra{greedy rounding of more than 2,000 integer unknowns is done directly (its work
+///                     grows with their cube and its memory with their square);
+///                     `Parameterization_report::rounding` tells which was done}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::stiffening_rounds}
 ///     \cgalParamDescription{the rounds of stiffening against fold-overs: after a solve, the flipped

@@ -14,6 +14,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <array>
+#include <cstddef>
 
 namespace CGAL {
 namespace Quad_cover {
@@ -28,6 +29,7 @@ enum face_rotation_map_t { face_rotation_map };
 enum edge_weight_map_t { edge_weight_map };
 enum density_t { density };
 enum target_edge_length_t { target_edge_length };
+enum quad_count_t { quad_count };
 enum rounding_t { rounding };
 enum integer_singularities_t { integer_singularities };
 enum linear_solver_t { linear_solver };
@@ -149,6 +151,14 @@ inline Option<double, internal_np::density_t> density(double s)
 /// Target quad edge length `h` in model units, the same as `density(1 / h)` for unit frames.
 inline Option<double, internal_np::target_edge_length_t> target_edge_length(double h)
 { return Option<double, internal_np::target_edge_length_t>(h); }
+
+/// \ingroup PkgQuadCoverNamedParameters
+/// The number of cells asked for: the density is chosen so that the first pass's map covers `n`
+/// unit cells of the `(u, v)` plane, which `extract_quad_mesh()` turns into about `n` faces (the
+/// way QuadriFlow and Instant Meshes are asked). It takes precedence over `density()` and
+/// `target_edge_length()`; `n` must be positive.
+inline Option<std::size_t, internal_np::quad_count_t> quad_count(std::size_t n)
+{ return Option<std::size_t, internal_np::quad_count_t>(n); }
 
 /// \ingroup PkgQuadCoverNamedParameters
 /// How gaps are made integral, a `Rounding` value (default `Rounding::direct`).

@@ -198,11 +198,24 @@ std::vector<std::pair<std::size_t, Eigen::Vector2d>> working_corners(const S& so
 ///     \cgalParamType{`double`, positive and finite}
 ///     \cgalParamDefault{unused: the density is used}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::quad_count}
+///     \cgalParamDescription{the number of unit cells the first pass's map is to cover: the density is
+///                           chosen so (see `Seamless_parameterizer::density_for_quad_count()`), and
+///                           the quad mesh of the integer-grid map has about as many faces}
+///     \cgalParamType{`std::size_t`, positive}
+///     \cgalParamDefault{unused: the density is used}
+///     \cgalParamExtra{takes precedence over the density and the target edge length}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::rounding}
 ///     \cgalParamDescription{how the gaps (and the cone positions with integer singularities) are
 ///                           made integral}
 ///     \cgalParamType{`Rounding`}
-///     \cgalParamDefault{`Rounding::direct`}
+///     \cgalParamDefault{`Rounding::greedy` with `Quad_cover::parameters::integer_singularities(true)`
+///                      (each cone then follows the gaps and cones rounded before it, so that close
+///                      cones keep their offsets), else `Rounding::direct`}
+///     \cgalParamExtra{greedy rounding of more than 2,000 integer unknowns is done directly (its work
+///                     grows with their cube and its memory with their square);
+///                     `Parameterization_report::rounding` tells which was done}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::feature_edge_map}
 ///     \cgalParamDescription{the feature edges (`detect_feature_edges()`), put on iso-lines of the map:

@@ -23,7 +23,14 @@
 //    of a face (not two cones), or of a cone and a curve vertex in its second ring, changes sign;
 //  - a fixed vertex whose fixed neighbours lie at angles its fan cannot sweep: the triangles
 //    between two of them open less than π each, and the whole fan of a cone of index k/4 opens
-//    (4 − k)·π/2 (e.g. a +1/4 cone whose two fixed neighbours are 270° apart the wrong way round).
+//    (4 − k)·π/2 (e.g. a +1/4 cone whose two fixed neighbours are 270° apart the wrong way round);
+//  - two cones within two grid cells of each other (along the surface) on one integer point, or
+//    on opposite sides of an iso-line through one of them where the first pass has them on one
+//    side: the rounded offset between them, taken along the shortest edge path, must be non-zero
+//    and keep the signs of its first-pass coordinates (or make one 0). Rounding each cone and
+//    gap on its own breaks this where cones crowd: two cones on one point leave the triangles
+//    between them no room (a fold, or a valence-2 vertex of the quad mesh), and offsets whose
+//    signs change make the map fold between the two.
 // `Fixed_corner_checks` finds these conflicts and undoes the rounding choices behind them, one to
 // four integer unknowns at a time, each moved to its other neighbouring integer.
 
@@ -36,7 +43,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <queue>
 #include <set>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -56,7 +66,7 @@ public:
   /// in the first pass (which side of an iso-line each corner is on).
   Fixed_corner_checks(const Halfedge_arrays& M, const Seamless_layout& L, const std::vector<Form>& forms,
                       const std::vector<int>& vertex_of_unknown, const std::vector<int>& integer,
-                      const std::vector<int>& quarter_index, const Eigen::VectorXd& yF)
+                      const std::vector<int>& quarter_index, const Eigen::VectorXd& yF, double density = 0)
     : M_(M), L_(L), forms_(forms), vertex_of_unknown_(vertex_of_unknown), quarter_(quarter_index), yF_(yF)
   {
     position_.assign(vertex_of_unknown.size(), -1);
@@ -75,6 +85,8 @@ public:
       add_vertex_checks(v);
       add_face_checks(v, rank);
     }
+    if(density > 0)
+      for(int v : order) add_cone_pair_checks(v, rank, 2 / density);
     known_.clear();
     checks_of_.resize(integer.size());
     for(std::size_t i = 0; i < checks_.size(); ++i)
@@ -135,7 +147,9 @@ public:
   }
 
 private:
-  enum class Kind { distinct, left_turn, spread, side, closed_fan, open_fan };
+  // pair and pair_side are distinct and side checks between two cones within two cells (kept
+  // apart from the others, which relate corners around one vertex or of one face)
+  enum class Kind { distinct, left_turn, spread, side, closed_fan, open_fan, pair, pair_side };
   struct Check
   {
     Kind kind;
@@ -309,6 +323,77 @@ private:
     }
   }
 
+  bool is_cone(int v) const
+  {
+    return M_.vertex_halfedge[std::size_t(v)] >= 0 && quarter_[std::size_t(v)] % 4 != 0 &&
+           is_fixed(L_.wedge_of[std::size_t(L_.first_corner[std::size_t(v)])]);
+  }
+
+  // The cones b within `radius` of the cone a (edge paths that pass no other cone), each of
+  // higher rank than a: the offset of b from a in a's first chart, summed along the shortest path
+  // (each edge's step in the chart of its first vertex, rotated back to a's: the vertex unknowns
+  // of the path's inner vertices cancel, cone corners have none), must not be 0 and keeps the
+  // signs of its first-pass coordinates. Dijkstra from a, bounded by the radius: the work is the
+  // number of cones times the vertices within two cells of one.
+  void add_cone_pair_checks(int a, const std::vector<int>& rank, double radius)
+  {
+    if(!is_cone(a)) return;
+    std::unordered_map<int, std::pair<double, int>> reached; // vertex: (distance, halfedge from the previous vertex)
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    reached[a] = {0, -1};
+    queue.push({0, a});
+    while(!queue.empty())
+    {
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if(d > reached[v].first) continue; // reached again on a shorter path
+      if(v != a && is_cone(v))
+      {
+        if(rank[std::size_t(v)] > rank[std::size_t(a)]) add_pair(a, v, reached);
+        continue; // no path through another cone
+      }
+      const int start = M_.vertex_halfedge[std::size_t(v)];
+      int h = start;
+      do { // the halfedges into v; their opposites leave it
+        const int g = M_.opposite[h], w = M_.target[g];
+        const double dw = d + (M_.point[std::size_t(w)] - M_.point[std::size_t(v)]).norm();
+        const auto it = reached.find(w);
+        if(dw <= radius && (it == reached.end() || dw < it->second.first))
+        {
+          reached[w] = {dw, g};
+          queue.push({dw, w});
+        }
+        h = M_.opposite[M_.next[h]];
+      } while(h != start);
+    }
+  }
+
+  void add_pair(int a, int b, const std::unordered_map<int, std::pair<double, int>>& reached)
+  {
+    std::vector<int> path; // halfedges from a to b
+    for(int v = b; v != a; v = M_.source(path.back())) path.push_back(reached.at(v).second);
+    std::reverse(path.begin(), path.end());
+    Point offset;
+    Eigen::Matrix2d A = Eigen::Matrix2d::Identity(); // the first chart of the step's first vertex, to a's
+    for(int g : path)
+    {
+      // the corners of the edge's two ends in a face beside it
+      const bool border = M_.is_border(g);
+      const int hv = border ? M_.opposite[g] : M_.prev(g), hu = border ? M_.prev(M_.opposite[g]) : g;
+      for(const auto& t : relative(hv, hu)) add(offset, t.first, A * t.second);
+      A = A * rotation(-L_.wedges[std::size_t(L_.wedge_of[std::size_t(hv)])].rho) *
+          rotation(L_.wedges[std::size_t(L_.wedge_of[std::size_t(hu)])].rho);
+    }
+    add_once({Kind::pair, {offset, Point()}, {}, 0});
+    for(int k = 0; k < 2; ++k)
+    {
+      const Point d = coordinate(offset, k);
+      const double d0 = at(d, yF_)[0];
+      if(std::abs(d0) > 0.01) add_once({Kind::pair_side, {d, Point()}, {}, d0 > 0 ? 1.0 : -1.0});
+    }
+  }
+
   // A side check on the difference `d` (its first coordinate), with the sign it has in the first
   // pass; none where the first pass has it within 0.01 of 0 (a side the rounding may choose).
   void add_side(const Point& d)
@@ -390,8 +475,8 @@ private:
   bool bad(const Check& C, const Eigen::VectorXd& x) const
   {
     using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
-    if(C.kind == Kind::distinct) return at(C.p[0], x) == at(C.p[1], x);
-    if(C.kind == Kind::side) return at(C.p[0], x)[0] * C.angle < 0;
+    if(C.kind == Kind::distinct || C.kind == Kind::pair) return at(C.p[0], x) == at(C.p[1], x);
+    if(C.kind == Kind::side || C.kind == Kind::pair_side) return at(C.p[0], x)[0] * C.angle < 0;
     if(C.kind == Kind::spread) return at(C.p[0], x)[0] == at(C.p[1], x)[0] && at(C.p[1], x)[0] == at(C.p[2], x)[0];
     if(C.kind == Kind::left_turn)
     {

@@ -366,6 +366,7 @@ void report_on_input(S& sol, const Report& C, const Solver& solver)
   auto& R = sol.report.parameterization;
   const std::size_t nv = sol.vertex.size();
   R.density = std::ldexp(C.density, -sol.length_exponent); // per unit of the input
+  R.rounding = C.rounding;
   R.energy_first_pass = C.energy_first_pass;
   R.energy = C.energy;
   for(const auto& x : C.singularities)
@@ -469,7 +470,9 @@ void solve_cut_open(S& sol, const FrameMap& frames, const std::vector<double>& u
                         parameters::integer_singularities(choose_parameter(get_parameter(np, internal_np::integer_singularities), false)),
                         parameters::linear_solver(choose_parameter(get_parameter(np, internal_np::linear_solver), Linear_solver::automatic))));
   // the density per unit of the input, converted to W's normalized units
-  const double s = std::ldexp(density_of(np, std::ldexp(diagonal, sol.length_exponent)), sol.length_exponent);
+  const std::size_t quads = quad_count_of(np); // parameters::quad_count(): the density from the first pass
+  const double s = quads > 0 ? solver.density_for_quad_count(quads)
+                             : std::ldexp(density_of(np, std::ldexp(diagonal, sol.length_exponent)), sol.length_exponent);
   Untangle_extension extension;
   extension.skip_face.assign(nf, 0);
   for(std::size_t f = 0; f < nf; ++f) extension.skip_face[f] = sol.star_of_face[f] >= 0;
@@ -479,7 +482,9 @@ void solve_cut_open(S& sol, const FrameMap& frames, const std::vector<double>& u
   sol.uv.assign(num_halfedges(W), Eigen::Vector2d::Zero());
   const auto C = solver.solve(boost::make_iterator_property_map(sol.uv.begin(), him),
                               parameters::combine(parameters::density(s),
-                                                  parameters::rounding(choose_parameter(get_parameter(np, internal_np::rounding), Rounding::direct)),
+                                                  parameters::rounding(choose_parameter(get_parameter(np, internal_np::rounding),
+                                                                                       choose_parameter(get_parameter(np, internal_np::integer_singularities), false)
+                                                                                         ? Rounding::greedy : Rounding::direct)),
                                                   parameters::stiffening_rounds(choose_parameter(get_parameter(np, internal_np::stiffening_rounds), 0)),
                                                   parameters::untangle(choose_parameter(get_parameter(np, internal_np::untangle), true)),
                                                   CGAL::Named_function_parameters<const Untangle_extension*, internal_np::untangle_extension_t>(

@@ -4,7 +4,8 @@
 // Valid seed files (ASCII and binary OFF, OBJ, PLY and STL, field files) are mutated (bytes
 // flipped, inserted, deleted, repeated, tokens replaced by extreme ones, truncated) and every
 // mutant is read, read with repair and, when it reads, parameterized. Each must end in one of
-// the documented outcomes: a valid mesh (or field), or `Invalid_input`; a solve either returns
+// the documented outcomes: a valid mesh (or field) with every face its PLY or binary STL
+// header declares, or `Invalid_input`; a solve either returns
 // a map whose report is true (finite texture coordinates, Σ ind = χ per component, flips as
 // counted here with exact predicates) or throws `Invalid_input` / `Numerical_failure` leaving
 // the mesh unchanged. Anything else (another exception, a crash, a sanitizer report) fails.
@@ -42,10 +43,11 @@ struct Seed
 const char* const octa_vertices[] = {"1 0 0", "-1 0 0", "0 1 0", "0 -1 0", "0 0 1", "0 0 -1"};
 const int octa_faces[8][3] = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
 
-std::string binary_ply()
+// A binary PLY octahedron with indices of the type `index` (int or ushort).
+std::string binary_ply(const std::string& index = "int")
 {
   std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
-                  "property float z\nelement face 8\nproperty list uchar int vertex_indices\nend_header\n";
+                  "property float z\nelement face 8\nproperty list uchar " + index + " vertex_indices\nend_header\n";
   auto put = [&s](const void* p, std::size_t n) { s.append(static_cast<const char*>(p), n); }; // little endian host
   for(const char* v : octa_vertices)
   {
@@ -61,7 +63,7 @@ std::string binary_ply()
   {
     const unsigned char three = 3;
     put(&three, 1);
-    for(int i = 0; i < 3; ++i) put(&f[i], 4);
+    for(int i = 0; i < 3; ++i) put(&f[i], index == "ushort" ? 2 : 4);
   }
   return s;
 }
@@ -119,6 +121,8 @@ std::vector<Seed> seeds()
 {
   std::string v, f, obj, ply = "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\n"
                                "property float z\nelement face 8\nproperty list uchar int vertex_indices\nend_header\n";
+  const std::string ply_uchar = "ply\nformat ascii 1.0\nelement vertex 6\nproperty double x\nproperty double y\n"
+                                "property double z\nelement face 8\nproperty list uchar uchar vertex_indices\nend_header\n";
   for(const char* p : octa_vertices) v += std::string(p) + "\n";
   for(const auto& t : octa_faces) f += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
   for(const char* p : octa_vertices) obj += "v " + std::string(p) + "\n";
@@ -154,7 +158,7 @@ std::vector<Seed> seeds()
   }
   return {{"off", "OFF\n6 8 0\n" + v + f}, {"off", big.str()}, {"obj", obj}, {"ply", ply + v + f},
           {"ply", binary_ply()}, {"stl", stl}, {"off", binary_off()}, {"stl", binary_stl()},
-          {"txt", field3}, {"txt", field6}};
+          {"txt", field3}, {"txt", field6}, {"ply", binary_ply("ushort")}, {"ply", ply_uchar + v + f}};
 }
 
 // The tokens a mutation may insert: extreme numbers, keywords of the formats, separators.
@@ -309,6 +313,34 @@ bool solve_and_check(Mesh& m, Outcomes& outcomes, std::string& why)
   return true;
 }
 
+/// The faces a PLY or binary STL file declares (its first `element face N` line, the count at
+/// byte 80 of a binary STL file), or -1: a strict read that succeeds has exactly that many.
+long long declared_faces(const std::filesystem::path& file, const std::string& extension)
+{
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream all;
+  all << in.rdbuf();
+  const std::string text = all.str();
+  if(extension == "ply")
+  {
+    std::istringstream header(text.substr(0, text.find("end_header")));
+    std::string line;
+    while(std::getline(header, line))
+    {
+      std::istringstream l(line);
+      std::string element, name, rest;
+      long long n = 0;
+      if(l >> element >> name >> n && element == "element" && name == "face" && !(l >> rest)) return n;
+    }
+    return -1;
+  }
+  const std::size_t start = text.find_first_not_of(" \t\r\n\f\v");
+  if(extension == "stl" && text.size() >= 84 && (start == std::string::npos || text.compare(start, 5, "solid") != 0))
+    return (long long)(static_cast<unsigned char>(text[80])) | ((long long)(static_cast<unsigned char>(text[81])) << 8) |
+           ((long long)(static_cast<unsigned char>(text[82])) << 16) | ((long long)(static_cast<unsigned char>(text[83])) << 24);
+  return -1;
+}
+
 /// Reads one mutant every way; false with a reason when an outcome is not a documented one.
 bool run_one(const std::filesystem::path& file, const std::string& extension, Outcomes& outcomes, std::string& why)
 {
@@ -353,6 +385,12 @@ bool run_one(const std::filesystem::path& file, const std::string& extension, Ou
     ++outcomes["read"];
     if(!strict.is_valid(false) || !CGAL::is_triangle_mesh(strict))
     { why = "read_triangle_mesh gave an invalid triangle mesh"; return false; }
+    const long long declared = declared_faces(file, extension);
+    if(declared >= 0 && std::size_t(declared) != num_faces(strict))
+    {
+      why = "the read kept " + std::to_string(num_faces(strict)) + " faces of the " + std::to_string(declared) + " the header declares";
+      return false;
+    }
     if(!solve_and_check(strict, outcomes, why)) return false;
   }
   catch(const QC::Invalid_input& e)
@@ -441,7 +479,7 @@ BOOST_AUTO_TEST_CASE(mutated_files_end_in_documented_outcomes)
   std::cout << done << " mutants, outcomes:\n" << summary.str() << "slowest: mutant " << slowest_mutant << ", "
             << slowest << " s\n";
   // the seeds themselves must read and solve (else the mutants test nothing)
-  BOOST_CHECK_GE(outcomes["read"], 8u);
+  BOOST_CHECK_GE(outcomes["read"], 10u);
   BOOST_CHECK_GE(outcomes["field used"], 2u);
   BOOST_CHECK_GE(done, std::min<std::size_t>(iterations, 200));
   // no input may make the readers or the solve of an octahedron-sized mesh run away

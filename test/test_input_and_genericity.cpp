@@ -730,6 +730,157 @@ BOOST_AUTO_TEST_CASE(malformed_mesh_files_name_the_line)
 
 namespace {
 
+// The octahedron as a binary STL file declaring `declared` triangles; the first point of
+// triangle `nan_at` (if any) is at (NaN, 0, 0).
+std::string binary_stl_octahedron(std::uint32_t declared, int nan_at = -1)
+{
+  std::string s(80, '\0');
+  auto put = [&s](std::uint32_t u) { for(int k = 0; k < 4; ++k) s += char((u >> (8 * k)) & 255); };
+  auto put_float = [&put](float f) { std::uint32_t u; std::memcpy(&u, &f, 4); put(u); };
+  put(declared);
+  for(int t = 0; t < 8; ++t)
+  {
+    for(int i = 0; i < 3; ++i) put_float(0); // the normal
+    for(int k = 0; k < 3; ++k)
+    {
+      std::istringstream in(octa_vertices[octa_faces[t][k]]);
+      float x[3];
+      in >> x[0] >> x[1] >> x[2];
+      if(t == nan_at && k == 0) x[0] = std::numeric_limits<float>::quiet_NaN();
+      for(float c : x) put_float(c);
+    }
+    s += std::string(2, '\0');
+  }
+  return s;
+}
+
+// The octahedron as a PLY file (ASCII or binary little-endian) declaring `faces` faces, with
+// vertex indices of the type `index_type`.
+std::string ply_octahedron(bool ascii, int faces, const std::string& index_type)
+{
+  std::string s = std::string("ply\nformat ") + (ascii ? "ascii" : "binary_little_endian") +
+                  " 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                  std::to_string(faces) + "\nproperty list uchar " + index_type + " vertex_indices\nend_header\n";
+  const std::size_t bytes = QC::internal::PLY_type_size(index_type);
+  for(const char* v : octa_vertices)
+  {
+    if(ascii) { s += std::string(v) + "\n"; continue; }
+    std::istringstream in(v);
+    for(int i = 0; i < 3; ++i)
+    {
+      float x = 0;
+      in >> x;
+      char b[4];
+      std::memcpy(b, &x, 4);
+      s.append(b, 4);
+    }
+  }
+  for(const auto& f : octa_faces)
+  {
+    if(ascii) { s += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n"; continue; }
+    s += char(3);
+    for(int c : f)
+      for(std::size_t k = 0; k < bytes; ++k) s += char(k == 0 ? c : 0);
+  }
+  return s;
+}
+
+} // namespace
+
+// Every reader accounts for every record: STL and PLY files whose header declares fewer or more
+// faces than the file holds are refused naming both counts, never read with a face dropped.
+// PLY indices of every integer type are read; a non-finite STL coordinate is named as such, and
+// so is an isolated non-finite vertex in any format.
+BOOST_AUTO_TEST_CASE(header_counts_index_types_and_non_finite_points)
+{
+  std::string vertices, faces;
+  for(const char* v : octa_vertices) vertices += std::string(v) + "\n";
+  for(const auto& f : octa_faces)
+    faces += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+  Mesh plain, m;
+  QC::read_triangle_mesh(temporary_file("counts.off", "OFF\n6 8 0\n" + vertices + faces), plain);
+  auto message = [&](const std::string& name, const std::string& text) {
+    return error_of([&] { QC::read_triangle_mesh(temporary_file(name, text), m); });
+  };
+  auto check_message = [&](const std::string& name, const std::string& text, const std::string& expected) {
+    const std::string what = message(name, text);
+    BOOST_CHECK_MESSAGE(what.find(expected) != std::string::npos, name << ": '" << what << "' lacks '" << expected << "'");
+    BOOST_CHECK_MESSAGE(what.find('\n') == std::string::npos, name << ": not one line");
+  };
+  // binary STL: the count at byte 80 against the file's size
+  Mesh from_stl;
+  QC::read_triangle_mesh(temporary_file("octa_binary.stl", binary_stl_octahedron(8)), from_stl);
+  BOOST_CHECK_EQUAL(num_faces(from_stl), 8u);
+  BOOST_CHECK_EQUAL(num_vertices(from_stl), 6u);
+  check_message("fewer.stl", binary_stl_octahedron(7),
+                "the binary STL header declares 7 triangles (84 + 50 x 7 = 434 bytes), but the file has 484 bytes (8 triangles)");
+  check_message("more.stl", binary_stl_octahedron(9), "declares 9 triangles (84 + 50 x 9 = 534 bytes), but the file has 484 bytes");
+  check_message("nan.stl", binary_stl_octahedron(8, 2), "point 0 of triangle 2 has a non-finite coordinate (NaN)");
+  // ASCII STL: every token accounted for; a NaN coordinate is named, not taken for a topology fault
+  std::string stl = "solid octahedron\n";
+  for(const auto& f : octa_faces)
+  {
+    stl += " facet normal 0 0 0\n  outer loop\n";
+    for(int k : f) stl += "   vertex " + std::string(octa_vertices[k]) + "\n";
+    stl += "  endloop\n endfacet\n";
+  }
+  Mesh from_ascii_stl;
+  QC::read_triangle_mesh(temporary_file("octa_ascii.stl", stl + "endsolid octahedron\n"), from_ascii_stl);
+  BOOST_CHECK_EQUAL(num_faces(from_ascii_stl), 8u);
+  BOOST_CHECK_EQUAL(num_vertices(from_ascii_stl), 6u);
+  check_message("after_end.stl", stl + "endsolid octahedron\n facet normal 0 0 0\n", "line 59: expected 'solid', found 'facet'");
+  check_message("no_end.stl", stl, "the file ends before 'endsolid'");
+  std::string nan_stl = stl;
+  nan_stl.replace(nan_stl.find("vertex 0 1 0"), 12, "vertex nan 1 0");
+  check_message("nan_ascii.stl", nan_stl + "endsolid\n", "line 5: the coordinate 'nan' is not finite (NaN)");
+  // PLY, ASCII and binary: the same mesh with indices of any integer type; counts checked both ways
+  for(bool ascii : {true, false})
+  {
+    for(const char* type : {"char", "uchar", "short", "ushort", "int", "uint", "int8", "uint16", "int32"})
+    {
+      Mesh from_ply;
+      const std::string name = std::string("octa_") + type + (ascii ? "_ascii.ply" : "_binary.ply");
+      BOOST_CHECK_NO_THROW(QC::read_triangle_mesh(temporary_file(name, ply_octahedron(ascii, 8, type)), from_ply));
+      BOOST_CHECK_MESSAGE(same_mesh(plain, from_ply), name);
+    }
+    const std::string kind = ascii ? "ascii" : "binary";
+    check_message("fewer_" + kind + ".ply", ply_octahedron(ascii, 7, "int"),
+                  std::string("the header declares 7 'face' elements, but ") + (ascii ? "1 more line(s)" : "13 more byte(s)") +
+                  " follow them");
+    check_message("more_" + kind + ".ply", ply_octahedron(ascii, 9, "int"),
+                  "the file ends after 8 of the 9 'face' elements the header declares");
+    check_message("float_" + kind + ".ply", ply_octahedron(ascii, 8, "float"),
+                  "line 8: the vertex indices of 'face' are of type 'float', which is not supported");
+  }
+  // an isolated vertex (in no face) at NaN or infinity: refused, named (OFF, OBJ, PLY)
+  check_message("isolated_nan.off", "OFF\n7 8 0\n" + vertices + "nan 0 0\n" + faces, "vertex 6 of");
+  check_message("isolated_inf.off", "OFF\n7 8 0\n" + vertices + "0 inf 0\n" + faces, "(in no face) has a non-finite coordinate");
+  std::string obj = "v nan 0 0\n";
+  for(const char* v : octa_vertices) obj += "v " + std::string(v) + "\n";
+  for(const auto& f : octa_faces) obj += "f " + std::to_string(f[0] + 2) + " " + std::to_string(f[1] + 2) + " " + std::to_string(f[2] + 2) + "\n";
+  check_message("isolated_nan.obj", obj, "vertex 0 of");
+  std::string ply = ply_octahedron(true, 8, "int");
+  ply.replace(ply.find("element vertex 6"), 16, "element vertex 7");
+  ply.insert(ply.find("3 0 2 4"), "-inf 0 0\n");
+  check_message("isolated_inf.ply", ply, "vertex 6 of");
+  // paths that are no mesh files: a directory, a file whose reads fail
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(dir, m); }).find("is a directory"), std::string::npos);
+  BOOST_CHECK_NE(error_of([&] { QC::read_frame_field<K::Vector_3>(dir); }).find("the field file '" + dir + "' is a directory"),
+                 std::string::npos);
+  if(std::filesystem::exists("/proc/self/mem"))
+  {
+    const std::string mem = std::filesystem::temp_directory_path().string() + "/quad_cover_io_mem.off";
+    std::filesystem::remove(mem);
+    std::filesystem::create_symlink("/proc/self/mem", mem);
+    BOOST_CHECK_NE(error_of([&] { QC::read_triangle_mesh(mem, m); }).find("a read failed"), std::string::npos);
+    BOOST_CHECK_NE(error_of([&] { QC::read_frame_field<K::Vector_3>("/proc/self/mem"); }).find("cannot read the field file"),
+                   std::string::npos);
+  }
+}
+
+namespace {
+
 std::vector<std::vector<std::size_t>> soup(std::initializer_list<std::array<std::size_t, 3>> faces)
 {
   std::vector<std::vector<std::size_t>> out;

@@ -100,13 +100,22 @@ Frame_field_file<Vector_3> read_frame_field(std::istream& in, const std::string&
 /// \tparam Vector_3 a 3D vector type constructible from three `double` (`Kernel::Vector_3`)
 /// \param path the file; error messages name it
 /// \returns the vectors of every field line, in order
-/// \throws Invalid_input if it cannot be opened, or as the overload that reads a stream
+/// \throws Invalid_input if it cannot be opened, is a directory or a read fails, or as the
+///         overload that reads a stream
 template <class Vector_3>
 Frame_field_file<Vector_3> read_frame_field(const std::string& path)
 {
+  internal::check_input_file(path, "field");
   std::ifstream in(path);
   if(!in) throw Invalid_input("cannot open the field file '" + path + "'");
-  return read_frame_field<Vector_3>(in, path);
+  try
+  {
+    return read_frame_field<Vector_3>(in, path);
+  }
+  catch(const std::ios_base::failure& e) // a read that fails (EIO, a file that cannot be read)
+  {
+    throw Invalid_input(internal::read_failure(path, "field", e));
+  }
 }
 
 /// \ingroup PkgQuadCoverIO

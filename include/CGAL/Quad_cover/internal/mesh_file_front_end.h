@@ -10,20 +10,27 @@
 #ifndef CGAL_QUAD_COVER_INTERNAL_MESH_FILE_FRONT_END_H
 #define CGAL_QUAD_COVER_INTERNAL_MESH_FILE_FRONT_END_H
 
-// Strict readers for ASCII OFF and OBJ polygon soups, and a check of PLY headers before CGAL's
-// PLY reader sees them. Every fault is an Invalid_input "PATH, line N: what is wrong", and no
-// count declared in a file is used to allocate more than the file can hold.
+// Strict readers for OFF, OBJ, PLY and STL polygon soups (ASCII and binary). Every fault is an
+// Invalid_input "PATH, line N: what is wrong" (a byte for binary files), every record a header
+// declares must be in the file and nothing may follow them, and no count declared in a file is
+// used to allocate more than the file can hold.
 
 #include <CGAL/Quad_cover/errors.h>
 
+#include <array>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <ios>
 #include <istream>
+#include <map>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace CGAL {
@@ -57,6 +64,23 @@ inline std::uintmax_t file_size(const std::string& path)
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   const std::streamoff n = in ? std::streamoff(in.tellg()) : std::streamoff(-1);
   return n < 0 ? 0 : std::uintmax_t(n);
+}
+
+/// Refuses, before it is opened, an input file that cannot hold data: a directory. (A file that
+/// does not exist is refused when it cannot be opened; a device such as /dev/zero is read.)
+inline void check_input_file(const std::string& path, const std::string& what)
+{
+  std::error_code ec;
+  if(std::filesystem::is_directory(std::filesystem::status(path, ec)))
+    throw Invalid_input("the " + what + " file '" + path + "' is a directory, not a file");
+  if(!std::ifstream(path)) throw Invalid_input("cannot open the " + what + " file '" + path + "'");
+}
+
+/// The message for a read that failed once the file was open (an I/O error, a file such as
+/// /proc/self/mem that cannot be read as a stream).
+inline std::string read_failure(const std::string& path, const std::string& what, const std::ios_base::failure& e)
+{
+  return "cannot read the " + what + " file '" + path + "': a read failed (" + e.code().message() + ")";
 }
 
 /// A token of the file as a message shows it: at most 40 bytes, bytes that are not printable
@@ -626,35 +650,70 @@ inline void check_PLY_counts(const Text_lines& lines, const std::vector<PLY_elem
 class PLY_data
 {
 public:
-  PLY_data(const std::string& path, std::uintmax_t offset, bool ascii, bool big_endian)
-    : in_(path, std::ios::binary), ascii_(ascii), big_endian_(big_endian)
+  PLY_data(const std::string& path, std::uintmax_t offset, std::size_t header_lines, bool ascii, bool big_endian)
+    : path_(path), in_(path, std::ios::binary), ascii_(ascii), big_endian_(big_endian), header_lines_(header_lines),
+      at_(offset)
   { in_.seekg(std::streamoff(offset)); }
 
-  std::size_t line() const { return line_; }
-
-  /// Skips one value of `bytes` bytes; false at the end of the file.
-  bool skip(std::size_t bytes)
+  /// "PATH, line N: what" (ASCII) or "PATH, byte N: what" (binary), at the value read last.
+  Invalid_input error(const std::string& what) const
   {
-    if(!ascii_) return bool(in_.seekg(std::streamoff(bytes), std::ios::cur)) && in_.peek() != EOF;
-    std::string token;
-    return next_token(token);
+    return Invalid_input(path_ + (ascii_ ? ", line " + std::to_string(header_lines_ + line_) : ", byte " + std::to_string(at_)) +
+                         ": " + what);
   }
 
-  /// Reads a list length of `bytes` bytes; false at the end of the file or if it is no integer.
-  bool length(std::size_t bytes, bool is_signed, long long& n)
+  /// Reads one value of the scalar `type` (a name PLY_type_size() knows) as a number; false at
+  /// the end of the file. An integer type takes an integer token in ASCII.
+  bool value(const std::string& type, double& x)
   {
+    const bool integer = type != "float" && type != "float32" && type != "double" && type != "float64";
     if(ascii_)
     {
       std::string token;
-      return next_token(token) && parse_integer(token, n) == Integer_token::ok;
+      if(!next_token(token)) return false;
+      long long n = 0;
+      if(integer ? parse_integer(token, n) != Integer_token::ok : !parse_real(token, x))
+        throw error("'" + shown(token) + "' is not " + (integer ? "an integer (the property is of type '" : "a number (the property is of type '") +
+                    type + "')");
+      if(integer) x = double(n);
+      return true;
     }
+    const std::size_t bytes = PLY_type_size(type);
     unsigned char b[8] = {0, 0, 0, 0, 0, 0, 0, 0};
     if(!in_.read(reinterpret_cast<char*>(b), std::streamsize(bytes))) return false;
-    unsigned long long u = 0;
+    at_ += bytes;
+    std::uint64_t u = 0;
     for(std::size_t i = 0; i < bytes; ++i) u = (u << 8) | b[big_endian_ ? i : bytes - 1 - i];
-    const unsigned long long sign = 1ULL << (8 * bytes - 1);
-    n = (is_signed && (u & sign)) ? static_cast<long long>(u) - static_cast<long long>(2 * sign) : static_cast<long long>(u);
+    if(!integer)
+    {
+      if(bytes == 4) { std::uint32_t w = std::uint32_t(u); float f; std::memcpy(&f, &w, 4); x = f; }
+      else std::memcpy(&x, &u, 8);
+      return true;
+    }
+    const bool is_signed = type == "char" || type == "int8" || type == "short" || type == "int16" || type == "int" || type == "int32";
+    const std::uint64_t sign = std::uint64_t(1) << (8 * bytes - 1);
+    x = (is_signed && (u & sign)) ? -double(2 * sign - u) : double(u);
     return true;
+  }
+
+  /// Whether anything (but white space, in ASCII) follows the values read; `amount` receives
+  /// the number of lines (ASCII) or bytes (binary) that hold it.
+  bool more(std::uintmax_t& amount)
+  {
+    amount = 0;
+    if(!ascii_)
+    {
+      while(in_.get() != EOF) ++amount;
+      return amount > 0;
+    }
+    bool content = false;
+    int c;
+    while((c = in_.get()) != EOF)
+    {
+      if(!std::isspace(c) && !content) { content = true; ++amount; }
+      if(c == '\n') content = false;
+    }
+    return amount > 0;
   }
 
 private:
@@ -670,45 +729,28 @@ private:
     return !token.empty();
   }
 
+  std::string path_;
   std::ifstream in_;
   bool ascii_, big_endian_;
-  std::size_t line_ = 1;
+  std::size_t header_lines_, line_ = 1;
+  std::uintmax_t at_;
 };
 
-/// Checks the length of every list whose length type is wider than one byte (CGAL allocates a
-/// list's entries from its length before it reads them): a length must be non-negative and fit
-/// in the file. Stops at the end of the file, whose faults CGAL's reader reports.
-inline void check_PLY_list_lengths(const std::string& path, const std::vector<PLY_element>& elements,
-                                   std::size_t header_lines, std::uintmax_t offset, bool ascii,
-                                   bool big_endian, std::uintmax_t bytes)
+/// A PLY header, checked (check_PLY_header()).
+struct PLY_header
 {
-  std::size_t last = 0; // the elements after the last one with a wide list need no scan
-  for(std::size_t e = 0; e < elements.size(); ++e)
-    for(const PLY_property& p : elements[e].properties)
-      if(p.length_bytes > 1) last = e + 1;
-  PLY_data data(path, offset, ascii, big_endian);
-  for(std::size_t e = 0; e < last; ++e)
-    for(std::uintmax_t r = 0; r < elements[e].count; ++r)
-      for(const PLY_property& p : elements[e].properties)
-      {
-        if(p.length_bytes == 0) { if(!data.skip(p.value_bytes)) return; continue; }
-        long long n = 0;
-        if(!data.length(p.length_bytes, p.signed_length, n)) return;
-        if(n < 0 || std::uintmax_t(n) > bytes / (ascii ? 2 : p.value_bytes))
-          throw Invalid_input(path + (ascii ? ", line " + std::to_string(header_lines + data.line()) : std::string()) +
-                              ": " + elements[e].name + " " + std::to_string(r) + " has a list length of " + std::to_string(n) +
-                              ", negative or more than the file (" + std::to_string(bytes) + " bytes) can hold");
-        for(long long i = 0; i < n; ++i)
-          if(!data.skip(p.value_bytes)) return;
-      }
-}
+  std::vector<PLY_element> elements;
+  bool ascii = true, big_endian = false;
+  std::uintmax_t offset = 0;    // of the data
+  std::size_t lines = 0;        // of the header
+};
 
 /// Checks a PLY header line by line (CGAL 5.5's PLY reader crashes on a property before any
 /// element and on unknown keywords): `ply`, `format ascii|binary_little_endian|binary_big_endian
 /// 1.0`, then `element NAME COUNT`, `property ...`, `comment ...` and `obj_info ...` lines up to
 /// `end_header`, and the declared counts against the size of the file.
 /// \throws Invalid_input naming the line of the first fault.
-inline void check_PLY_header(const std::string& path)
+inline PLY_header check_PLY_header(const std::string& path)
 {
   Text_lines lines(path, false);
   if(!lines.next_line() || lines.tokens().size() != 1 || lines.tokens()[0] != "ply")
@@ -717,8 +759,10 @@ inline void check_PLY_header(const std::string& path)
      (lines.tokens()[1] != "ascii" && lines.tokens()[1] != "binary_little_endian" &&
       lines.tokens()[1] != "binary_big_endian") || lines.tokens()[2] != "1.0")
     throw lines.error_at(2, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
-  const bool ascii = lines.tokens()[1] == "ascii", big_endian = lines.tokens()[1] == "binary_big_endian";
-  std::vector<PLY_element> elements;
+  PLY_header header;
+  header.ascii = lines.tokens()[1] == "ascii";
+  header.big_endian = lines.tokens()[1] == "binary_big_endian";
+  std::vector<PLY_element>& elements = header.elements;
   for(;;)
   {
     if(!lines.next_line()) throw lines.error("the file ends before 'end_header'");
@@ -737,16 +781,299 @@ inline void check_PLY_header(const std::string& path)
     else if(keyword == "property")
     {
       if(elements.empty()) throw lines.error("property before any element");
-      add_PLY_property(lines, ascii, elements.back());
+      add_PLY_property(lines, header.ascii, elements.back());
     }
     else
       throw lines.error("'" + shown(keyword) + "' is not a PLY header line (element, property, comment, obj_info or "
                         "end_header)");
   }
   check_PLY_property_types(lines, elements);
-  const std::uintmax_t bytes = file_size(path), header = lines.offset();
-  check_PLY_counts(lines, elements, bytes > header ? bytes - header : 0);
-  check_PLY_list_lengths(path, elements, lines.number(), header, ascii, big_endian, bytes);
+  const std::uintmax_t bytes = file_size(path);
+  header.offset = lines.offset();
+  header.lines = lines.number();
+  check_PLY_counts(lines, elements, bytes > header.offset ? bytes - header.offset : 0);
+  return header;
+}
+
+/// The property of `e` named `name` (the first of the names given), or -1.
+inline int PLY_property_index(const PLY_element& e, std::initializer_list<const char*> names)
+{
+  for(const char* name : names)
+    for(std::size_t i = 0; i < e.properties.size(); ++i)
+      if(e.properties[i].name == name) return int(i);
+  return -1;
+}
+
+/// Reads a PLY file (ASCII or binary, header checked by check_PLY_header()) into a polygon soup
+/// in the file's order: the x, y, z of the `vertex` elements and the `vertex_indices` (or
+/// `vertex_index`) lists of the `face` elements, of any integer type; other elements and
+/// properties are read and ignored. Every record the header declares must be there, and nothing
+/// may follow them.
+/// \throws Invalid_input naming the line (the byte of a binary file) of the first fault.
+template <class Point>
+void read_PLY_soup(const std::string& path, std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
+{
+  const PLY_header header = check_PLY_header(path);
+  const std::uintmax_t bytes = file_size(path);
+  PLY_data data(path, header.offset, header.lines, header.ascii, header.big_endian);
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t>> faces;
+  const PLY_element* last = nullptr;
+  for(const PLY_element& e : header.elements)
+  {
+    const bool vertex = e.name == "vertex" || e.name == "vertices", face = e.name == "face" || e.name == "faces";
+    const int x = PLY_property_index(e, {"x"}), y = PLY_property_index(e, {"y"}), z = PLY_property_index(e, {"z"});
+    const int indices = PLY_property_index(e, {"vertex_indices", "vertex_index"});
+    if(vertex && (x < 0 || y < 0 || z < 0))
+      throw Invalid_input(path + ", line " + std::to_string(e.line) + ": the '" + shown(e.name) + "' element has no x, y and z properties");
+    if(face && (indices < 0 || e.properties[std::size_t(indices)].length_bytes == 0))
+      throw Invalid_input(path + ", line " + std::to_string(e.line) + ": the '" + shown(e.name) +
+                          "' element has no list property vertex_indices (or vertex_index)");
+    if(face)
+    {
+      const PLY_property& p = e.properties[std::size_t(indices)];
+      if(p.type == "float" || p.type == "float32" || p.type == "double" || p.type == "float64")
+        throw Invalid_input(path + ", line " + std::to_string(p.line) + ": the vertex indices of '" + shown(e.name) +
+                            "' are of type '" + p.type + "', which is not supported (indices are of an integer type: char, "
+                            "uchar, short, ushort, int or uint)");
+    }
+    if(vertex) pts.reserve(std::size_t(e.count));
+    if(face) faces.reserve(std::size_t(e.count));
+    for(std::uintmax_t r = 0; r < e.count; ++r)
+    {
+      double c[3] = {0, 0, 0};
+      std::vector<std::size_t> corners;
+      for(std::size_t k = 0; k < e.properties.size(); ++k)
+      {
+        const PLY_property& p = e.properties[k];
+        auto ends = [&] {
+          return data.error("the file ends after " + std::to_string(r) + " of the " + std::to_string(e.count) + " '" +
+                            shown(e.name) + "' elements the header declares");
+        };
+        double v = 0;
+        if(p.length_bytes == 0)
+        {
+          if(!data.value(p.type, v)) throw ends();
+          if(vertex && int(k) == x) c[0] = v;
+          if(vertex && int(k) == y) c[1] = v;
+          if(vertex && int(k) == z) c[2] = v;
+          continue;
+        }
+        // a list: its length (checked against the file before the entries are allocated), then the entries
+        const std::string length_type = p.length_bytes == 1 ? (p.signed_length ? "char" : "uchar")
+                                      : p.length_bytes == 2 ? (p.signed_length ? "short" : "ushort")
+                                                            : (p.signed_length ? "int" : "uint");
+        if(!data.value(length_type, v)) throw ends();
+        if(v < 0 || v > double(bytes / (header.ascii ? 2 : p.value_bytes)))
+          throw data.error(e.name + " " + std::to_string(r) + " has a list length of " + std::to_string((long long)v) +
+                           ", negative or more than the file (" + std::to_string(bytes) + " bytes) can hold");
+        const bool kept = face && int(k) == indices;
+        const std::size_t n = std::size_t(v);
+        if(kept) corners.reserve(n);
+        for(std::size_t i = 0; i < n; ++i)
+        {
+          if(!data.value(p.type, v)) throw ends();
+          if(!kept) continue;
+          if(v < 0) throw data.error("face " + std::to_string(r) + ": vertex index " + std::to_string((long long)v) + " out of range");
+          corners.push_back(std::size_t(v));
+        }
+      }
+      if(vertex) pts.push_back(Point(c[0], c[1], c[2]));
+      if(face) faces.push_back(std::move(corners));
+    }
+    if(e.count > 0) last = &e;
+  }
+  std::uintmax_t more = 0;
+  if(data.more(more))
+    throw data.error(last ? "the header declares " + std::to_string(last->count) + " '" + shown(last->name) + "' elements, but " +
+                              std::to_string(more) + (header.ascii ? " more line(s)" : " more byte(s)") +
+                              " follow them: more records than the header declares"
+                          : "data after a header that declares no records");
+  points = std::move(pts);
+  polygons = std::move(faces);
+}
+
+// ------------------------------------------------------------------------------------------
+// STL
+
+/// The points of an STL file, merged when their coordinates are equal (as CGAL's STL reader
+/// does), numbered in the order of their first appearance.
+template <class Point>
+class STL_points
+{
+public:
+  explicit STL_points(std::vector<Point>& points) : points_(points) {}
+  std::size_t index(double x, double y, double z)
+  {
+    const std::array<double, 3> key{{x + 0.0, y + 0.0, z + 0.0}}; // -0 and 0 are one point
+    const auto it = index_.emplace(key, points_.size());
+    if(it.second) points_.push_back(Point(x, y, z));
+    return it.first->second;
+  }
+
+private:
+  std::vector<Point>& points_;
+  std::map<std::array<double, 3>, std::size_t> index_;
+};
+
+/// Reads a binary STL file: an 80-byte header, a little-endian uint32 count of triangles, and
+/// 50 bytes per triangle (a normal, three points as float32, a 2-byte attribute). The file's
+/// size must be that of the count.
+template <class Point>
+void read_binary_STL(const std::string& path, std::uintmax_t bytes, std::vector<Point>& points,
+                     std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[84];
+  in.read(reinterpret_cast<char*>(head), 84);
+  const std::uintmax_t count = std::uintmax_t(head[80]) | (std::uintmax_t(head[81]) << 8) | (std::uintmax_t(head[82]) << 16) |
+                               (std::uintmax_t(head[83]) << 24);
+  if(bytes != 84 + 50 * count)
+    throw Invalid_input(path + ": the binary STL header declares " + std::to_string(count) + " triangles (84 + 50 x " +
+                        std::to_string(count) + " = " + std::to_string(84 + 50 * count) + " bytes), but the file has " +
+                        std::to_string(bytes) + " bytes" +
+                        (bytes >= 84 && (bytes - 84) % 50 == 0 ? " (" + std::to_string((bytes - 84) / 50) + " triangles)" : std::string()));
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t>> faces;
+  faces.reserve(std::size_t(count));
+  STL_points<Point> merged(pts);
+  for(std::uintmax_t t = 0; t < count; ++t)
+  {
+    unsigned char b[50];
+    if(!in.read(reinterpret_cast<char*>(b), 50)) throw Invalid_input(path + ": the file ends in triangle " + std::to_string(t));
+    std::vector<std::size_t> face(3);
+    for(int k = 0; k < 3; ++k)
+    {
+      double x[3];
+      for(int i = 0; i < 3; ++i)
+      {
+        const unsigned char* q = b + 12 + 12 * k + 4 * i;
+        const std::uint32_t u = std::uint32_t(q[0]) | (std::uint32_t(q[1]) << 8) | (std::uint32_t(q[2]) << 16) | (std::uint32_t(q[3]) << 24);
+        float f;
+        std::memcpy(&f, &u, 4);
+        x[i] = f;
+        if(!std::isfinite(x[i]))
+          throw Invalid_input(path + ", byte " + std::to_string(84 + 50 * t + 12 + 12 * k + 4 * i) + ": point " + std::to_string(k) +
+                              " of triangle " + std::to_string(t) + " has a non-finite coordinate (" + (x[i] != x[i] ? "NaN" : "infinite") + ")");
+      }
+      face[std::size_t(k)] = merged.index(x[0], x[1], x[2]);
+    }
+    faces.push_back(std::move(face));
+  }
+  points = std::move(pts);
+  polygons = std::move(faces);
+}
+
+/// Reads an ASCII STL file: `solid [NAME]`, facets `facet normal NX NY NZ outer loop vertex X Y
+/// Z (three times) endloop endfacet`, `endsolid [NAME]`, one solid or several in a row, tokens
+/// separated by any white space; nothing else may follow.
+template <class Point>
+void read_ASCII_STL(const std::string& path, std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
+{
+  Text_lines lines(path, false);
+  std::size_t next = 0; // the next token of the current line
+  auto token = [&](const char* what) -> const std::string& {
+    while(next == lines.tokens().size())
+    {
+      if(!lines.next_line()) throw lines.error(std::string("the file ends where ") + what + " was expected");
+      next = 0;
+    }
+    return lines.tokens()[next++];
+  };
+  auto expect = [&](const char* word) {
+    const std::string& t = token(word);
+    if(t != word) throw lines.error(std::string("expected '") + word + "', found '" + shown(t) + "'");
+  };
+  auto number = [&](bool finite) {
+    const std::string& t = token("a number");
+    double x = 0;
+    if(!parse_real(t, x)) throw lines.error("'" + shown(t) + "' is not a number");
+    if(finite && !std::isfinite(x))
+      throw lines.error("the coordinate '" + shown(t) + "' is not finite (" + (x != x ? "NaN" : "infinite") + ")");
+    return x;
+  };
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t>> faces;
+  STL_points<Point> merged(pts);
+  bool solid = false;
+  for(;;)
+  {
+    if(next == lines.tokens().size())
+    {
+      if(!lines.next_content_line()) break;
+      next = 0;
+    }
+    const std::string& t = lines.tokens()[next++];
+    if(!solid)
+    {
+      if(t != "solid") throw lines.error("expected 'solid', found '" + shown(t) + "'");
+      solid = true;
+      next = lines.tokens().size(); // the rest of the line is its name
+    }
+    else if(t == "endsolid")
+    {
+      solid = false;
+      next = lines.tokens().size();
+    }
+    else if(t == "facet")
+    {
+      expect("normal");
+      for(int i = 0; i < 3; ++i) number(false); // the normal is not used
+      expect("outer");
+      expect("loop");
+      std::vector<std::size_t> face(3);
+      for(std::size_t k = 0; k < 3; ++k)
+      {
+        expect("vertex");
+        const double x = number(true), y = number(true), z = number(true);
+        face[k] = merged.index(x, y, z);
+      }
+      const std::string& end = token("'endloop'");
+      if(end == "vertex") throw lines.error("a facet with more than 3 vertices (STL holds triangles)");
+      if(end != "endloop") throw lines.error("expected 'endloop', found '" + shown(end) + "'");
+      expect("endfacet");
+      faces.push_back(std::move(face));
+    }
+    else
+      throw lines.error("expected 'facet' or 'endsolid', found '" + shown(t) + "'");
+  }
+  if(solid) throw lines.error("the file ends before 'endsolid'");
+  points = std::move(pts);
+  polygons = std::move(faces);
+}
+
+/// Reads an STL file, binary or ASCII, into a polygon soup: the triangles in the file's order,
+/// points merged when their coordinates are equal. A file is binary when it does not start with
+/// `solid`, or when its size is exactly that of the triangle count at byte 80 (binary files
+/// whose header starts with `solid` exist). Non-finite coordinates are refused here: points are
+/// merged by their coordinates, which NaN cannot be.
+/// \throws Invalid_input naming the line (the byte of a binary file) of the first fault.
+template <class Point>
+void read_STL_soup(const std::string& path, std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
+{
+  const std::uintmax_t bytes = file_size(path);
+  std::ifstream in(path, std::ios::binary);
+  char head[84];
+  in.read(head, 84);
+  const std::size_t n = std::size_t(in.gcount());
+  std::size_t i = 0;
+  while(i < n && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+  const bool solid = n >= i + 5 && std::string(head + i, 5) == "solid" &&
+                     (n == i + 5 || std::isspace(static_cast<unsigned char>(head[i + 5])));
+  bool binary_size = false;
+  if(n == 84)
+  {
+    const unsigned char* c = reinterpret_cast<const unsigned char*>(head) + 80;
+    const std::uintmax_t count = std::uintmax_t(c[0]) | (std::uintmax_t(c[1]) << 8) | (std::uintmax_t(c[2]) << 16) | (std::uintmax_t(c[3]) << 24);
+    binary_size = count > 0 && bytes == 84 + 50 * count;
+  }
+  if(!solid || binary_size)
+  {
+    if(n < 84) throw Invalid_input(path + ": a binary STL file of " + std::to_string(bytes) + " bytes, less than its 84-byte header");
+    read_binary_STL(path, bytes, points, polygons);
+  }
+  else
+    read_ASCII_STL(path, points, polygons);
 }
 
 } // namespace internal

@@ -36,10 +36,13 @@ if(TARGET quad_cover)
   set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
   set(rep ${CMAKE_CURRENT_BINARY_DIR})
   function(cli_test name rc regex)
-    cmake_parse_arguments(C "" "REPORT;REPORT_REGEX;WORKDIR" "ARGS;FILES" ${ARGN})
+    cmake_parse_arguments(C "" "REPORT;REPORT_REGEX;WORKDIR" "ARGS;FILES;COPIES;UNCHANGED" ${ARGN})
     string(REPLACE ";" "|" args "${C_ARGS}") # add_test would split a ;-list into arguments
     string(REPLACE ";" "|" files "${C_FILES}")
-    set(defs -DTOOL=$<TARGET_FILE:quad_cover> "-DARGS=${args}" -DEXPECT_RC=${rc} "-DEXPECT_OUT=${regex}" "-DFILES=${files}")
+    string(REPLACE ";" "|" copies "${C_COPIES}")
+    string(REPLACE ";" "|" unchanged "${C_UNCHANGED}")
+    set(defs -DTOOL=$<TARGET_FILE:quad_cover> "-DARGS=${args}" -DEXPECT_RC=${rc} "-DEXPECT_OUT=${regex}" "-DFILES=${files}"
+        "-DCOPIES=${copies}" "-DUNCHANGED=${unchanged}")
     if(C_WORKDIR)
       list(APPEND defs -DWORKDIR=${C_WORKDIR})
     endif()
@@ -186,6 +189,39 @@ if(TARGET quad_cover)
   cli_test(unwritable_png 3 "cannot write '/nonexistent-folder/out.png'" ARGS --png /nonexistent-folder/out.png)
   cli_test(unwritable_svg 3 "cannot write '/nonexistent-folder/out.svg'" ARGS --svg /nonexistent-folder/out.svg)
   cli_test(unwritable_tessellated 3 "cannot write '/nonexistent-folder/out.obj'" ARGS --tessellated /nonexistent-folder/out.obj)
+  # Outputs never replace an input or another output (by identity: links, relative and absolute
+  # paths), never touch the caller's FILE.part, and are in the format their name says.
+  cli_test(output_is_the_mesh 2 "--quads names the mesh '.*cli_io_octa.off': an output never replaces an input"
+           ARGS ${rep}/cli_io_octa.off --quads ${rep}/cli_io_octa.off
+           COPIES ${bad}/octa.off>${rep}/cli_io_octa.off UNCHANGED ${rep}/cli_io_octa.off)
+  cli_test(output_is_the_field_file 2 "--report names the field file '.*cli_io_field.json'"
+           ARGS ${bad}/octa.off --field file:${rep}/cli_io_field.json --report ${rep}/cli_io_field.json
+           COPIES ${bad}/big1e150.txt>${rep}/cli_io_field.json UNCHANGED ${rep}/cli_io_field.json)
+  cli_test(relative_and_absolute_output 2 "--out and --quads name the same file"
+           ARGS ${bad}/octa.off --out ./cli_io_same.obj --quads ${rep}/cli_io_same.obj)
+  cli_test(callers_part_file_kept 0 "wrote .*cli_io_field.obj.*wrote .*cli_io_part.svg"
+           ARGS ${bad}/octa.off --field file:${rep}/cli_io_field.obj.part --out ${rep}/cli_io_field.obj --svg ${rep}/cli_io_part.svg
+           COPIES ${bad}/big1e150.txt>${rep}/cli_io_field.obj.part ${bad}/octa.off>${rep}/cli_io_part.svg.part
+           UNCHANGED ${rep}/cli_io_field.obj.part ${rep}/cli_io_part.svg.part FILES ${rep}/cli_io_field.obj ${rep}/cli_io_part.svg)
+  cli_test(callers_part_file_kept_on_failure 3 "is not a triangle"
+           ARGS ${data}/bamboo_pen_quads.off --out ${rep}/cli_io_fail.obj
+           COPIES ${bad}/octa.off>${rep}/cli_io_fail.obj.part UNCHANGED ${rep}/cli_io_fail.obj.part)
+  cli_test(output_extension_says_the_format 2 "--out writes OBJ: the file name must end in .obj .*not '.*cli_io.off'"
+           ARGS --out ${rep}/cli_io.off)
+  cli_test(report_extension 2 "--report writes JSON: the file name must end in .json" ARGS --report ${rep}/cli_io_report.obj)
+  cli_test(report_to_a_pipe 0 "\"input\": \"demo:sphere\",.*\"failed_checks\": \\[\\].*wrote /dev/stdout" ARGS --report /dev/stdout)
+  # Values parsed once, fully; inputs that are no files
+  cli_test(subnormal_smoothing_time 0 "field height:z:1e-310 .* 0 flipped triangles" ARGS ${bad}/octa.off --field height:z:1e-310)
+  cli_test(bad_view_component 2 "--view takes auto, x, -x, y, -y, z, -z or a non-zero direction DX,DY,DZ, not '1,0,x'"
+           ARGS --png ${rep}/never.png --view 1,0,x)
+  cli_test(mesh_is_a_directory 3 "invalid input: the mesh file '.*' is a directory, not a file" ARGS ${data})
+  cli_test(field_is_a_directory 3 "invalid input: the field file '.*' is a directory, not a file" ARGS ${bad}/octa.off --field file:${data})
+  cli_test(field_cannot_be_read 3 "invalid input: cannot read the field file '/proc/self/mem': a read failed"
+           ARGS ${bad}/octa.off --field file:/proc/self/mem)
+  # What needs a shell: empty arguments, escaped values, signals, concurrent writers, pipes
+  add_test(NAME cli_shell_checks COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_shell_checks.sh $<TARGET_FILE:quad_cover>
+           ${data}/bad/octa.off ${CMAKE_CURRENT_BINARY_DIR}/cli_shell_checks)
+  set_tests_properties(cli_shell_checks PROPERTIES TIMEOUT 300)
 endif()
 if(TARGET analyze_frame_field)
   add_test(NAME example_analyze_frame_field COMMAND analyze_frame_field)

@@ -11,12 +11,18 @@
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using UV = Mesh::Property_map<halfedge_descriptor, K::Point_2>;
 
@@ -379,6 +385,136 @@ BOOST_AUTO_TEST_CASE(output_file_policy)
   const fs::path big = dir / "big.obj";
   BOOST_CHECK_THROW(QC::write_tessellated_obj(big.string(), S.m, S.uv, QC::parameters::tessellation_level(1024)), QC::Invalid_input);
   BOOST_CHECK(!fs::exists(big) && !fs::exists(dir / "big.obj.part"));
+}
+
+namespace {
+
+// The files of `dir` whose name contains ".part" (temporaries, or the caller's own).
+std::vector<std::string> part_files(const std::filesystem::path& dir)
+{
+  std::vector<std::string> out;
+  for(const auto& e : std::filesystem::directory_iterator(dir))
+    if(e.path().filename().string().find(".part") != std::string::npos) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string contents(const std::filesystem::path& p)
+{
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+} // namespace
+
+// An output never touches a file that is not its own temporary: the caller's FILE.part stays as
+// it is (on success and on failure), two writers of one file each have their own temporary and
+// the file ends as one of them wrote it, never a mix, and a signal removes the temporaries.
+BOOST_AUTO_TEST_CASE(outputs_touch_no_other_file)
+{
+  namespace fs = std::filesystem;
+  namespace qi = QC::internal;
+  const Solved_sphere& S = extended_sphere();
+  const fs::path dir = fs::path(out_path("own_files"));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path obj = dir / "x.obj", part = dir / "x.obj.part";
+  { std::ofstream(part) << "the caller's file\n"; }
+  QC::write_obj(obj.string(), S.m, S.uv);
+  BOOST_CHECK_GT(fs::file_size(obj), 100u);
+  BOOST_CHECK_EQUAL(contents(part), "the caller's file\n");
+  BOOST_CHECK_NO_THROW(qi::check_output_path(obj.string()));
+  BOOST_CHECK_THROW(QC::write_tessellated_obj(obj.string(), S.m, S.uv, QC::parameters::tessellation_level(1024)), QC::Invalid_input);
+  BOOST_CHECK_EQUAL(contents(part), "the caller's file\n");
+  BOOST_CHECK(part_files(dir) == std::vector<std::string>{"x.obj.part"});
+
+  // two writers at once: distinct temporaries; the file is one writer's text, whole
+  const std::string a(100000, 'a'), b(200000, 'b');
+  {
+    qi::Output_file first(obj.string(), "first"), second(obj.string(), "second");
+    BOOST_CHECK_EQUAL(part_files(dir).size(), 3u); // the caller's and two temporaries
+    first.stream() << a;
+    second.stream() << b;
+    second.commit();
+    BOOST_CHECK(contents(obj) == b);
+    first.commit();
+  }
+  BOOST_CHECK(contents(obj) == a);
+  BOOST_CHECK(part_files(dir) == std::vector<std::string>{"x.obj.part"});
+  // a writer that is not committed leaves the old file and no temporary
+  {
+    qi::Output_file abandoned(obj.string(), "abandoned");
+    abandoned.stream() << b;
+  }
+  BOOST_CHECK(contents(obj) == a);
+  BOOST_CHECK(part_files(dir) == std::vector<std::string>{"x.obj.part"});
+
+  // SIGTERM or SIGINT while a file is written: the temporary is removed, the process ends by the signal
+  for(int sig : {SIGTERM, SIGINT})
+  {
+    std::cout.flush();
+    struct sigaction default_child = {}, test_child = {};
+    default_child.sa_handler = SIG_DFL;
+    ::sigaction(SIGCHLD, &default_child, &test_child); // the test framework's handler, if any, is put back below
+    const pid_t child = ::fork();
+    if(child == 0)
+    {
+      std::signal(sig, SIG_DFL);
+      qi::remove_temporaries_on_signals();
+      qi::Output_file killed((dir / "killed.obj").string(), "killed");
+      killed.stream() << b << std::flush;
+      std::raise(sig);
+      ::_exit(0); // not reached
+    }
+    int status = 0;
+    const pid_t waited = child > 0 ? ::waitpid(child, &status, 0) : -1;
+    ::sigaction(SIGCHLD, &test_child, nullptr);
+    BOOST_REQUIRE_GT(child, 0);
+    BOOST_REQUIRE_EQUAL(waited, child);
+    BOOST_CHECK(WIFSIGNALED(status) && WTERMSIG(status) == sig);
+    BOOST_CHECK(!fs::exists(dir / "killed.obj"));
+    BOOST_CHECK(part_files(dir) == std::vector<std::string>{"x.obj.part"});
+  }
+}
+
+// What a path names: an open descriptor (/dev/stdout, /proc/self/fd/N) is written in place,
+// appended to, never replaced; two paths are one file by identity, relative or absolute.
+BOOST_AUTO_TEST_CASE(output_paths_by_identity)
+{
+  namespace fs = std::filesystem;
+  namespace qi = QC::internal;
+  const fs::path dir = fs::absolute(fs::path(out_path("identity")));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  BOOST_CHECK(qi::through_open_descriptor("/dev/stdout"));
+  BOOST_CHECK(qi::through_open_descriptor("/proc/self/fd/1"));
+  BOOST_CHECK(!qi::through_open_descriptor((dir / "plain.json").string()));
+  // a regular file reached through a descriptor: appended to, the same file (inode) afterwards
+  const fs::path log = dir / "log.json";
+  { std::ofstream(log) << "before\n"; }
+  const int fd = ::open(log.c_str(), O_WRONLY | O_APPEND);
+  BOOST_REQUIRE_GE(fd, 0);
+  const auto before = qi::file_identity(log.string());
+  {
+    qi::Output_file through("/proc/self/fd/" + std::to_string(fd), "report");
+    through.stream() << "report\n";
+    through.commit();
+  }
+  ::close(fd);
+  BOOST_CHECK_EQUAL(contents(log), "before\nreport\n");
+  BOOST_CHECK_EQUAL(qi::file_identity(log.string()).inode, before.inode);
+  // one file under several names; special files are never "the same file" as another output
+  const fs::path here = fs::current_path();
+  fs::current_path(dir);
+  BOOST_CHECK(qi::same_file(qi::file_identity("./x.obj"), qi::file_identity("x.obj")));
+  BOOST_CHECK(qi::same_file(qi::file_identity("x.obj"), qi::file_identity((dir / "sub" / ".." / "x.obj").string())));
+  BOOST_CHECK(!qi::same_file(qi::file_identity("x.obj"), qi::file_identity("y.obj")));
+  fs::create_symlink("log.json", "link.json");
+  BOOST_CHECK(qi::same_file(qi::file_identity("link.json"), qi::file_identity(log.string())));
+  BOOST_CHECK(!qi::same_file(qi::file_identity("/dev/null"), qi::file_identity("/dev/null")));
+  fs::current_path(here);
 }
 
 // Genericity: a uv map of exact points (Exact_predicates_exact_constructions_kernel) gives the

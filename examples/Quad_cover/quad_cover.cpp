@@ -48,7 +48,8 @@ const char* const usage =
   "                  [--quads FILE.obj|FILE.off] [--quads-png FILE.png] [--features ANGLE|none]\n"
   "  (no arguments: the built-in sphere's OBJ, tessellated OBJ, PNG, SVG, quad mesh and report into the\n"
   "  folder quad_cover_output)\n"
-  "  MESH             OFF, OBJ, PLY or STL triangle mesh; without it the built-in sphere (--demo) is used\n"
+  "  MESH             OFF, OBJ, PLY or STL triangle mesh (ASCII or binary); without it the built-in sphere\n"
+  "                   (--demo) is used\n"
   "  --repair         repair the mesh first (duplicate points merged, degenerate, duplicate and\n"
   "                   non-triangle faces removed or divided, orientation made consistent,\n"
   "                   non-manifold elements cut apart, isolated vertices removed; counted in the\n"
@@ -65,7 +66,7 @@ const char* const usage =
   "                   longest, which is scaled to 1); default height:z, and around:z on the demo torus\n"
   "  --symmetry N     symmetry order 1, 2 or 4 (default: the field's own: 1 for height, around\n"
   "                   and geodesic, 4 for curvature, smooth and file)\n"
-  "  --report FILE    write a JSON report\n"
+  "  --report FILE    write a JSON report (FILE.json, or a pipe or device such as /dev/stdout)\n"
   "  --out FILE.obj   write the output mesh (triangles and the quads of the stars) with its texture\n"
   "                   coordinates (v, vt, f v/vt)\n"
   "  --density S      grid density: parameter units per length unit (default 50 / bbox diagonal)\n"
@@ -105,11 +106,26 @@ const char* const usage =
   "                   then more feature edges on iso-lines); none for no features; default 35\n"
   "                   with --field smooth, none with the other fields\n"
   "  --help           this text\n"
-  "  exit codes: 0 success, 2 bad usage, 3 invalid input, 4 numerical failure, 5 result written but\n"
-  "  failing a check (flipped triangles, quad star checks, seams, parts of the map left out of the quad\n"
-  "  mesh; listed on stderr and in the report)\n";
+  "  outputs: each option writes the format its file name ends in (.obj, .off for --quads, .svg, .png,\n"
+  "  .json), or into a device or pipe; no output may name an input or another output; each is written\n"
+  "  to a temporary of its own and renamed once complete (removed on SIGINT, SIGTERM, SIGHUP)\n"
+  "  exit codes: 0 success, 2 bad usage (also an empty argument, an output naming an input or another\n"
+  "  output), 3 invalid input (also a directory or an unreadable file as input), 4 numerical failure,\n"
+  "  5 result written but failing a check (flipped triangles, quad star checks, seams, parts of the map\n"
+  "  left out of the quad mesh; listed on stderr and in the report)\n";
 
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
+
+// The parts of --field, parsed once (parse_field()).
+struct Field_spec
+{
+  std::string kind;             // height, around, geodesic, curvature, smooth or file
+  QC::Axis axis = QC::Axis::z;  // of height and around
+  double time = 0;              // the smoothing time of height and geodesic
+  double weight = 0;            // the alignment weight of smooth
+  std::size_t vertex = 0;       // of geodesic
+  std::string path;             // of file
+};
 
 struct Options
 {
@@ -130,6 +146,7 @@ struct Options
   double cancel_cones = 1; // --cancel-cones, in grid cells
   int stiffening = 0;
   double features = -1; // --features: the dihedral angle of sharp edges, 0 for none, -1 for the field's default
+  Field_spec spec; // --field, parsed
 
   bool smooth_field() const { return field.substr(0, field.find(':')) == "smooth"; }
 
@@ -139,7 +156,7 @@ struct Options
   }
 };
 
-void check_distinct_outputs(const Options& o);
+void check_distinct_files(const Options& o);
 
 // Without arguments: everything for the built-in sphere, into one folder.
 void set_default_outputs(Options& o)
@@ -153,18 +170,55 @@ void set_default_outputs(Options& o)
   o.quads = o.output_folder + "/sphere_quads.obj";
 }
 
+// `v` as a one-line message shows it: control characters (and the backslash, with
+// `backslash`) escaped (\n, \xHH), cut after `limit` bytes with "...".
+std::string escaped(const std::string& v, std::size_t limit, bool backslash = true)
+{
+  static const char* hex = "0123456789abcdef";
+  std::string s;
+  for(std::size_t i = 0; i < v.size() && i < limit; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(v[i]);
+    if(c == '\n') s += "\\n";
+    else if(c < 0x20 || c == 0x7f || (backslash && c == '\\')) { s += "\\x"; s += hex[c >> 4]; s += hex[c & 15]; }
+    else s += char(c);
+  }
+  return v.size() > limit ? s + "..." : s;
+}
+
+// An argument echoed in a message: in quotes, escaped, at most 200 bytes of it.
+std::string quote(const std::string& v) { return "'" + escaped(v, 200) + "'"; }
+
+// A message of the library (which names paths as given) as one line: control characters escaped
+// (its own escapes kept), and at most about 1000 bytes (its start and its end kept).
+std::string one_line(const std::string& m)
+{
+  if(m.size() <= 1000) return escaped(m, 1000, false);
+  return escaped(m.substr(0, 600), 600, false) + " ... " + escaped(m.substr(m.size() - 300), 300, false);
+}
+
 // Whether `s` is a whole number of 1 to `max_digits` decimal digits (no sign, no space).
 bool is_whole_number(const std::string& s, std::size_t max_digits)
 {
   return !s.empty() && s.size() <= max_digits && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
+// The real number `s` if all of it is one (strtod's syntax without leading space; a subnormal
+// such as 1e-310 is a number) and it is finite.
+std::optional<double> real_number(const std::string& s)
+{
+  if(s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return std::nullopt;
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if(end != s.c_str() + s.size() || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
 // The number `s` if it is one (all of it) and >= 0: a smoothing time or an alignment weight.
 std::optional<double> non_negative_number(const std::string& s)
 {
-  std::istringstream in(s);
-  double x = -1;
-  if(!(in >> x) || !in.eof() || !std::isfinite(x) || x < 0) return std::nullopt;
+  const std::optional<double> x = real_number(s);
+  if(!x || !(*x >= 0)) return std::nullopt;
   return x;
 }
 
@@ -174,7 +228,7 @@ std::optional<double> non_negative_number(const std::string& s)
 int parse_tessellation(const std::string& v)
 {
   if(!is_whole_number(v, 4) || std::stoi(v) < 1 || std::stoi(v) > 1024)
-    throw Usage_error("--tessellation takes a number of cells from 1 to 1024, not '" + v + "'");
+    throw Usage_error("--tessellation takes a number of cells from 1 to 1024, not " + quote(v));
   return std::stoi(v);
 }
 
@@ -184,7 +238,7 @@ std::array<int, 2> parse_size(const std::string& v)
   auto number = [](const std::string& t) { return is_whole_number(t, 5) ? std::stoi(t) : 0; };
   const int w = x == std::string::npos ? 0 : number(v.substr(0, x)), h = x == std::string::npos ? 0 : number(v.substr(x + 1));
   if(w < 1 || h < 1 || w > 16384 || h > 16384)
-    throw Usage_error("--size takes WIDTHxHEIGHT in pixels, 1 to 16384 each (e.g. 800x600), not '" + v + "'");
+    throw Usage_error("--size takes WIDTHxHEIGHT in pixels, 1 to 16384 each (e.g. 800x600), not " + quote(v));
   if(double(w) * h > double(1 << 27)) // the renderer's limit, checked before the solve
     throw Usage_error("--size " + v + " has " + std::to_string(std::int64_t(w) * h) + " pixels; at most 2^27 = 134217728 (e.g. 11585x11585)");
   return {{w, h}};
@@ -204,13 +258,17 @@ void parse_view(const std::string& v, Options& o)
         o.view[std::size_t(c)] = sign;
         return;
       }
-  std::istringstream in(v);
-  char c1 = 0, c2 = 0;
-  double x = 0, y = 0, z = 0;
-  in >> x >> c1 >> y >> c2 >> z;
-  if(!in || c1 != ',' || c2 != ',' || in.peek() != EOF || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) ||
-     (x == 0 && y == 0 && z == 0))
-    throw Usage_error("--view takes auto, x, -x, y, -y, z, -z or a non-zero direction DX,DY,DZ, not '" + v + "'");
+  const std::size_t c1 = v.find(','), c2 = c1 == std::string::npos ? c1 : v.find(',', c1 + 1);
+  std::optional<double> d[3];
+  if(c2 != std::string::npos)
+  {
+    d[0] = real_number(v.substr(0, c1));
+    d[1] = real_number(v.substr(c1 + 1, c2 - c1 - 1));
+    d[2] = real_number(v.substr(c2 + 1));
+  }
+  const double x = d[0].value_or(0), y = d[1].value_or(0), z = d[2].value_or(0);
+  if(!d[0] || !d[1] || !d[2] || (x == 0 && y == 0 && z == 0))
+    throw Usage_error("--view takes auto, x, -x, y, -y, z, -z or a non-zero direction DX,DY,DZ, not " + quote(v));
   const double m = (std::max)({std::abs(x), std::abs(y), std::abs(z)}); // huge or tiny directions are fine
   o.view = {{x / m, y / m, z / m}};
 }
@@ -220,23 +278,21 @@ QC::Texture_pattern parse_texture(const std::string& v)
   if(v == "checker-grid") return QC::Texture_pattern::checker_grid;
   if(v == "checker") return QC::Texture_pattern::checker;
   if(v == "grid") return QC::Texture_pattern::grid;
-  throw Usage_error("--texture takes checker-grid, checker or grid, not '" + v + "'");
+  throw Usage_error("--texture takes checker-grid, checker or grid, not " + quote(v));
 }
 
 int parse_stiffening(const std::string& v)
 {
-  if(!is_whole_number(v, 3)) throw Usage_error("--stiffening takes a number of rounds (0 to 999), not '" + v + "'");
+  if(!is_whole_number(v, 3)) throw Usage_error("--stiffening takes a number of rounds (0 to 999), not " + quote(v));
   return std::stoi(v);
 }
 
 // --density and --edge-length
 double parse_positive(const std::string& option, const std::string& v)
 {
-  double x = 0;
-  std::size_t used = 0;
-  try { x = std::stod(v, &used); } catch(const std::exception&) { used = 0; }
-  if(used != v.size() || !(x > 0) || !std::isfinite(x)) throw Usage_error(option + " takes a positive number, not '" + v + "'");
-  return x;
+  const std::optional<double> x = real_number(v);
+  if(!x || !(*x > 0)) throw Usage_error(option + " takes a positive number, not " + quote(v));
+  return *x;
 }
 
 QC::Rounding parse_rounding(const std::string& v)
@@ -244,32 +300,28 @@ QC::Rounding parse_rounding(const std::string& v)
   if(v == "none") return QC::Rounding::none;
   if(v == "direct") return QC::Rounding::direct;
   if(v == "greedy") return QC::Rounding::greedy;
-  throw Usage_error("--rounding takes none, direct or greedy, not '" + v + "'");
+  throw Usage_error("--rounding takes none, direct or greedy, not " + quote(v));
 }
 
 double parse_features(const std::string& v)
 {
   if(v == "none") return 0;
-  double x = 0;
-  std::size_t used = 0;
-  try { x = std::stod(v, &used); } catch(const std::exception&) { used = 0; }
-  if(used != v.size() || !(x > 0 && x <= 180)) throw Usage_error("--features takes an angle in (0, 180] degrees or none, not '" + v + "'");
-  return x;
+  const std::optional<double> x = real_number(v);
+  if(!x || !(*x > 0 && *x <= 180)) throw Usage_error("--features takes an angle in (0, 180] degrees or none, not " + quote(v));
+  return *x;
 }
 
 double parse_cancel_cones(const std::string& v)
 {
   if(v == "none") return 0;
-  double x = 0;
-  std::size_t used = 0;
-  try { x = std::stod(v, &used); } catch(const std::exception&) { used = 0; }
-  if(used != v.size() || !(x >= 0 && x <= 100)) throw Usage_error("--cancel-cones takes a number of grid cells in [0, 100] or none, not '" + v + "'");
-  return x;
+  const std::optional<double> x = real_number(v);
+  if(!x || !(*x >= 0 && *x <= 100)) throw Usage_error("--cancel-cones takes a number of grid cells in [0, 100] or none, not " + quote(v));
+  return *x;
 }
 
 int parse_symmetry(const std::string& v)
 {
-  if(v != "1" && v != "2" && v != "4") throw Usage_error("--symmetry takes 1, 2 or 4, not '" + v + "'");
+  if(v != "1" && v != "2" && v != "4") throw Usage_error("--symmetry takes 1, 2 or 4, not " + quote(v));
   return std::stoi(v);
 }
 
@@ -337,12 +389,45 @@ void read_arguments(int argc, char** argv, Options& o)
       {
         if(i + 1 >= argc) throw Usage_error("option " + a + " needs a value");
         value = argv[++i];
+        if(value.empty()) throw Usage_error("option " + a + " needs a value, not an empty argument");
       }
       rule->set(o, value);
     }
-    else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
+    else if(a.empty()) throw Usage_error("an empty argument where a mesh file or an option was expected");
+    else if(a[0] == '-') throw Usage_error("unknown option " + escaped(a, 200));
     else if(o.mesh.empty()) o.mesh = a;
-    else throw Usage_error("more than one mesh given ('" + o.mesh + "', '" + a + "')");
+    else throw Usage_error("more than one mesh given (" + quote(o.mesh) + ", " + quote(a) + ")");
+  }
+}
+
+// Whether an output path names a file that is written in place or refused anyway: a device, a
+// pipe, a terminal, /dev/stdout (internal/output_file.h), or a directory. Its name need not say
+// the format.
+bool written_in_place(const std::string& path)
+{
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  return (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) || QC::internal::through_open_descriptor(path);
+}
+
+// Every output file is written in the format its option gives, and its name must say so (in any
+// case): a file name that says another format is refused rather than written.
+void check_extensions(const Options& o)
+{
+  struct Format { const char* option; const std::string* path; const char* format; std::vector<std::string> extensions; };
+  const Format formats[] = {{"--report", &o.report, "JSON", {"json"}}, {"--out", &o.out, "OBJ", {"obj"}},
+                            {"--tessellated", &o.tessellated, "OBJ", {"obj"}}, {"--svg", &o.svg, "SVG", {"svg"}},
+                            {"--png", &o.png, "PNG", {"png"}}, {"--quads", &o.quads, "OBJ or OFF", {"obj", "off"}},
+                            {"--quads-png", &o.quads_png, "PNG", {"png"}}};
+  for(const Format& f : formats)
+  {
+    if(f.path->empty() || written_in_place(*f.path)) continue;
+    const std::string ext = QC::internal::lower_case_extension(*f.path);
+    if(std::find(f.extensions.begin(), f.extensions.end(), ext) != f.extensions.end()) continue;
+    std::string names;
+    for(const std::string& e : f.extensions) names += (names.empty() ? "." : " or .") + e;
+    throw Usage_error(std::string(f.option) + " writes " + f.format + ": the file name must end in " + names +
+                      " (or name a device or pipe such as /dev/stdout), not " + quote(*f.path));
   }
 }
 
@@ -350,40 +435,50 @@ void read_arguments(int argc, char** argv, Options& o)
 void check_choices(const Options& o)
 {
   if(o.demo != "sphere" && o.demo != "torus" && o.demo != "graph")
-    throw Usage_error("--demo takes sphere, torus or graph, not '" + o.demo + "'");
+    throw Usage_error("--demo takes sphere, torus or graph, not " + quote(o.demo));
   if(o.demo_given && !o.mesh.empty()) throw Usage_error("give either a mesh or --demo, not both");
   if(o.density > 0 && o.edge_length > 0) throw Usage_error("give either --density or --edge-length, not both");
-  const std::string ext = o.quads.size() >= 4 ? o.quads.substr(o.quads.size() - 4) : "";
-  if(!o.quads.empty() && ext != ".obj" && ext != ".off" && ext != ".OBJ" && ext != ".OFF")
-    throw Usage_error("--quads writes OBJ or OFF: the file name must end in .obj or .off, not '" + o.quads + "'");
+  check_extensions(o);
   if((!o.quads.empty() || !o.quads_png.empty()) && o.rounding == QC::Rounding::none)
     throw Usage_error("--quads and --quads-png need an integer-grid map: --rounding direct or greedy, not none");
 }
 
-// --field KIND[:ARG]: the argument each kind takes, checked before the mesh is read.
-void check_field(const Options& o)
+// --field KIND[:ARG]: the argument each kind takes, parsed once, before the mesh is read.
+void parse_field(Options& o)
 {
   const auto colon = o.field.find(':');
   const std::string kind = o.field.substr(0, colon), arg = colon == std::string::npos ? "" : o.field.substr(colon + 1);
+  Field_spec& F = o.spec;
+  F.kind = kind;
   if(kind == "height" && arg.size() > 2 && arg[1] == ':') // height:AXIS:T, the smoothing time
   {
-    if(!non_negative_number(arg.substr(2)) || (arg[0] != 'x' && arg[0] != 'y' && arg[0] != 'z'))
-      throw Usage_error("--field height:AXIS:T takes x, y or z and a smoothing time T >= 0, not '" + arg + "'");
+    const std::optional<double> t = non_negative_number(arg.substr(2));
+    if(!t || (arg[0] != 'x' && arg[0] != 'y' && arg[0] != 'z'))
+      throw Usage_error("--field height:AXIS:T takes x, y or z and a smoothing time T >= 0, not " + quote(arg));
+    F.axis = QC::Axis(arg[0] - 'x');
+    F.time = *t;
   }
   else if(kind == "height" || kind == "around")
   {
-    if(arg != "x" && arg != "y" && arg != "z") throw Usage_error("--field " + kind + ": takes x, y or z, not '" + arg + "'");
+    if(arg != "x" && arg != "y" && arg != "z") throw Usage_error("--field " + kind + ": takes x, y or z, not " + quote(arg));
+    F.axis = QC::Axis(arg[0] - 'x');
   }
   else if(kind == "file")
   {
     if(arg.empty()) throw Usage_error("--field file: needs a path");
+    F.path = arg;
   }
   else if(kind == "geodesic")
   {
     const std::string vertex = arg.substr(0, arg.find(':'));
-    if(!is_whole_number(vertex, 12)) throw Usage_error("--field geodesic: takes a vertex index, not '" + arg + "'");
-    if(vertex.size() < arg.size() && !non_negative_number(arg.substr(vertex.size() + 1))) // geodesic:VERTEX:T, the smoothing time
-      throw Usage_error("--field geodesic:VERTEX:T takes a smoothing time T >= 0, not '" + arg.substr(vertex.size() + 1) + "'");
+    if(!is_whole_number(vertex, 12)) throw Usage_error("--field geodesic: takes a vertex index, not " + quote(arg));
+    F.vertex = std::size_t(std::stoull(vertex)); // at most 12 digits
+    if(vertex.size() < arg.size()) // geodesic:VERTEX:T, the smoothing time
+    {
+      const std::optional<double> t = non_negative_number(arg.substr(vertex.size() + 1));
+      if(!t) throw Usage_error("--field geodesic:VERTEX:T takes a smoothing time T >= 0, not " + quote(arg.substr(vertex.size() + 1)));
+      F.time = *t;
+    }
   }
   else if(kind == "curvature")
   {
@@ -394,13 +489,14 @@ void check_field(const Options& o)
   {
     if(colon == std::string::npos) return;
     const std::optional<double> w = non_negative_number(arg);
-    if(!w) throw Usage_error("--field smooth: the alignment weight must be a number >= 0, not '" + arg + "'");
+    if(!w) throw Usage_error("--field smooth: the alignment weight must be a number >= 0, not " + quote(arg));
     if(o.symmetry == 1 && *w > 0)
       throw Usage_error("--field smooth:W aligns with principal directions, which needs symmetry order 2 or 4");
+    F.weight = *w;
   }
   else
-    throw Usage_error("unknown field '" + o.field +
-                      "' (height:AXIS[:T], around:AXIS, geodesic:VERTEX[:T], curvature, smooth[:W], file:PATH)");
+    throw Usage_error("unknown field " + quote(o.field) +
+                      " (height:AXIS[:T], around:AXIS, geodesic:VERTEX[:T], curvature, smooth[:W], file:PATH)");
 }
 
 Options parse(int argc, char** argv)
@@ -410,8 +506,8 @@ Options parse(int argc, char** argv)
   read_arguments(argc, argv, o);
   check_choices(o);
   if(o.field.empty()) o.field = (o.mesh.empty() && o.demo == "torus") ? "around:z" : "height:z";
-  check_field(o);
-  check_distinct_outputs(o);
+  parse_field(o);
+  check_distinct_files(o);
   if(!o.quads.empty() || !o.quads_png.empty()) o.integer_singularities = true; // every cone on an integer point
   return o;
 }
@@ -425,23 +521,44 @@ void check_writable(const std::string& path)
   if(!path.empty()) QC::internal::check_output_path(path);
 }
 
-// Two outputs that name the same file (after links and "..") would overwrite each other.
-void check_distinct_outputs(const Options& o)
+// Two files of the run that are one file: an output would overwrite an input or another output.
+// Every output (with the companions of --tessellated) against every input (the mesh, the field
+// file) and every other output, by identity: the same file when it exists, else the same path
+// once made absolute, normalized and followed through links. Checked before anything is read or
+// written.
+void check_distinct_files(const Options& o)
 {
-  std::vector<std::pair<std::string, std::string>> files{{"--report", o.report}, {"--out", o.out}, {"--svg", o.svg}, {"--png", o.png},
-                                                         {"--quads", o.quads}, {"--quads-png", o.quads_png}};
+  namespace qi = QC::internal;
+  struct Named { std::string name, path; qi::File_identity id; };
+  std::vector<Named> outputs, inputs;
+  for(const auto& f : std::vector<std::pair<std::string, std::string>>{{"--report", o.report}, {"--out", o.out}, {"--svg", o.svg},
+                                                                       {"--png", o.png}, {"--quads", o.quads}, {"--quads-png", o.quads_png}})
+    if(!f.second.empty()) outputs.push_back({f.first, f.second, {}});
   if(!o.tessellated.empty())
   {
-    const auto companions = QC::internal::tessellated_companions(o.tessellated);
-    files.insert(files.end(), {{"--tessellated", o.tessellated}, {"--tessellated (its .mtl)", companions.first},
-                               {"--tessellated (its _grid.png)", companions.second}});
+    const auto companions = qi::tessellated_companions(o.tessellated);
+    outputs.push_back({"--tessellated", o.tessellated, {}});
+    outputs.push_back({"--tessellated (its .mtl)", companions.first, {}});
+    outputs.push_back({"--tessellated (its _grid.png)", companions.second, {}});
   }
-  std::error_code ec;
-  for(std::size_t i = 0; i < files.size(); ++i)
-    for(std::size_t j = i + 1; j < files.size(); ++j)
-      if(!files[i].second.empty() && !files[j].second.empty() &&
-         std::filesystem::weakly_canonical(files[i].second, ec) == std::filesystem::weakly_canonical(files[j].second, ec))
-        throw Usage_error(files[i].first + " and " + files[j].first + " name the same file '" + files[j].second + "'");
+  for(Named& f : outputs)
+  {
+    std::string target = f.path; // the file a link leads to, which is the one written
+    try { bool direct = false; target = qi::output_target(f.path, f.name, direct); }
+    catch(const QC::Invalid_input&) {} // refused with exit code 3 before anything is written
+    f.id = qi::file_identity(target);
+  }
+  if(!o.mesh.empty()) inputs.push_back({"the mesh", o.mesh, qi::file_identity(o.mesh)});
+  if(!o.spec.path.empty()) inputs.push_back({"the field file", o.spec.path, qi::file_identity(o.spec.path)});
+  for(std::size_t i = 0; i < outputs.size(); ++i)
+  {
+    for(const Named& in : inputs)
+      if(qi::same_file(outputs[i].id, in.id))
+        throw Usage_error(outputs[i].name + " names " + in.name + " " + quote(in.path) + ": an output never replaces an input");
+    for(std::size_t j = i + 1; j < outputs.size(); ++j)
+      if(qi::same_file(outputs[i].id, outputs[j].id))
+        throw Usage_error(outputs[i].name + " and " + outputs[j].name + " name the same file " + quote(outputs[j].path));
+  }
 }
 
 // Progress on stderr for the stages that take more than about a second: those on meshes of
@@ -464,9 +581,6 @@ private:
   bool on_ = false;
   std::chrono::steady_clock::time_point start_;
 };
-
-// the axis of "height:AXIS[:T]" or "around:AXIS"
-QC::Axis axis_of(const std::string& spec) { return QC::Axis(spec[spec.find(':') + 1] - 'x'); }
 
 // A JSON string: quotes, backslashes and control characters escaped; valid UTF-8 kept; a byte
 // that is not part of valid UTF-8 (a path in another encoding) becomes \u00XX, its Latin-1 reading.
@@ -929,23 +1043,15 @@ Input read_input(const Options& o, Mesh& mesh, Progress& progress)
   return input;
 }
 
-// The smoothing time T of "height:AXIS:T" or "geodesic:VERTEX:T", the number after the colon
-// found from `from` on (0 without).
-double smoothing_time_of(const std::string& spec, std::size_t from)
-{
-  const std::size_t second = spec.find(':', from);
-  return second == std::string::npos ? 0.0 : std::stod(spec.substr(second + 1));
-}
-
 // --field geodesic:VERTEX[:T]; the vertex is checked here, once the mesh is known.
-QC::Frame_field_report geodesic_field(const std::string& spec, const Mesh& mesh, Frame_map frames)
+QC::Frame_field_report geodesic_field(const Field_spec& spec, const Mesh& mesh, Frame_map frames)
 {
-  const std::size_t v = std::stoull(spec.substr(9));
+  const std::size_t v = spec.vertex;
   if(v >= num_vertices(mesh))
     throw QC::Invalid_input("--field geodesic: vertex " + std::to_string(v) + " does not exist (the mesh has " +
                             std::to_string(num_vertices(mesh)) + " vertices)");
   return QC::geodesic_polar_frame_field(mesh, Mesh::Vertex_index(static_cast<Mesh::size_type>(v)), frames,
-                                        QC::parameters::smoothing_time(smoothing_time_of(spec, 9)));
+                                        QC::parameters::smoothing_time(spec.time));
 }
 
 // --field file:PATH, one line per face: K0, or K0 K1.
@@ -970,26 +1076,26 @@ Field build_field(const Options& o, Mesh& mesh, bool follow_features = true)
   Frame_map frames = mesh.add_property_map<Mesh::Face_index, Frame>("f:frame").first;
   const auto features = mesh.add_property_map<Mesh::Edge_index, bool>("e:feature", false).first;
   std::optional<QC::Feature_report> feature_report;
-  const std::string kind = o.field.substr(0, o.field.find(':'));
+  const std::string& kind = o.spec.kind;
   if(o.feature_angle() > 0) feature_report = QC::detect_feature_edges(mesh, features, QC::parameters::feature_angle(o.feature_angle()));
   QC::Frame_field_report field;
   bool follows = false;
   const int cross_symmetry = o.symmetry != 0 ? o.symmetry : 4; // of the curvature, smooth and file fields
   if(kind == "height")
-    field = QC::height_frame_field(mesh, axis_of(o.field), frames, QC::parameters::smoothing_time(smoothing_time_of(o.field, 7)));
-  else if(kind == "around") field = QC::rotation_frame_field(mesh, axis_of(o.field), frames);
-  else if(kind == "geodesic") field = geodesic_field(o.field, mesh, frames);
+    field = QC::height_frame_field(mesh, o.spec.axis, frames, QC::parameters::smoothing_time(o.spec.time));
+  else if(kind == "around") field = QC::rotation_frame_field(mesh, o.spec.axis, frames);
+  else if(kind == "geodesic") field = geodesic_field(o.spec, mesh, frames);
   else if(kind == "curvature") field = QC::curvature_frame_field(mesh, frames, QC::parameters::symmetry_order(cross_symmetry));
   else if(kind == "smooth")
   {
-    const double w = o.field.size() > 7 ? std::stod(o.field.substr(7)) : 0.0;
+    const double w = o.spec.weight;
     const auto common = QC::parameters::combine(QC::parameters::symmetry_order(cross_symmetry), QC::parameters::alignment_weight(w),
                                                 QC::parameters::boundary_alignment(true));
     follows = follow_features && feature_report && feature_report->feature_edges > 0;
     field = follows ? QC::smoothest_frame_field(mesh, frames, QC::parameters::combine(common, QC::parameters::feature_edge_map(features)))
                     : QC::smoothest_frame_field(mesh, frames, common);
   }
-  else field = field_from_file(o.field.substr(5), mesh, frames, cross_symmetry);
+  else field = field_from_file(o.spec.path, mesh, frames, cross_symmetry);
   const int symmetry = o.symmetry != 0 ? o.symmetry : field.symmetry_order;
   return Field{frames, field, symmetry, features, feature_report, follows, std::nullopt, std::string()};
 }
@@ -1037,6 +1143,7 @@ Result parameterize(const Options& o, const Field& field, Mesh& mesh, Uv_map uv,
 // The files asked for: OBJ, tessellated OBJ, SVG of the texture domain, PNG render.
 void write_outputs(const Options& o, const Mesh& mesh, Uv_map uv, Progress& progress)
 {
+  std::cout.flush(); // an output may be /dev/stdout: what was printed comes first
   if(!o.out.empty())
   {
     progress.begin("writing " + o.out);
@@ -1074,8 +1181,7 @@ void write_quad_mesh(const std::string& path, const Mesh& q)
   QC::internal::Output_file file(path, "the quad mesh");
   std::ostream& out = file.stream();
   out.precision(17);
-  const std::string ext = path.substr(path.size() - 4);
-  const bool off = ext == ".off" || ext == ".OFF";
+  const bool off = QC::internal::lower_case_extension(path) == "off"; // OBJ otherwise (/dev/stdout)
   if(off) out << "OFF\n" << num_vertices(q) << ' ' << num_faces(q) << " 0\n";
   for(Mesh::Vertex_index v : vertices(q))
   {
@@ -1138,6 +1244,7 @@ Extraction extract_quads(const Options& o, const Mesh& mesh, Uv_map uv, Progress
     throw QC::Numerical_failure(std::string("the map is not an integer-grid map: ") + e.what());
   }
   progress.end();
+  std::cout.flush();
   if(!o.quads.empty()) write_quad_mesh(o.quads, q);
   if(!o.quads_png.empty())
   {
@@ -1221,6 +1328,7 @@ int run(const Options& o)
   const std::vector<std::string> failed = failed_checks(result, quads, o);
   if(!o.report.empty())
   {
+    std::cout.flush();
     write_report(o, input.source, field, summary, result, quads, failed, clock.stages());
     std::cout << "wrote " << o.report << "\n";
   }
@@ -1253,6 +1361,7 @@ void restart_with_reusing_allocator(char** argv)
 int main(int argc, char** argv)
 {
   restart_with_reusing_allocator(argv);
+  QC::internal::remove_temporaries_on_signals(); // no partial output left by Ctrl-C or kill
   Options o;
   try
   {
@@ -1261,22 +1370,22 @@ int main(int argc, char** argv)
   }
   catch(const Usage_error& e)
   {
-    std::cerr << "quad_cover: " << e.what() << " (quad_cover --help lists the options)\n";
+    std::cerr << "quad_cover: " << one_line(e.what()) << " (quad_cover --help lists the options)\n";
     return 2;
   }
   catch(const QC::Invalid_input& e)
   {
-    std::cerr << "quad_cover: invalid input: " << e.what() << (e.repairable() && !o.repair && !o.mesh.empty() ? " (try --repair)" : "") << "\n";
+    std::cerr << "quad_cover: invalid input: " << one_line(e.what()) << (e.repairable() && !o.repair && !o.mesh.empty() ? " (try --repair)" : "") << "\n";
     return 3;
   }
   catch(const QC::Numerical_failure& e)
   {
-    std::cerr << "quad_cover: numerical failure: " << e.what() << "\n";
+    std::cerr << "quad_cover: numerical failure: " << one_line(e.what()) << "\n";
     return 4;
   }
   catch(const std::exception& e) // anything else (out of memory, ...): reported as a failure
   {
-    std::cerr << "quad_cover: error: " << e.what() << "\n";
+    std::cerr << "quad_cover: error: " << one_line(e.what()) << "\n";
     return 4;
   }
 }

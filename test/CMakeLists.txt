@@ -124,7 +124,7 @@ if(TARGET quad_cover)
            ARGS ${bad}/octa.off --field file:${bad}/big1e150.txt --symmetry 1)
   cli_test(bad_field_count 3 "the field file has 7 lines of K0 K1 for a mesh of 8 faces" ARGS ${bad}/octa.off --field file:${bad}/fewer6.txt)
   cli_test(bad_field_endless_line 3 "/dev/zero, line 1: the line is longer than 16 MiB" ARGS ${bad}/octa.off --field file:/dev/zero)
-  cli_test(same_output 2 "--report and --out name the same file" ARGS --out ${rep}/same.obj --report ${rep}/same.obj)
+  cli_test(same_output 2 "--out and --tessellated name the same file" ARGS --out ${rep}/same.obj --tessellated ${rep}/same.obj)
   cli_test(output_is_directory 3 "cannot write '.*': it is a directory" ARGS --out ${rep})
   cli_test(density_beyond_double 3 "grid cells across the mesh; at most 1e12" ARGS --density 1e19 --svg ${rep}/never.svg)
   cli_test(tessellation_too_large 3 "tessellation level 1024 would write about [0-9]+ MiB" ARGS --tessellated ${rep}/never.obj --tessellation 1024)
@@ -198,7 +198,7 @@ if(TARGET quad_cover)
            ARGS ${bad}/octa.off --field file:${rep}/cli_io_field.json --report ${rep}/cli_io_field.json
            COPIES ${bad}/big1e150.txt>${rep}/cli_io_field.json UNCHANGED ${rep}/cli_io_field.json)
   cli_test(relative_and_absolute_output 2 "--out and --quads name the same file"
-           ARGS ${bad}/octa.off --out ./cli_io_same.obj --quads ${rep}/cli_io_same.obj)
+           ARGS ${bad}/octa.off --out ./cli_io_same.obj --quads cli_io_same.obj)
   cli_test(callers_part_file_kept 0 "wrote .*cli_io_field.obj.*wrote .*cli_io_part.svg"
            ARGS ${bad}/octa.off --field file:${rep}/cli_io_field.obj.part --out ${rep}/cli_io_field.obj --svg ${rep}/cli_io_part.svg
            COPIES ${bad}/big1e150.txt>${rep}/cli_io_field.obj.part ${bad}/octa.off>${rep}/cli_io_part.svg.part

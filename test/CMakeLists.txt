@@ -162,7 +162,9 @@ if(TARGET quad_cover)
            ARGS ${data}/skull_lowres.off --field smooth --quads ${rep}/cli_quads_skull.obj)
   cli_test(quad_count 0 "parameterization: density [0-9.]+.*quad mesh: [0-9]+ vertices, 1[3-6][0-9][0-9] faces"
            ARGS ${data}/fandisk.off --field smooth --quad-count 1500 --quads ${rep}/cli_quad_count.obj)
-  cli_test(quad_count_zero 2 "--quad-count takes a positive whole number" ARGS --quad-count 0)
+  cli_test(quads_too_many 2 "the density gives about [0-9.e+]+ quads; --quads builds at most 5000000"
+           ARGS --density 1000 --quads ${rep}/cli_quads_too_many.obj)
+  cli_test(quad_count_zero 2 "--quad-count takes a whole number from 1 to 5000000" ARGS --quad-count 0)
   cli_test(quad_count_and_density 2 "give one of --density, --edge-length and --quad-count" ARGS --quad-count 100 --density 2)
   cli_test(quads_bad_extension 2 "--quads writes OBJ or OFF" ARGS --quads ${rep}/cli_quads.ply)
   # sharp features on integer iso-lines (bamboo_pen: a CAD-like part with creases)

@@ -940,6 +940,10 @@ BOOST_AUTO_TEST_CASE(quad_count_gives_the_number_of_quads)
         Mesh q;
         const QC::Quad_mesh_extraction_report X = QC::extract_quad_mesh(m, uv, q);
         BOOST_CHECK_LE(std::abs(double(X.faces) - double(n)), 0.1 * double(n));
+        // a map of more cells than allowed is refused before the quad mesh is built
+        Mesh q2;
+        BOOST_CHECK_THROW(QC::extract_quad_mesh(m, uv, q2, QC::parameters::maximum_quad_count(n / 2)), QC::Invalid_input);
+        BOOST_CHECK(is_empty(q2));
       }
     }
   Mesh m = read_mesh("torus.off");

@@ -363,7 +363,7 @@ const Option_rule option_rules[] = {
   {"--density", true, [](Options& o, const std::string& v) { o.density = parse_positive("--density", v); }},
   {"--edge-length", true, [](Options& o, const std::string& v) { o.edge_length = parse_positive("--edge-length", v); }},
   {"--quad-count", true, [](Options& o, const std::string& v) {
-     if(!is_whole_number(v, 10) || std::stoull(v) == 0) throw Usage_error("--quad-count takes a positive whole number (at most 10 digits), not " + quote(v));
+     if(!is_whole_number(v, 7) || std::stoull(v) == 0 || std::stoull(v) > 5000000) throw Usage_error("--quad-count takes a whole number from 1 to 5000000, not " + quote(v));
      o.quad_count = std::size_t(std::stoull(v));
    }},
   {"--rounding", true, [](Options& o, const std::string& v) { o.rounding = parse_rounding(v); o.rounding_given = true; }},
@@ -1130,6 +1130,9 @@ Input_counts count_input(const Mesh& mesh)
 
 // The QuadCover solve, with the vertices of positive integral index as quad stars (but with
 // --classic).
+// The most quads --quads builds (extract_quad_mesh()'s default maximum_quad_count()).
+constexpr std::size_t max_quads = 5000000;
+
 Result parameterize(const Options& o, const Field& field, Mesh& mesh, Uv_map uv, Progress& progress)
 {
   const double density = o.edge_length > 0 ? 1 / o.edge_length : o.density; // 0: default
@@ -1147,6 +1150,16 @@ Result parameterize(const Options& o, const Field& field, Mesh& mesh, Uv_map uv,
     const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                                       CGAL::square(box.zmax() - box.zmin()));
     cell = diagonal > 0 && std::isfinite(diagonal) ? diagonal / 50 : 0; // 0: no extent, which the checks name
+  }
+  // The quad mesh has about one face per cell: (area / cell²) for unit frames, shorter ones give
+  // fewer. One far too large is refused before the solve (extract_quad_mesh() refuses the map
+  // itself if rounding blows it up).
+  if((!o.quads.empty() || !o.quads_png.empty()) && cell > 0)
+  {
+    const double cells = CGAL::Polygon_mesh_processing::area(mesh) / (cell * cell);
+    if(cells > double(max_quads))
+      throw Usage_error("the density gives about " + number(cells) + " quads; --quads builds at most " +
+                        std::to_string(max_quads) + " (about 1.6 KB each while it is built): lower --density or set --quad-count");
   }
   const auto options = QC::parameters::combine(QC::parameters::symmetry_order(field.symmetry),
                                                QC::parameters::cone_cancellation_distance(o.cancel_cones * cell),
@@ -1265,7 +1278,7 @@ Extraction extract_quads(const Options& o, const Mesh& mesh, Uv_map uv, Progress
   }
   catch(const QC::Invalid_input& e) // the solve's own map: not the user's input
   {
-    throw QC::Numerical_failure(std::string("the map is not an integer-grid map: ") + e.what());
+    throw QC::Numerical_failure(std::string("the quad mesh of the map cannot be built: ") + e.what());
   }
   progress.end();
   std::cout.flush();

@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -239,6 +240,23 @@ inline double uv_area(const Integer_grid_map& M, int f)
     h = M.next[h];
   } while(h != h0);
   return a / 2;
+}
+
+// The quad mesh has about one vertex and one face per unit cell that the map covers, and each
+// costs about 1.6 KB while it is built: a map too large (a density far too high, or a map that
+// rounding blew up) is refused before anything is allocated for it.
+inline void check_quad_mesh_size(const Integer_grid_map& M, std::size_t most)
+{
+  double cells = 0;
+  for(int f = 0; f < M.nf; ++f) cells += std::abs(uv_area(M, f));
+  if(!(cells <= double(most)))
+  {
+    std::ostringstream m;
+    m << "extract_quad_mesh(): the map covers about " << cells << " grid cells, more than the " << most
+      << " quads allowed (parameters::maximum_quad_count(); about 1.6 KB each while the quad mesh is built): "
+      << "lower the density";
+    throw Invalid_input(m.str());
+  }
 }
 
 // The counts, valences, Euler characteristic, boundary loops and quad angles of the output;
@@ -502,6 +520,12 @@ void write_extraction_maps(const PolygonMesh& pm, const NP& np, const QuadMesh& 
 ///     \cgalParamDefault{unused}
 ///     \cgalParamExtra{the coordinates follow `evaluate_uv()`: on a degenerate quad they refer to the triangle `(p, a_k, a_{k+1})`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::maximum_quad_count}
+///     \cgalParamDescription{the most quads to build: a map whose area in `(u, v)` is more unit cells
+///                           is refused before the quad mesh is allocated}
+///     \cgalParamType{`std::size_t`}
+///     \cgalParamDefault{5,000,000 (about 8 GB while it is built)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{Quad_cover::parameters::face_cover_map}
 ///     \cgalParamDescription{receives, for each face of `quad_mesh`, the faces of `pm` whose interior it meets}
 ///     \cgalParamType{a model of `WritablePropertyMap` with the faces of `QuadMesh` as key type and
@@ -513,7 +537,8 @@ void write_extraction_maps(const PolygonMesh& pm, const NP& np, const QuadMesh& 
 /// \returns the report
 /// \throws Invalid_input if `pm` is empty or has a face that is neither a triangle nor a
 ///         degenerate quad of a star, if the map is not an integer-grid map (naming the edge or
-///         the cone), or if `quad_mesh` is not empty
+///         the cone), if its area is more than `Quad_cover::parameters::maximum_quad_count` cells,
+///         or if `quad_mesh` is not empty
 template <class PolygonMesh, class UVMap, class QuadMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Quad_mesh_extraction_report extract_quad_mesh(const PolygonMesh& pm, const UVMap& uv, QuadMesh& quad_mesh,
                                               const NamedParameters& np = CGAL::parameters::default_values())
@@ -527,6 +552,8 @@ Quad_mesh_extraction_report extract_quad_mesh(const PolygonMesh& pm, const UVMap
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, pm));
   const internal::Integer_grid_map M = internal::make_integer_grid_map(pm, uv, vpm, np, 1e-6); // exact corners
+  internal::check_quad_mesh_size(M, CGAL::parameters::choose_parameter(
+                                      CGAL::parameters::get_parameter(np, internal_np::maximum_quad_count), std::size_t(5000000)));
   const internal::Grid_points P = internal::find_grid_points(M);                              // the vertices
   internal::Traced_iso_lines T;
   const internal::Quad_mesh_halfedges Q = internal::trace_quad_mesh(M, P, T);                 // the edges

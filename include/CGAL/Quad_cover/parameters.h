@@ -30,6 +30,7 @@ enum edge_weight_map_t { edge_weight_map };
 enum density_t { density };
 enum target_edge_length_t { target_edge_length };
 enum quad_count_t { quad_count };
+enum maximum_quad_count_t { maximum_quad_count };
 enum rounding_t { rounding };
 enum integer_singularities_t { integer_singularities };
 enum linear_solver_t { linear_solver };
@@ -159,6 +160,12 @@ inline Option<double, internal_np::target_edge_length_t> target_edge_length(doub
 /// `target_edge_length()`; `n` must be positive.
 inline Option<std::size_t, internal_np::quad_count_t> quad_count(std::size_t n)
 { return Option<std::size_t, internal_np::quad_count_t>(n); }
+
+/// \ingroup PkgQuadCoverNamedParameters
+/// The most quads `extract_quad_mesh()` builds (default 5,000,000): a map that covers more unit
+/// cells of the `(u, v)` plane is refused before the quad mesh is allocated.
+inline Option<std::size_t, internal_np::maximum_quad_count_t> maximum_quad_count(std::size_t n)
+{ return Option<std::size_t, internal_np::maximum_quad_count_t>(n); }
 
 /// \ingroup PkgQuadCoverNamedParameters
 /// How gaps are made integral, a `Rounding` value (default `Rounding::direct`).

@@ -1604,7 +1604,9 @@ private:
   {
     std::vector<int> quarter(std::size_t(M_->nv), 0);
     for(std::size_t i = 0; i < singularities_.size(); ++i) quarter[std::size_t(singular_index_[i])] = singularities_[i].quarter_index;
-    const internal::Fixed_corner_checks checks(*M_, L_, forms_, vertex_of_unknown_, fixed_, quarter, yF, s);
+    // the cone pair checks with integer singularities only: without them the cones sit where the
+    // gaps put them, and a repair that moves gaps for them costs more folds than it saves
+    const internal::Fixed_corner_checks checks(*M_, L_, forms_, vertex_of_unknown_, fixed_, quarter, yF, integer_singularities_ ? s : 0.0);
     checks.separate(c);
   }
 

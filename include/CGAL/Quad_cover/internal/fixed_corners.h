@@ -24,7 +24,8 @@
 //  - a fixed vertex whose fixed neighbours lie at angles its fan cannot sweep: the triangles
 //    between two of them open less than π each, and the whole fan of a cone of index k/4 opens
 //    (4 − k)·π/2 (e.g. a +1/4 cone whose two fixed neighbours are 270° apart the wrong way round);
-//  - two cones within two grid cells of each other (along the surface) on one integer point, or
+//  - (given the density, with integer singularities) two cones within two grid cells of each
+//    other (along the surface) on one integer point, or
 //    on opposite sides of an iso-line through one of them where the first pass has them on one
 //    side: the rounded offset between them, taken along the shortest edge path, must be non-zero
 //    and keep the signs of its first-pass coordinates (or make one 0). Rounding each cone and

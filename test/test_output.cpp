@@ -569,13 +569,35 @@ struct Extracted
   Mesh::Property_map<face_descriptor, std::vector<face_descriptor>> cover;
 };
 
-Extracted extract(const Mesh& m, const UV& uv)
+template <class NP>
+Extracted extract_with(const Mesh& m, const UV& uv, const NP& np)
 {
   Extracted e;
   e.location = e.q.add_property_map<vertex_descriptor, Location>("v:location").first;
   e.cover = e.q.add_property_map<face_descriptor, std::vector<face_descriptor>>("f:cover").first;
-  e.report = QC::extract_quad_mesh(m, uv, e.q, QC::parameters::combine(QC::parameters::vertex_location_map(e.location), QC::parameters::face_cover_map(e.cover)));
+  e.report = QC::extract_quad_mesh(m, uv, e.q, QC::parameters::combine(np, QC::parameters::vertex_location_map(e.location), QC::parameters::face_cover_map(e.cover)));
   return e;
+}
+
+Extracted extract(const Mesh& m, const UV& uv) { return extract_with(m, uv, QC::parameters::quad_smoothing_iterations(0)); }
+
+// The corners of m that a location's barycentric coordinates refer to: a triangle's, or on a
+// degenerate quad those of its triangle (p, a_k, a_{k+1}), p the target of its inner halfedge.
+std::vector<vertex_descriptor> location_corners(const Mesh& m, face_descriptor f)
+{
+  const halfedge_descriptor h0 = halfedge(f, m);
+  if(m.degree(f) == 3) return {source(h0, m), target(h0, m), target(next(h0, m), m)};
+  for(halfedge_descriptor h : CGAL::halfedges_around_face(h0, m))
+    if(is_border(opposite(h, m), m)) return {target(h, m), target(next(h, m), m), target(next(next(h, m), m), m)};
+  return {};
+}
+
+K::Point_3 location_point(const Mesh& m, const Location& L)
+{
+  const std::vector<vertex_descriptor> corners = location_corners(m, L.first);
+  K::Vector_3 p(0, 0, 0);
+  for(std::size_t i = 0; i < corners.size(); ++i) p = p + L.second[i] * (m.point(corners[i]) - CGAL::ORIGIN);
+  return CGAL::ORIGIN + p;
 }
 
 // A map solved with every cone on an integer point (the extraction's input).
@@ -611,21 +633,13 @@ void check_extraction(const Mesh& m, const UV& uv, const Extracted& e, long chi,
     {
       const Location& L = e.location[v];
       double sum = 0;
-      K::Vector_3 p(0, 0, 0);
-      std::vector<vertex_descriptor> corners;
-      const halfedge_descriptor h0 = halfedge(L.first, m);
-      if(m.degree(L.first) == 3) corners = {source(h0, m), target(h0, m), target(next(h0, m), m)};
-      else
-        for(halfedge_descriptor h : CGAL::halfedges_around_face(h0, m))
-          if(is_border(opposite(h, m), m)) corners = {target(h, m), target(next(h, m), m), target(next(next(h, m), m), m)};
       for(int i = 0; i < 3; ++i)
       {
         BOOST_CHECK(L.second[std::size_t(i)] >= -1e-12 && L.second[std::size_t(i)] <= 1 + 1e-12);
         sum += L.second[std::size_t(i)];
-        p = p + L.second[std::size_t(i)] * (m.point(corners[std::size_t(i)]) - CGAL::ORIGIN);
       }
       BOOST_CHECK_CLOSE_FRACTION(sum, 1.0, 1e-12);
-      off_surface += std::sqrt(CGAL::squared_distance(CGAL::ORIGIN + p, e.q.point(v))) > 1e-9;
+      off_surface += std::sqrt(CGAL::squared_distance(location_point(m, L), e.q.point(v))) > 1e-9;
       if(is_border(v, e.q) || (m.degree(L.first) == 4 && L.second[0] > 1 - 1e-9)) continue; // border point, pole
       const std::array<double, 2> x = QC::evaluate_uv(m, uv, L.first, L.second);
       off_grid += std::abs(x[0] - std::round(x[0])) > 1e-6 || std::abs(x[1] - std::round(x[1])) > 1e-6;
@@ -787,6 +801,175 @@ BOOST_AUTO_TEST_CASE(quad_mesh_is_independent_of_the_input_order)
     return p;
   };
   BOOST_CHECK(sorted_points(a.q) == sorted_points(b.q));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The smoothing of the quad mesh on the surface (quad_smoothing_iterations()).
+
+namespace {
+
+using Feature_map = Mesh::Property_map<edge_descriptor, bool>;
+
+// Whether the location lies on a feature edge or a border edge of m (on one, or at a vertex of one).
+bool on_crease(const Mesh& m, const Feature_map* features, const Location& L)
+{
+  const std::vector<vertex_descriptor> c = location_corners(m, L.first);
+  auto crease = [&](edge_descriptor e) { return is_border(e, m) || (features && (*features)[e]); };
+  for(std::size_t i = 0; i < 3; ++i)
+  {
+    if(L.second[i] >= 1 - 1e-9)
+    {
+      for(halfedge_descriptor h : CGAL::halfedges_around_target(c[i], m))
+        if(crease(edge(h, m))) return true;
+      return false;
+    }
+    if(L.second[i] > 1e-9) continue;
+    const auto h = CGAL::halfedge(c[(i + 1) % 3], c[(i + 2) % 3], m); // the side opposite corner i
+    return h.second && crease(edge(h.first, m));
+  }
+  return false;
+}
+
+// The signed corner angles of quad f about the normals of the faces of m its corners lie in.
+std::array<double, 4> signed_angles(const Mesh& m, const Extracted& e, face_descriptor f)
+{
+  std::vector<vertex_descriptor> v;
+  for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, e.q), e.q)) v.push_back(target(h, e.q));
+  K::Vector_3 n(0, 0, 0);
+  for(vertex_descriptor x : v)
+  {
+    const std::vector<vertex_descriptor> c = location_corners(m, e.location[x].first);
+    const K::Vector_3 a = CGAL::cross_product(m.point(c[1]) - m.point(c[0]), m.point(c[2]) - m.point(c[0]));
+    n = n + a / std::sqrt(a.squared_length());
+  }
+  std::array<double, 4> angle;
+  for(std::size_t k = 0; k < 4; ++k)
+  {
+    const K::Vector_3 x = e.q.point(v[(k + 1) % 4]) - e.q.point(v[k]), y = e.q.point(v[(k + 3) % 4]) - e.q.point(v[k]);
+    angle[k] = std::atan2(CGAL::cross_product(x, y) * n / std::sqrt(n.squared_length()), x * y) * 180 / CGAL_PI;
+  }
+  return angle;
+}
+
+// Smoothed against not smoothed: the same connectivity, every vertex on the surface where its
+// location says (within 1e-9 of the bounding box diagonal), no quad whose corners all turned
+// the right way has one that does not, the mean deviation from 90° lower, and every vertex that
+// was on a feature edge or a border still on one.
+void check_smoothing(const Mesh& m, const UV& uv, const Feature_map* features, int iterations, const std::string& name)
+{
+  BOOST_TEST_CONTEXT(name)
+  {
+    const Extracted a = extract(m, uv);
+    const Extracted b = features ? extract_with(m, uv, QC::parameters::combine(QC::parameters::quad_smoothing_iterations(iterations),
+                                                                             QC::parameters::feature_edge_map(*features)))
+                                 : extract_with(m, uv, QC::parameters::quad_smoothing_iterations(iterations));
+    const QC::Quad_mesh_extraction_report &ra = a.report, &rb = b.report;
+    BOOST_CHECK_EQUAL(ra.smoothing.iterations, 0);
+    BOOST_CHECK(rb.smoothing.iterations > 0 && rb.smoothing.iterations <= iterations);
+    BOOST_CHECK(CGAL::is_valid_polygon_mesh(b.q));
+    BOOST_CHECK_EQUAL(rb.vertices, ra.vertices);
+    BOOST_CHECK_EQUAL(rb.faces, ra.faces);
+    BOOST_CHECK_EQUAL(rb.quads, ra.quads);
+    BOOST_CHECK_EQUAL(rb.triangles, ra.triangles);
+    BOOST_CHECK_EQUAL(rb.euler_characteristic, ra.euler_characteristic);
+    BOOST_CHECK_EQUAL(euler_characteristic(b.q), euler_characteristic(a.q));
+    BOOST_CHECK(rb.interior_valences == ra.interior_valences);
+    BOOST_CHECK_EQUAL(rb.boundary_loops, ra.boundary_loops);
+    std::size_t other_faces = 0;
+    for(face_descriptor f : faces(a.q))
+    {
+      std::vector<vertex_descriptor> fa, fb;
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, a.q), a.q)) fa.push_back(target(h, a.q));
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, b.q), b.q)) fb.push_back(target(h, b.q));
+      other_faces += fa != fb;
+    }
+    BOOST_CHECK_EQUAL(other_faces, 0u);
+    CGAL::Bbox_3 box;
+    for(vertex_descriptor v : vertices(m)) box += m.point(v).bbox();
+    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) + CGAL::square(box.zmax() - box.zmin()));
+    std::size_t off_surface = 0, off_crease = 0, crease_vertices = 0, moved = 0;
+    for(vertex_descriptor v : vertices(b.q))
+    {
+      const Location& L = b.location[v];
+      for(double x : L.second) BOOST_CHECK(x >= -1e-12 && x <= 1 + 1e-12);
+      BOOST_CHECK_CLOSE_FRACTION(L.second[0] + L.second[1] + L.second[2], 1.0, 1e-12);
+      off_surface += std::sqrt(CGAL::squared_distance(location_point(m, L), b.q.point(v))) > 1e-9 * diagonal;
+      moved += b.q.point(v) != a.q.point(v);
+      if(!on_crease(m, features, a.location[v])) continue;
+      ++crease_vertices;
+      off_crease += !on_crease(m, features, L);
+    }
+    BOOST_CHECK_EQUAL(off_surface, 0u);
+    BOOST_CHECK_EQUAL(off_crease, 0u);
+    BOOST_CHECK_GT(moved, num_vertices(b.q) / 2);
+    std::size_t turned = 0;
+    for(face_descriptor f : faces(a.q))
+    {
+      if(a.q.degree(f) != 4) continue;
+      const std::array<double, 4> before = signed_angles(m, a, f), after = signed_angles(m, b, f);
+      if(*std::min_element(before.begin(), before.end()) > 0) turned += *std::min_element(after.begin(), after.end()) <= 0;
+    }
+    BOOST_CHECK_EQUAL(turned, 0u);
+    BOOST_CHECK_CLOSE_FRACTION(rb.smoothing.mean_quad_angle_deviation_before, ra.mean_quad_angle_deviation, 1e-9);
+    BOOST_CHECK_EQUAL(rb.smoothing.min_quad_angle_before, ra.min_quad_angle);
+    BOOST_CHECK_LT(rb.mean_quad_angle_deviation, ra.mean_quad_angle_deviation);
+    BOOST_CHECK_GE(rb.min_quad_angle, ra.min_quad_angle);
+    BOOST_CHECK_EQUAL(rb.smoothing.surface_vertices + rb.smoothing.crease_vertices + rb.smoothing.fixed_vertices, rb.vertices);
+    BOOST_CHECK_GE(rb.smoothing.crease_vertices + rb.smoothing.fixed_vertices, crease_vertices);
+    BOOST_TEST_MESSAGE(name << ": quad angles " << ra.min_quad_angle << " to " << ra.max_quad_angle << ", mean |angle - 90| "
+                            << ra.mean_quad_angle_deviation << " -> " << rb.min_quad_angle << " to " << rb.max_quad_angle << ", "
+                            << rb.mean_quad_angle_deviation << " (" << rb.smoothing.seconds << " s)");
+  }
+}
+
+} // namespace
+
+// fandisk with its sharp edges as features (on iso-lines, the smooth field along them): the
+// vertices on them slide along them.
+BOOST_AUTO_TEST_CASE(quad_mesh_smoothing_on_fandisk_keeps_the_features)
+{
+  Mesh m = read_mesh("fandisk.off");
+  Feature_map features = m.add_property_map<edge_descriptor, bool>("e:feature", false).first;
+  BOOST_REQUIRE_GT(QC::detect_feature_edges(m, features).feature_edges, 0u);
+  auto frames = frame_map(m);
+  QC::smoothest_frame_field(m, frames, QC::parameters::feature_edge_map(features));
+  UV uv = m.add_property_map<halfedge_descriptor, K::Point_2>("h:uv", K::Point_2(0, 0)).first;
+  const auto r = QC::parameterize_with_quad_stars(m, frames, uv, QC::parameters::combine(QC::parameters::integer_singularities(true),
+                                                                                        QC::parameters::feature_edge_map(features)));
+  BOOST_REQUIRE_EQUAL(r.parameterization.flipped_faces, 0u);
+  check_smoothing(m, uv, &features, 5, "fandisk");
+}
+
+// The torus of the shared data with the smooth field: a grid sheared the same way all round,
+// which the global step of the smoothing straightens; an open mesh with poles and a border.
+BOOST_AUTO_TEST_CASE(quad_mesh_smoothing_on_the_torus_and_an_open_mesh)
+{
+  {
+    Mesh m = read_mesh("torus.off");
+    auto frames = frame_map(m);
+    QC::smoothest_frame_field(m, frames);
+    const UV uv = solve_for_quads(m, frames);
+    check_smoothing(m, uv, nullptr, 5, "torus");
+    Mesh q;
+    const auto r = QC::extract_quad_mesh(m, uv, q, QC::parameters::quad_smoothing_iterations(5));
+    BOOST_CHECK_LT(r.mean_quad_angle_deviation, 0.5 * r.smoothing.mean_quad_angle_deviation_before);
+  }
+  {
+    Mesh m;
+    QC::make_sin_cos_graph(m, 8);
+    auto frames = frame_map(m);
+    QC::height_frame_field(m, QC::Axis::z, frames);
+    const UV uv = solve_for_quads(m, frames);
+    check_smoothing(m, uv, nullptr, 5, "sin cos graph");
+  }
+  Mesh m;
+  QC::make_icosphere(m, 2);
+  auto frames = frame_map(m);
+  QC::cube_projection_frame_field(m, frames);
+  const UV uv = solve_for_quads(m, frames);
+  Mesh q;
+  BOOST_CHECK_THROW(QC::extract_quad_mesh(m, uv, q, QC::parameters::quad_smoothing_iterations(-1)), QC::Invalid_input);
+  BOOST_CHECK_EQUAL(num_vertices(q), 0u);
 }
 
 // A map that is not an integer-grid map is refused, naming the edge or the cone; so is an output

@@ -16,7 +16,9 @@
 /// degenerate quad stars.
 
 #include <CGAL/Quad_cover/errors.h>
+#include <CGAL/Quad_cover/features.h>
 #include <CGAL/Quad_cover/internal/quad_mesh_assembly.h>
+#include <CGAL/Quad_cover/internal/quad_mesh_smoothing.h>
 #include <CGAL/Quad_cover/internal/setup.h>
 #include <CGAL/Quad_cover/parameters.h>
 
@@ -31,11 +33,32 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Quad_cover {
+
+/// \ingroup PkgQuadCoverParameterization
+/// What the smoothing of the quad mesh did (`parameters::quad_smoothing_iterations()`).
+struct Quad_mesh_smoothing_report
+{
+  /// the iterations run (0: no smoothing): at most `quad_smoothing_iterations()`, fewer when an
+  /// iteration moved no vertex
+  int iterations = 0;
+  std::size_t surface_vertices = 0; ///< vertices free to move on the surface
+  std::size_t crease_vertices = 0;  ///< vertices on a feature edge or a border, moved along their curve only
+  /// vertices kept in place: the poles, the corners and ends of the feature curves and of the
+  /// border, the vertices of the quad mesh's border that are not on the input's border
+  /// (next to faces of the map that were not extracted), and split vertices
+  std::size_t fixed_vertices = 0;
+  std::size_t moves = 0;            ///< vertex moves kept, over all iterations
+  double mean_quad_angle_deviation_before = 0; ///< the mean `|angle − 90°|` of the quads' corners before smoothing, in degrees
+  double min_quad_angle_before = 0; ///< the smallest corner angle of a quad before smoothing, in degrees
+  double max_quad_angle_before = 0; ///< the largest corner angle of a quad before smoothing, in degrees
+  double seconds = 0;               ///< the time of the smoothing
+};
 
 /// \ingroup PkgQuadCoverParameterization
 /// What `extract_quad_mesh()` built.
@@ -69,22 +92,14 @@ struct Quad_mesh_extraction_report
   double parameter_area = 0;        ///< the map's area in `(u, v)`: `Σ` over the faces that are not folded
   double min_quad_angle = 0;        ///< the smallest corner angle of a quad on the surface, in degrees
   double max_quad_angle = 0;        ///< the largest corner angle of a quad on the surface, in degrees
+  double mean_quad_angle_deviation = 0; ///< the mean `|angle − 90°|` of the quads' corners on the surface, in degrees
+  Quad_mesh_smoothing_report smoothing; ///< the smoothing of the vertices on the surface (after which the angles above are measured)
   double seconds = 0;               ///< the time of the extraction
   /// whether the whole map was extracted: no face left out, none dropped, no vertex split
   bool complete() const { return unextracted_faces.empty() && dropped_polygons == 0 && split_vertices == 0; }
 };
 
 namespace internal {
-
-// The point of face f at (u, v) x: the face, its barycentric coordinates in the convention of
-// evaluate_uv() (on a quad, of the triangle (p, a_k, a_{k+1}), from the bilinear map's (s, t)),
-// and the point on the surface.
-struct Surface_location
-{
-  int face = 0;
-  std::array<double, 3> b{{1, 0, 0}};
-  Vec3 point = Vec3::Zero();
-};
 
 inline std::array<double, 2> inverse_bilinear(const std::array<Uv, 4>& Q, const Uv& x)
 {
@@ -259,6 +274,7 @@ void summarize_quad_mesh(const QuadMesh& qm, const std::vector<char>& is_pole, Q
   R.euler_characteristic = long(num_vertices(qm)) - long(num_edges(qm)) + long(num_faces(qm));
   R.min_quad_angle = 360;
   R.max_quad_angle = 0;
+  double deviation = 0;
   for(auto f : faces(qm))
   {
     std::vector<q_halfedge> hs;
@@ -273,16 +289,17 @@ void summarize_quad_mesh(const QuadMesh& qm, const std::vector<char>& is_pole, Q
       ++R.quads;
       for(q_halfedge h : hs)
       {
-        const Vec3 a = to_vec3(get(vpm, source(h, qm))), b = to_vec3(get(vpm, target(h, qm))), c = to_vec3(get(vpm, target(next(h, qm), qm)));
-        const Vec3 x = a - b, y = c - b;
-        const double angle = std::atan2(x.cross(y).norm(), x.dot(y)) * 180 / CGAL_PI;
+        const double angle = quad_corner_angle(to_vec3(get(vpm, source(h, qm))), to_vec3(get(vpm, target(h, qm))),
+                                          to_vec3(get(vpm, target(next(h, qm), qm))));
         R.min_quad_angle = (std::min)(R.min_quad_angle, angle);
         R.max_quad_angle = (std::max)(R.max_quad_angle, angle);
+        deviation += std::abs(angle - 90);
       }
     }
     else ++R.other_polygons;
   }
   if(R.quads == 0) R.min_quad_angle = R.max_quad_angle = 0;
+  else R.mean_quad_angle_deviation = deviation / double(4 * R.quads);
   for(q_vertex v : vertices(qm))
   {
     if(CGAL::is_border(v, qm)) continue;
@@ -363,6 +380,7 @@ struct Quad_mesh_soup
   std::vector<std::vector<std::size_t>> polygons;
   std::vector<Surface_location> where; // per point
   std::vector<char> is_pole;           // per point
+  std::vector<int> grid_point;         // per point: its grid point
 };
 
 template <class Point>
@@ -385,6 +403,7 @@ Quad_mesh_soup<Point> quad_mesh_soup(const Integer_grid_map& M, const Grid_point
         else if(g.kind == 2) L.point = M.point[std::size_t(g.element)];
         S.where.push_back(L);
         S.is_pole.push_back(g.pole >= 0);
+        S.grid_point.push_back(Q.vertex_point[std::size_t(v)]);
         S.points.emplace_back(L.point[0], L.point[1], L.point[2]);
       }
       S.polygons.back().push_back(std::size_t(used[std::size_t(v)]));
@@ -398,6 +417,7 @@ Quad_mesh_soup<Point> quad_mesh_soup(const Integer_grid_map& M, const Grid_point
     {
       soup->where.push_back(soup->where[from]);
       soup->is_pole.push_back(soup->is_pole[from]);
+      soup->grid_point.push_back(soup->grid_point[from]);
     }
   } visitor;
   visitor.soup = &S;
@@ -405,6 +425,31 @@ Quad_mesh_soup<Point> quad_mesh_soup(const Integer_grid_map& M, const Grid_point
   CGAL::Polygon_mesh_processing::orient_polygon_soup(S.points, S.polygons, CGAL::parameters::visitor(visitor));
   R.split_vertices = S.points.size() - before;
   return S;
+}
+
+// The smoothing of the soup's points on the surface of the map (quad_mesh_smoothing.h), with
+// the feature edges of parameters::feature_edge_map() and the borders as creases.
+template <class PolygonMesh, class NP, class Point>
+void smooth_quad_mesh_soup(const PolygonMesh& pm, const NP& np, const Integer_grid_map& M, const Grid_points& P, int iterations,
+                           Quad_mesh_soup<Point>& soup, Quad_mesh_smoothing_report& R)
+{
+  Stage_clock clock;
+  const std::vector<char> feature = feature_halfedges(pm, CGAL::get_initialized_halfedge_index_map(pm, np), np);
+  const Quad_smoothing_counts C = smooth_quad_mesh(M, P, feature, soup.polygons, soup.grid_point, soup.is_pole, soup.where, iterations);
+  for(std::size_t i = 0; i < soup.points.size(); ++i)
+  {
+    const Vec3& p = soup.where[i].point;
+    soup.points[i] = Point(p[0], p[1], p[2]);
+  }
+  R.iterations = C.iterations;
+  R.surface_vertices = C.surface_vertices;
+  R.crease_vertices = C.crease_vertices;
+  R.fixed_vertices = C.fixed_vertices;
+  R.moves = C.moves;
+  R.mean_quad_angle_deviation_before = C.before.mean_deviation;
+  R.min_quad_angle_before = C.before.min;
+  R.max_quad_angle_before = C.before.max;
+  R.seconds = clock.lap();
 }
 
 // The named parameters' output maps: each vertex's face and barycentric coordinates, each face's covered faces.
@@ -469,6 +514,11 @@ void write_extraction_maps(const PolygonMesh& pm, const NP& np, const QuadMesh& 
 /// - A map with fold-overs left is extracted where it is consistent; the faces of the map that
 ///   could not be extracted are reported, and the output stays manifold (a vertex is split where
 ///   needed).
+/// - With `parameters::quad_smoothing_iterations()`, the vertices are then moved on the surface of
+///   `pm` to bring the quads' corners toward 90° (the integer points' places are the default):
+///   the connectivity stays, every vertex stays on `pm` (its place is in `vertex_location_map`),
+///   the vertices on feature edges (`feature_edge_map`) and on borders stay on their curves, and
+///   no quad is folded.
 ///
 /// \tparam PolygonMesh a model of `FaceListGraph` and `HalfedgeListGraph`
 /// \tparam UVMap a `ReadablePropertyMap` from halfedges to a 2D point (the corner of `face(h)` at `target(h)`)
@@ -507,13 +557,40 @@ void write_extraction_maps(const PolygonMesh& pm, const NP& np, const QuadMesh& 
 ///     \cgalParamType{a model of `WritablePropertyMap` with the faces of `QuadMesh` as key type and
 ///                    `std::vector<boost::graph_traits<PolygonMesh>::face_descriptor>` as value type}
 ///     \cgalParamDefault{unused}
+///     \cgalParamExtra{the faces are those of the cell of the map; the smoothing moves the vertices
+///                     by a fraction of a cell, so that a smoothed face may also meet neighbours of these}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::quad_smoothing_iterations}
+///     \cgalParamDescription{the iterations of the smoothing of the quad mesh on the surface of `pm`, which
+///                           brings the quads' corners toward 90°: each moves every vertex toward the mean
+///                           of the corners that the best-fitting squares of its quads give it, on the
+///                           surface (straight within a face, unfolded across an edge); a vertex on a
+///                           feature edge or a border moves along its curve only; poles, corners of the
+///                           curves, and the vertices of the quad mesh's border that are not on the input's
+///                           border stay. A move is halved (three times at most, then dropped) if a corner
+///                           of the vertex's faces would turn about the surface normal, or if the sum of
+///                           `|angle − 90°|` over the corners it changes would grow}
+///     \cgalParamType{`int`, `≥ 0`}
+///     \cgalParamDefault{0: the vertices stay at the integer points of the map}
+///     \cgalParamExtra{the connectivity is not changed; `vertex_location_map` gives the moved vertices'
+///                     places; a negative number is refused (`Invalid_input`); see
+///                     `Quad_mesh_extraction_report::smoothing`. Each iteration costs time linear in the
+///                     size of the quad mesh}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{Quad_cover::parameters::feature_edge_map}
+///     \cgalParamDescription{the feature edges of `pm`, which the smoothing keeps its vertices on: a vertex on
+///                           one moves along its curve only, and no other vertex crosses one}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<PolygonMesh>::edge_descriptor`
+///                    as key type and `bool` as value type}
+///     \cgalParamDefault{no feature edge (the borders are always kept)}
+///     \cgalParamExtra{the map given to `parameterize_with_quad_stars()`: the edges the stars add are not features}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \returns the report
 /// \throws Invalid_input if `pm` is empty or has a face that is neither a triangle nor a
 ///         degenerate quad of a star, if the map is not an integer-grid map (naming the edge or
-///         the cone), or if `quad_mesh` is not empty
+///         the cone), if `quad_mesh` is not empty, or for a negative `quad_smoothing_iterations`
 template <class PolygonMesh, class UVMap, class QuadMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Quad_mesh_extraction_report extract_quad_mesh(const PolygonMesh& pm, const UVMap& uv, QuadMesh& quad_mesh,
                                               const NamedParameters& np = CGAL::parameters::default_values())
@@ -526,6 +603,9 @@ Quad_mesh_extraction_report extract_quad_mesh(const PolygonMesh& pm, const UVMap
     throw Invalid_input("extract_quad_mesh(): the output quad mesh must be empty");
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, pm));
+  const int smoothing_iterations = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::quad_smoothing_iterations), 0);
+  if(smoothing_iterations < 0)
+    throw Invalid_input("extract_quad_mesh(): quad_smoothing_iterations must be 0 or more, not " + std::to_string(smoothing_iterations));
   const internal::Integer_grid_map M = internal::make_integer_grid_map(pm, uv, vpm, np, 1e-6); // exact corners
   const internal::Grid_points P = internal::find_grid_points(M);                              // the vertices
   internal::Traced_iso_lines T;
@@ -534,6 +614,7 @@ Quad_mesh_extraction_report extract_quad_mesh(const PolygonMesh& pm, const UVMap
   std::vector<std::vector<int>> polygons = internal::quad_mesh_faces(Q, R.dropped_polygons, &loops); // the faces
   const std::vector<std::pair<int, int>> cover = internal::face_covers(M, T, Q, loops, R);
   internal::Quad_mesh_soup<Point> soup = internal::quad_mesh_soup<Point>(M, P, Q, std::move(polygons), R);
+  if(smoothing_iterations > 0) internal::smooth_quad_mesh_soup(pm, np, M, P, smoothing_iterations, soup, R.smoothing);
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, quad_mesh);
   internal::write_extraction_maps(pm, np, quad_mesh, soup, cover);
   internal::summarize_quad_mesh(quad_mesh, soup.is_pole, R);

@@ -37,6 +37,7 @@ enum positive_index_stars_t { positive_index_stars };
 enum face_origin_map_t { face_origin_map };
 enum vertex_location_map_t { vertex_location_map };
 enum face_cover_map_t { face_cover_map };
+enum quad_smoothing_iterations_t { quad_smoothing_iterations };
 enum confidence_map_t { confidence_map };
 enum alignment_weight_t { alignment_weight };
 enum smoothing_time_t { smoothing_time };
@@ -227,6 +228,14 @@ Option<PMap, internal_np::face_cover_map_t> face_cover_map(const PMap& m)
 { return Option<PMap, internal_np::face_cover_map_t>(m); }
 
 /// \ingroup PkgQuadCoverNamedParameters
+/// The iterations of the smoothing of the quad mesh built by `extract_quad_mesh()` (default 0:
+/// none): its vertices move on the surface toward the corners of the squares that fit their
+/// quads best, the ones on feature edges and borders along their curves only, and no quad folds.
+/// See `Quad_mesh_smoothing_report`.
+inline Option<int, internal_np::quad_smoothing_iterations_t> quad_smoothing_iterations(int n)
+{ return Option<int, internal_np::quad_smoothing_iterations_t>(n); }
+
+/// \ingroup PkgQuadCoverNamedParameters
 /// A writable face property map (value `double`) that receives, from
 /// `curvature_frame_field()`, the confidence `c_f` in [0, 1) of each face's direction: the
 /// length of the mean of its corners' `N`-th power principal directions, each weighted by the
@@ -275,7 +284,8 @@ Option<PMap, internal_np::face_constraint_map_t> face_constraint_map(const PMap&
 /// A readable edge property map (value `bool`) of feature edges, as `detect_feature_edges()`
 /// writes it: `smoothest_frame_field()` fixes `K0` along a feature edge on every face next to
 /// one (along the longest, on a face with two), and `parameterize()` puts every feature edge on
-/// an iso-line of the map, an integer one after rounding (`Parameterization_report::feature_max_error`).
+/// an iso-line of the map, an integer one after rounding (`Parameterization_report::feature_max_error`);
+/// `extract_quad_mesh()` keeps the vertices it smooths on them.
 template <class PMap>
 Option<PMap, internal_np::feature_edge_map_t> feature_edge_map(const PMap& m)
 { return Option<PMap, internal_np::feature_edge_map_t>(m); }

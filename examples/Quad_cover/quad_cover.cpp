@@ -45,7 +45,7 @@ const char* const usage =
   "                  [--no-untangle] [--classic]\n"
   "                  [--tessellated FILE.obj] [--tessellation K] [--svg FILE.svg]\n"
   "                  [--png FILE.png] [--view VIEW] [--size WxH] [--texture PATTERN] [--marks] [--edges]\n"
-  "                  [--quads FILE.obj|FILE.off] [--quads-png FILE.png] [--features ANGLE|none]\n"
+  "                  [--quads FILE.obj|FILE.off] [--quads-png FILE.png] [--quad-smoothing N] [--features ANGLE|none]\n"
   "  (no arguments: the built-in sphere's OBJ, tessellated OBJ, PNG, SVG, quad mesh and report into the\n"
   "  folder quad_cover_output)\n"
   "  MESH             OFF, OBJ, PLY or STL triangle mesh (ASCII or binary); without it the built-in sphere\n"
@@ -97,6 +97,10 @@ const char* const usage =
   "                   it as OBJ or OFF; turns --integer-singularities on\n"
   "  --quads-png FILE render the quad mesh with its edges (--view and --size apply); turns\n"
   "                   --integer-singularities on\n"
+  "  --quad-smoothing N  iterations of the smoothing of the quad mesh on the surface, which brings\n"
+  "                   its corners toward 90 degrees (vertices on features and borders move along\n"
+  "                   them, poles stay, no quad folds); 0 keeps the vertices at the integer points;\n"
+  "                   default 5\n"
   "  --features A     sharp edges (dihedral angle above A degrees, in curves of at least 5 % of the\n"
   "                   bounding box diagonal) and the border as features: the smooth field follows\n"
   "                   them, and the map puts them on integer iso-lines (cones on them on integer\n"
@@ -145,6 +149,7 @@ struct Options
   bool integer_singularities = false, classic = false, untangle = true, repair = false;
   double cancel_cones = 1; // --cancel-cones, in grid cells
   int stiffening = 0;
+  int quad_smoothing = 5; // --quad-smoothing: iterations
   double features = -1; // --features: the dihedral angle of sharp edges, 0 for none, -1 for the field's default
   Field_spec spec; // --field, parsed
 
@@ -372,6 +377,10 @@ const Option_rule option_rules[] = {
   {"--edges", false, [](Options& o, const std::string&) { o.edges = true; }},
   {"--quads", true, [](Options& o, const std::string& v) { o.quads = v; }},
   {"--quads-png", true, [](Options& o, const std::string& v) { o.quads_png = v; }},
+  {"--quad-smoothing", true, [](Options& o, const std::string& v) {
+     if(!is_whole_number(v, 3)) throw Usage_error("--quad-smoothing takes a number of iterations (0 to 999), not " + quote(v));
+     o.quad_smoothing = std::stoi(v);
+   }},
 };
 
 // The arguments in order: the options of option_rules with their values, and at most one mesh.
@@ -845,7 +854,12 @@ void print_quad_mesh_summary(std::ostream& out, const QC::Quad_mesh_extraction_r
       << " other polygons), interior valences";
   for(const auto& v : q.interior_valences) out << " " << v.first << ":" << v.second;
   out << ", Euler characteristic " << q.euler_characteristic << ", " << q.boundary_loops << " boundary loop(s), quad angles "
-      << number(q.min_quad_angle) << " to " << number(q.max_quad_angle) << " degrees, " << number(q.seconds) << " s";
+      << number(q.min_quad_angle) << " to " << number(q.max_quad_angle) << " degrees, mean |angle - 90| "
+      << number(q.mean_quad_angle_deviation) << ", " << number(q.seconds) << " s";
+  if(q.smoothing.iterations > 0)
+    out << "; smoothed " << q.smoothing.iterations << " times (" << number(q.smoothing.seconds) << " s) from angles "
+        << number(q.smoothing.min_quad_angle_before) << " to " << number(q.smoothing.max_quad_angle_before) << ", mean |angle - 90| "
+        << number(q.smoothing.mean_quad_angle_deviation_before);
   if(!q.complete())
     out << "; " << q.unextracted_faces.size() << " face(s) of the map not extracted (" << q.folded_faces << " folded), "
         << q.dropped_polygons << " cell(s) dropped, " << q.split_vertices << " vertex(es) split";
@@ -932,7 +946,13 @@ void write_quad_mesh_json(std::ostream& out, const Extraction& quads)
   out << ", \"folded_faces\": " << q.folded_faces << ", \"dropped_polygons\": " << q.dropped_polygons << ", \"split_vertices\": " << q.split_vertices
       << ", \"border_loops_without_iso_lines\": " << q.border_loops_without_iso_lines << ", \"vertices_inside_faces\": " << q.vertices_inside_faces << ",\n    \"parameter_area\": " << number(q.parameter_area)
       << ", \"min_quad_angle\": " << number(q.min_quad_angle) << ", \"max_quad_angle\": " << number(q.max_quad_angle)
-      << ", \"complete\": " << (q.complete() ? "true" : "false") << ", \"seconds\": " << number(q.seconds) << "}";
+      << ", \"mean_quad_angle_deviation\": " << number(q.mean_quad_angle_deviation)
+      << ", \"complete\": " << (q.complete() ? "true" : "false") << ", \"seconds\": " << number(q.seconds);
+  const QC::Quad_mesh_smoothing_report& m = q.smoothing;
+  out << ",\n    \"smoothing\": {\"iterations\": " << m.iterations << ", \"surface_vertices\": " << m.surface_vertices
+      << ", \"crease_vertices\": " << m.crease_vertices << ", \"fixed_vertices\": " << m.fixed_vertices << ", \"moves\": " << m.moves
+      << ", \"min_quad_angle_before\": " << number(m.min_quad_angle_before) << ", \"max_quad_angle_before\": " << number(m.max_quad_angle_before)
+      << ", \"mean_quad_angle_deviation_before\": " << number(m.mean_quad_angle_deviation_before) << ", \"seconds\": " << number(m.seconds) << "}}";
 }
 
 void write_report(const Options& o, const std::string& source, const Field& F, const Summary& S, const Result& result,
@@ -1237,7 +1257,10 @@ Extraction extract_quads(const Options& o, const Mesh& mesh, Uv_map uv, Progress
   QC::Quad_mesh_extraction_report r;
   try
   {
-    r = QC::extract_quad_mesh(mesh, uv, q);
+    const auto smoothing = QC::parameters::quad_smoothing_iterations(o.quad_smoothing);
+    const auto features = mesh.property_map<Mesh::Edge_index, bool>("e:feature"); // the edges the map follows
+    r = features.second ? QC::extract_quad_mesh(mesh, uv, q, QC::parameters::combine(smoothing, QC::parameters::feature_edge_map(features.first)))
+                        : QC::extract_quad_mesh(mesh, uv, q, smoothing);
   }
   catch(const QC::Invalid_input& e) // the solve's own map: not the user's input
   {

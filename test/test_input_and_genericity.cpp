@@ -816,6 +816,13 @@ BOOST_AUTO_TEST_CASE(header_counts_index_types_and_non_finite_points)
                 "the binary STL header declares 7 triangles (84 + 50 x 7 = 434 bytes), but the file has 484 bytes (8 triangles)");
   check_message("more.stl", binary_stl_octahedron(9), "declares 9 triangles (84 + 50 x 9 = 534 bytes), but the file has 484 bytes");
   check_message("nan.stl", binary_stl_octahedron(8, 2), "point 0 of triangle 2 has a non-finite coordinate (NaN)");
+  std::string solid_header = binary_stl_octahedron(8); // a binary header that starts with "solid", as some exporters write
+  solid_header.replace(0, 12, "solid export");
+  Mesh from_solid_header;
+  QC::read_triangle_mesh(temporary_file("solid_header.stl", solid_header), from_solid_header);
+  BOOST_CHECK_EQUAL(num_faces(from_solid_header), 8u);
+  check_message("solid_header_fewer.stl", solid_header.substr(0, 80) + binary_stl_octahedron(7).substr(80),
+                "as binary STL its header declares 7 triangles, 84 + 50 x 7 = 434 bytes, but the file has 484");
   // ASCII STL: every token accounted for; a NaN coordinate is named, not taken for a topology fault
   std::string stl = "solid octahedron\n";
   for(const auto& f : octa_faces)

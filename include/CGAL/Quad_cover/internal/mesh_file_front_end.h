@@ -1061,19 +1061,32 @@ void read_STL_soup(const std::string& path, std::vector<Point>& points, std::vec
   const bool solid = n >= i + 5 && std::string(head + i, 5) == "solid" &&
                      (n == i + 5 || std::isspace(static_cast<unsigned char>(head[i + 5])));
   bool binary_size = false;
+  std::uintmax_t count = 0;
   if(n == 84)
   {
     const unsigned char* c = reinterpret_cast<const unsigned char*>(head) + 80;
-    const std::uintmax_t count = std::uintmax_t(c[0]) | (std::uintmax_t(c[1]) << 8) | (std::uintmax_t(c[2]) << 16) | (std::uintmax_t(c[3]) << 24);
+    count = std::uintmax_t(c[0]) | (std::uintmax_t(c[1]) << 8) | (std::uintmax_t(c[2]) << 16) | (std::uintmax_t(c[3]) << 24);
     binary_size = count > 0 && bytes == 84 + 50 * count;
   }
   if(!solid || binary_size)
   {
     if(n < 84) throw Invalid_input(path + ": a binary STL file of " + std::to_string(bytes) + " bytes, less than its 84-byte header");
     read_binary_STL(path, bytes, points, polygons);
+    return;
   }
-  else
+  try
+  {
     read_ASCII_STL(path, points, polygons);
+  }
+  catch(const Invalid_input& e)
+  {
+    // a binary file whose header starts with "solid" (some exporters write one) and whose
+    // count does not match its size: say so, with the counts
+    if(n < 84 || std::memchr(head, '\0', 84) == nullptr) throw;
+    throw Invalid_input(std::string(e.what()) + " (read as ASCII STL, as it starts with 'solid'; as binary STL its header declares " +
+                        std::to_string(count) + " triangles, 84 + 50 x " + std::to_string(count) + " = " +
+                        std::to_string(84 + 50 * count) + " bytes, but the file has " + std::to_string(bytes) + ")");
+  }
 }
 
 } // namespace internal

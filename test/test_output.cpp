@@ -953,6 +953,17 @@ BOOST_AUTO_TEST_CASE(quad_mesh_smoothing_on_the_torus_and_an_open_mesh)
     Mesh q;
     const auto r = QC::extract_quad_mesh(m, uv, q, QC::parameters::quad_smoothing_iterations(5));
     BOOST_CHECK_LT(r.mean_quad_angle_deviation, 0.5 * r.smoothing.mean_quad_angle_deviation_before);
+    for(double scale : {1e-8, 1e8}) // the same map on the mesh scaled: the same angles
+    {
+      Mesh scaled = m;
+      for(vertex_descriptor v : vertices(scaled)) scaled.point(v) = CGAL::ORIGIN + scale * (scaled.point(v) - CGAL::ORIGIN);
+      const UV suv = scaled.property_map<halfedge_descriptor, K::Point_2>("h:uv").first;
+      Mesh sq;
+      const auto s = QC::extract_quad_mesh(scaled, suv, sq, QC::parameters::quad_smoothing_iterations(5));
+      BOOST_CHECK_EQUAL(s.smoothing.iterations, r.smoothing.iterations);
+      BOOST_CHECK_CLOSE_FRACTION(s.mean_quad_angle_deviation, r.mean_quad_angle_deviation, 1e-3);
+      BOOST_CHECK_CLOSE_FRACTION(s.min_quad_angle, r.min_quad_angle, 1e-3);
+    }
   }
   {
     Mesh m;

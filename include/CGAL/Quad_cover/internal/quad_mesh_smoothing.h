@@ -255,20 +255,24 @@ struct Smoothed_quad_mesh
   const std::vector<std::size_t>& polygon(std::size_t k) const { return (*polygons)[k]; }
 };
 
-// The signed angle of corner c of polygon k in degrees, in (−180, 180]: positive where the
-// corner turns the right way about the surface normals at the polygon's corners (their faces').
-inline double signed_corner_angle(const Smoothed_quad_mesh& Q, const Surface_triangles& S, std::size_t k, std::size_t c)
+// The signed angles of the corners of polygon k in degrees, in (−180, 180], appended to
+// `angles` in the polygon's order: positive where a corner turns the right way about the surface
+// normals at the polygon's corners (their faces').
+inline void signed_corner_angles(const Smoothed_quad_mesh& Q, const Surface_triangles& S, std::size_t k, std::vector<double>& angles)
 {
   const std::vector<std::size_t>& P = Q.polygon(k);
   const std::size_t m = P.size();
   Vec3 n = Vec3::Zero();
   for(std::size_t i : P) n += S.normal[std::size_t(Q.where[i].face)];
   if(n.norm() > 0) n.normalize();
-  const Vec3 &p = Q.point[P[c]], x = Q.point[P[(c + 1) % m]] - p, y = Q.point[P[(c + m - 1) % m]] - p;
-  return std::atan2(x.cross(y).dot(n), x.dot(y)) * 180 / CGAL_PI;
+  for(std::size_t c = 0; c < m; ++c)
+  {
+    const Vec3 &p = Q.point[P[c]], x = Q.point[P[(c + 1) % m]] - p, y = Q.point[P[(c + m - 1) % m]] - p;
+    angles.push_back(std::atan2(x.cross(y).dot(n), x.dot(y)) * 180 / CGAL_PI);
+  }
 }
 
-// How far the interior angle of a corner (from its signed_corner_angle(); negative for a reflex
+// How far the interior angle of a corner (from its signed_corner_angles(); negative for a reflex
 // or a turned corner) is from [m, 180° − m], m = 5°, along the circle of angles.
 inline double corner_distress(double signed_angle)
 {
@@ -287,7 +291,7 @@ inline bool corner_kept(double before, double after)
   return b == 0 ? corner_distress(after) == 0 : corner_distress(after) <= b;
 }
 
-// The angles of signed_corner_angle() of every corner of the polygons about point v, in the
+// The angles of signed_corner_angles() of every corner of the polygons about point v, in the
 // order of Q.around and of the polygons' corners.
 inline void corner_angles(const Smoothed_quad_mesh& Q, const Surface_triangles& S, std::size_t v, std::vector<double>& angles)
 {
@@ -295,7 +299,7 @@ inline void corner_angles(const Smoothed_quad_mesh& Q, const Surface_triangles& 
   for(std::size_t a = Q.first[v]; a < Q.first[v + 1]; ++a)
   {
     const std::size_t k = Q.around[a].first;
-    for(std::size_t c = 0; c < Q.polygon(k).size(); ++c) angles.push_back(signed_corner_angle(Q, S, k, c));
+    signed_corner_angles(Q, S, k, angles);
   }
 }
 
@@ -399,6 +403,15 @@ inline bool smooth_vertex(Smoothed_quad_mesh& Q, const Integer_grid_map& M, cons
   Vec3 target;
   if(Q.freedom[v] == Vertex_freedom::fixed || !square_target(Q, S, v, target)) return false;
   const Vec3 p0 = Q.point[v];
+  double length = 0; // the mean length of v's edges in its polygons
+  std::size_t edges = 0;
+  for(std::size_t a = Q.first[v]; a < Q.first[v + 1]; ++a)
+  {
+    const std::vector<std::size_t>& P = Q.polygon(Q.around[a].first);
+    length += (Q.point[P[(Q.around[a].second + 1) % P.size()]] - p0).norm();
+    ++edges;
+  }
+  if((target - p0).norm() <= 1e-4 * length / double(edges)) return false; // there already
   const Surface_location L0 = Q.where[v];
   const Crease_location C0 = Q.on_crease[v];
   const Angle_deviation deviation = local_angle_deviation(Q, v);
@@ -425,7 +438,7 @@ inline bool smooth_vertex(Smoothed_quad_mesh& Q, const Integer_grid_map& M, cons
 // follow, so that a shear spread over the whole mesh goes in one step. The system, linearized
 // in the tangent planes and regularized (1e-4 on the diagonal, against 3/4 per quad: a surface
 // of revolution turns about its axis for free), is solved by conjugate gradients with at most
-// 100 iterations, so that its cost is linear in the size of the quad mesh.
+// 50 iterations (relative residual 1e-4), so that its cost is linear in the size of the quad mesh.
 inline std::vector<Vec3> global_square_step(const Smoothed_quad_mesh& Q, const Integer_grid_map& M, const Surface_triangles& S)
 {
   const std::size_t n = Q.point.size();
@@ -475,8 +488,8 @@ inline std::vector<Vec3> global_square_step(const Smoothed_quad_mesh& Q, const I
   Eigen::SparseMatrix<double> A(m, m);
   A.setFromTriplets(triplets.begin(), triplets.end());
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
-  cg.setMaxIterations(100);
-  cg.setTolerance(1e-6);
+  cg.setMaxIterations(50);
+  cg.setTolerance(1e-4);
   cg.compute(A);
   const Eigen::VectorXd x = cg.solve(rhs);
   for(std::size_t v = 0; v < n; ++v)
@@ -507,9 +520,8 @@ inline std::size_t apply_global_step(Smoothed_quad_mesh& Q, const Integer_grid_m
   const std::vector<std::vector<std::size_t>>& polygons = *Q.polygons;
   std::vector<std::size_t> first(polygons.size() + 1, 0);
   for(std::size_t k = 0; k < polygons.size(); ++k) first[k + 1] = first[k] + polygons[k].size();
-  std::vector<double> angle(first.back());
-  for(std::size_t k = 0; k < polygons.size(); ++k)
-    for(std::size_t c = 0; c < polygons[k].size(); ++c) angle[first[k] + c] = signed_corner_angle(Q, S, k, c);
+  std::vector<double> angle, now;
+  for(std::size_t k = 0; k < polygons.size(); ++k) signed_corner_angles(Q, S, k, angle);
   const Angle_deviation deviation = total_angle_deviation(Q);
   auto restore = [&](std::size_t v) {
     Q.point[v] = point[v];
@@ -521,17 +533,28 @@ inline std::size_t apply_global_step(Smoothed_quad_mesh& Q, const Integer_grid_m
   {
     for(std::size_t v = 0; v < Q.point.size(); ++v)
       if(Q.freedom[v] != Vertex_freedom::fixed && displacement[v].squaredNorm() > 0) move_vertex(Q, M, S, v, where[v], on_crease[v], scale * displacement[v]);
+    std::vector<char> check(polygons.size(), 1); // the polygons to check: all, then those about the vertices put back
     for(bool turned = true; turned;)
     {
       turned = false;
+      std::vector<char> next(polygons.size(), 0);
       for(std::size_t k = 0; k < polygons.size(); ++k)
       {
+        if(!check[k]) continue;
+        now.clear();
+        signed_corner_angles(Q, S, k, now);
         bool bad = false;
-        for(std::size_t c = 0; c < polygons[k].size() && !bad; ++c) bad = !corner_kept(angle[first[k] + c], signed_corner_angle(Q, S, k, c));
+        for(std::size_t c = 0; c < now.size() && !bad; ++c) bad = !corner_kept(angle[first[k] + c], now[c]);
         if(!bad) continue;
         for(std::size_t v : polygons[k])
-          if(Q.point[v] != point[v]) { restore(v); turned = true; }
+          if(Q.point[v] != point[v])
+          {
+            restore(v);
+            turned = true;
+            for(std::size_t a = Q.first[v]; a < Q.first[v + 1]; ++a) next[Q.around[a].first] = 1;
+          }
       }
+      check.swap(next);
     }
     if(total_angle_deviation(Q).not_above(deviation)) break;
     for(std::size_t v = 0; v < Q.point.size(); ++v) restore(v);

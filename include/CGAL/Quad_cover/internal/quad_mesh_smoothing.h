@@ -72,6 +72,19 @@ struct Surface_triangles
   std::vector<int> creases;
 
   int crease_count(int v) const { return first_crease[std::size_t(v) + 1] - first_crease[std::size_t(v)]; }
+  // Whether a vertex moving along a crease curve may pass through v: v has two crease edges,
+  // and the curve turns there by less than 30° (a sharper turn is a corner of the shape).
+  bool passes_through(const Integer_grid_map& M, int v) const
+  {
+    if(crease_count(v) != 2) return false;
+    const int* e = &creases[std::size_t(first_crease[std::size_t(v)])];
+    auto away = [&](int h) { // the direction of edge h from v
+      const Vec3 d = M.point[std::size_t(M.target[std::size_t(h)])] - M.point[std::size_t(M.source(h))];
+      return M.source(h) == v ? d : Vec3(-d);
+    };
+    const Vec3 a = away(e[0]), b = away(e[1]);
+    return a.norm() > 0 && b.norm() > 0 && -a.dot(b) > std::cos(30 * CGAL_PI / 180) * a.norm() * b.norm();
+  }
   Vec3 corner_point(const Integer_grid_map& M, int f, int i) const { return M.point[std::size_t(corner[std::size_t(f)][std::size_t(i)])]; }
   Vec3 point(const Integer_grid_map& M, const Surface_location& L) const
   {
@@ -201,7 +214,7 @@ inline Surface_location surface_location(const Integer_grid_map& M, const Surfac
 }
 
 // Moves C by the projection of d onto its edge, along the curve: through the curve's vertices
-// with two crease edges, stopping at any other (a corner of the curve, an end).
+// that Surface_triangles::passes_through(), stopping at any other (a corner of the curve, an end).
 inline void slide_on_crease(const Integer_grid_map& M, const Surface_triangles& S, Crease_location& C, const Vec3& d)
 {
   Vec3 u = M.point[std::size_t(M.target[C.edge])] - M.point[std::size_t(M.source(C.edge))];
@@ -216,7 +229,7 @@ inline void slide_on_crease(const Integer_grid_map& M, const Surface_triangles& 
     const int w = ahead ? M.target[C.edge] : M.source(C.edge);
     double rest = ahead ? (t - 1) * length : -t * length; // beyond w
     C.t = ahead ? 1 : 0;
-    if(S.crease_count(w) != 2) return;
+    if(!S.passes_through(M, w)) return;
     const int* e = &S.creases[std::size_t(S.first_crease[std::size_t(w)])];
     const int next = e[0] == C.edge ? e[1] : e[0];
     if(next == C.edge) return;
@@ -635,7 +648,7 @@ inline void classify_vertices(Smoothed_quad_mesh& Q, const Integer_grid_map& M, 
     {
       const int w = g.element, creases = S.crease_count(w);
       if(creases == 0) Q.freedom[i] = Vertex_freedom::surface;
-      else if(creases == 2)
+      else if(S.passes_through(M, w))
       {
         const int e = S.creases[std::size_t(S.first_crease[std::size_t(w)])];
         Q.on_crease[i] = Crease_location{e, M.source(e) == w ? 0.0 : 1.0};

@@ -936,7 +936,9 @@ BOOST_AUTO_TEST_CASE(quad_count_gives_the_number_of_quads)
         // the same density from the class (within 1 %: parameterize() also cancels close cone pairs)
         QC::Seamless_parameterizer<Mesh> p(m, frames, QC::parameters::integer_singularities(true));
         BOOST_CHECK_CLOSE(r.density, p.density_for_quad_count(n), 1.0);
-        BOOST_CHECK(r.rounding == QC::Rounding::greedy); // the default with integer singularities
+        // the default with integer singularities: greedy where the field has cones
+        const bool cones = std::any_of(r.singularities.begin(), r.singularities.end(), [](const auto& x) { return x.quarter_index % 4 != 0; });
+        BOOST_CHECK(r.rounding == (cones ? QC::Rounding::greedy : QC::Rounding::direct));
         Mesh q;
         const QC::Quad_mesh_extraction_report X = QC::extract_quad_mesh(m, uv, q);
         BOOST_CHECK_LE(std::abs(double(X.faces) - double(n)), 0.1 * double(n));

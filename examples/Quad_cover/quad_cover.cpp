@@ -75,7 +75,7 @@ const char* const usage =
   "  --quad-count N   the density at which the map covers about N grid cells, so that the quad\n"
   "                   mesh has about N faces\n"
   "  --rounding MODE  none (first pass only), direct (default), greedy (the default with\n"
-  "                   --integer-singularities, --quads and --quads-png)\n"
+  "                   --integer-singularities, --quads and --quads-png on a field with cones)\n"
   "  --integer-singularities  also put every cone on an integer point\n"
   "  --cancel-cones C cancel the pairs of cones of index +1/4 and -1/4 closer than C grid cells\n"
   "                   (along edges) by a change of matching; none keeps every cone (default 1)\n"
@@ -151,7 +151,7 @@ struct Options
   double density = 0, edge_length = 0;
   std::size_t quad_count = 0; // --quad-count (0: not given)
   QC::Rounding rounding = QC::Rounding::direct;
-  bool rounding_given = false; // else greedy with integer singularities (the library's default)
+  bool rounding_given = false; // else the library's default (greedy with integer singularities and cones)
   bool integer_singularities = false, classic = false, untangle = true, repair = false;
   double cancel_cones = 1; // --cancel-cones, in grid cells
   int stiffening = 0;
@@ -534,8 +534,6 @@ Options parse(int argc, char** argv)
   parse_field(o);
   check_distinct_files(o);
   if(!o.quads.empty() || !o.quads_png.empty()) o.integer_singularities = true; // every cone on an integer point
-  // each cone rounded after the gaps and cones before it: close cones keep their offsets
-  if(o.integer_singularities && !o.rounding_given) o.rounding = QC::Rounding::greedy;
   return o;
 }
 
@@ -1184,15 +1182,18 @@ Result parameterize(const Options& o, const Field& field, Mesh& mesh, Uv_map uv,
   const auto options = QC::parameters::combine(QC::parameters::symmetry_order(field.symmetry),
                                                QC::parameters::cone_cancellation_distance(o.cancel_cones * cell),
                                                QC::parameters::integer_singularities(o.integer_singularities),
-                                               QC::parameters::rounding(o.rounding),
                                                QC::parameters::stiffening_rounds(o.stiffening),
                                                QC::parameters::untangle(o.untangle),
                                                QC::parameters::positive_index_stars(!o.classic),
                                                QC::parameters::feature_edge_map(field.features));
   progress.begin("parameterizing " + std::to_string(num_faces(mesh)) + " faces");
-  Result result = o.quad_count > 0 ? QC::parameterize_with_quad_stars(mesh, field.frames, uv, QC::parameters::combine(options, QC::parameters::quad_count(o.quad_count)))
-                : density > 0 ? QC::parameterize_with_quad_stars(mesh, field.frames, uv, QC::parameters::combine(options, QC::parameters::density(density)))
-                              : QC::parameterize_with_quad_stars(mesh, field.frames, uv, options);
+  // --rounding when given, else the library's default (Seamless_parameterizer::default_rounding())
+  auto solve = [&](const auto& np) {
+    return o.quad_count > 0 ? QC::parameterize_with_quad_stars(mesh, field.frames, uv, QC::parameters::combine(np, QC::parameters::quad_count(o.quad_count)))
+         : density > 0      ? QC::parameterize_with_quad_stars(mesh, field.frames, uv, QC::parameters::combine(np, QC::parameters::density(density)))
+                            : QC::parameterize_with_quad_stars(mesh, field.frames, uv, np);
+  };
+  Result result = o.rounding_given ? solve(QC::parameters::combine(options, QC::parameters::rounding(o.rounding))) : solve(options);
   progress.end();
   return result;
 }

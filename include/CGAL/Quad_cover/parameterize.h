@@ -585,7 +585,7 @@ public:
   ///     \cgalParamDescription{how the gaps (and the cone positions with integer singularities) are
   ///                           made integral}
   ///     \cgalParamType{`Rounding`}
-  ///     \cgalParamDefault{`Rounding::greedy` with `Quad_cover::parameters::integer_singularities(true)`
+  ///     \cgalParamDefault{`Rounding::greedy` with `Quad_cover::parameters::integer_singularities(true)` on a field with cones
   ///                      (each cone then follows the gaps and cones rounded before it, so that close
   ///                      cones keep their offsets), else `Rounding::direct`}
   ///     \cgalParamExtra{greedy rounding of more than 2,000 integer unknowns is done directly (its work
@@ -635,8 +635,7 @@ public:
     const std::size_t quads = internal::quad_count_of(np);
     const double density = quads > 0 ? density_for_quad_count(quads) : internal::density_of(np, std::ldexp(bbox_diagonal(), length_exponent_));
     const double s = std::ldexp(density, length_exponent_);
-    Rounding rounding = choose_parameter(get_parameter(np, internal_np::rounding),
-                                         integer_singularities_ ? Rounding::greedy : Rounding::direct);
+    Rounding rounding = choose_parameter(get_parameter(np, internal_np::rounding), default_rounding());
     if(rounding == Rounding::greedy && fixed_.size() > greedy_rounding_limit) rounding = Rounding::direct;
     const int rounds = choose_parameter(get_parameter(np, internal_np::stiffening_rounds), 0);
     if(rounds < 0) throw Invalid_input("the number of stiffening rounds must not be negative");
@@ -809,6 +808,16 @@ public:
   {
     CGAL_precondition(!is_border(h, tm_));
     return L_.wedges[L_.wedge_of[halfedge_index_(h)]].rho;
+  }
+
+  /// The rounding `solve()` does when `parameters::rounding()` is not given: `Rounding::greedy`
+  /// with integer singularities on a field that has cones (fractional singularities), so that
+  /// each cone follows the gaps and cones rounded before it; `Rounding::direct` otherwise.
+  Rounding default_rounding() const
+  {
+    const bool cones = std::any_of(singularities_.begin(), singularities_.end(),
+                                   [](const auto& x) { return x.quarter_index % 4 != 0; });
+    return integer_singularities_ && cones ? Rounding::greedy : Rounding::direct;
   }
 
   /// Greedy rounding keeps `(H^-1)` restricted to the integer unknowns, dense, and its steps cost
@@ -1880,7 +1889,7 @@ private:
 ///     \cgalParamDescription{how the gaps (and the cone positions with integer singularities) are
 ///                           made integral}
 ///     \cgalParamType{`Rounding`}
-///     \cgalParamDefault{`Rounding::greedy` with `Quad_cover::parameters::integer_singularities(true)`
+///     \cgalParamDefault{`Rounding::greedy` with `Quad_cover::parameters::integer_singularities(true)` on a field with cones
 ///                      (each cone then follows the gaps and cones rounded before it, so that close
 ///                      cones keep their offsets), else `Rounding::direct`}
 ///     \cgalParamExtra{greedy rounding of more than 2,000 integer unknowns is done directly (its work

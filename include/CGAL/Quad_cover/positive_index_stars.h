@@ -210,7 +210,7 @@ std::vector<std::pair<std::size_t, Eigen::Vector2d>> working_corners(const S& so
 ///     \cgalParamDescription{how the gaps (and the cone positions with integer singularities) are
 ///                           made integral}
 ///     \cgalParamType{`Rounding`}
-///     \cgalParamDefault{`Rounding::greedy` with `Quad_cover::parameters::integer_singularities(true)`
+///     \cgalParamDefault{`Rounding::greedy` with `Quad_cover::parameters::integer_singularities(true)` on a field with cones
 ///                      (each cone then follows the gaps and cones rounded before it, so that close
 ///                      cones keep their offsets), else `Rounding::direct`}
 ///     \cgalParamExtra{greedy rounding of more than 2,000 integer unknowns is done directly (its work

@@ -483,8 +483,7 @@ void solve_cut_open(S& sol, const FrameMap& frames, const std::vector<double>& u
   const auto C = solver.solve(boost::make_iterator_property_map(sol.uv.begin(), him),
                               parameters::combine(parameters::density(s),
                                                   parameters::rounding(choose_parameter(get_parameter(np, internal_np::rounding),
-                                                                                       choose_parameter(get_parameter(np, internal_np::integer_singularities), false)
-                                                                                         ? Rounding::greedy : Rounding::direct)),
+                                                                                       solver.default_rounding())),
                                                   parameters::stiffening_rounds(choose_parameter(get_parameter(np, internal_np::stiffening_rounds), 0)),
                                                   parameters::untangle(choose_parameter(get_parameter(np, internal_np::untangle), true)),
                                                   CGAL::Named_function_parameters<const Untangle_extension*, internal_np::untangle_extension_t>(

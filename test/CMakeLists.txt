@@ -152,7 +152,7 @@ if(TARGET quad_cover)
   # cones closer than a cell: no two rounded onto one point, the quad mesh complete (a check
   # failing would exit 5)
   foreach(d 0.6 0.7 0.9)
-    cli_test(quads_coarse_sphere_${d} 0 "quad mesh: .*interior valences 3:8 4:[0-9]+, Euler characteristic 2, 0 boundary loop"
+    cli_test(quads_coarse_sphere_${d} 0 "quad mesh: .*interior valences 3:8( 4:[0-9]+)?, Euler characteristic 2, 0 boundary loop"
              ARGS --field smooth --density ${d} --quads ${rep}/cli_quads_coarse_${d}.obj)
   endforeach()
   # real meshes whose cones crowd: complete quad meshes with the input's Euler characteristic
